@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled as well as CXX: PCL's CMake config pulls VTK, whose MPI lookup needs a C compiler.
+project(topomap VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TOPOMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TOPOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TOPOMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Strict warnings, set once, for every target of the project (third-party headers come in as SYSTEM).
+add_library(topomap_warnings INTERFACE)
+target_compile_options(topomap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                                  -Wold-style-cast -Woverloaded-virtual)
+target_compile_features(topomap_warnings INTERFACE cxx_std_17)
+
+if(TOPOMAP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+# Folders are modules: one static library each; the include root is the repository root,
+# so headers are included as "io/kitti_sequence.hpp", "polytope/polytope.hpp", ...
+foreach(module io polytope posegraph mapping)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+add_subdirectory(tools)
+
+if(TOPOMAP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+# io/: raw formats: KITTI sequences (scans, poses, calib, times), single clouds, trajectories.
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+
+add_library(topomap_io STATIC
+  error.cpp
+  text_parsing.cpp
+  cloud_file.cpp
+  cloud_file_pcl.cpp
+  kitti_files.cpp
+  kitti_sequence.cpp
+  trajectory_file.cpp)
+target_include_directories(topomap_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(topomap_io PUBLIC Eigen3::Eigen PRIVATE topomap_warnings)
+# PCL stays private: only cloud_file_pcl.cpp sees its headers.
+target_include_directories(topomap_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(topomap_io PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -1,0 +1,70 @@
+// PCL's I/O headers are heavy: they are included here only.
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
+#include <pcl/console/print.h>
+#include <pcl/conversions.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
+
+#include <filesystem>
+
+#include "io/cloud_file.hpp"
+#include "io/error.hpp"
+
+namespace topomap::io {
+
+namespace {
+bool has_field(const pcl::PCLPointCloud2& blob, const std::string& name) {
+  for (const auto& f : blob.fields) {
+    if (f.name == name) return true;
+  }
+  return false;
+}
+}  // namespace
+
+PointCloud read_pcl_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw IoError(path, "cannot open for reading (missing or not a file)");
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  const bool is_ply = std::filesystem::path(path).extension() == ".ply";
+  pcl::PCLPointCloud2 blob;
+  int status = -1;
+  try {
+    status = is_ply ? pcl::io::loadPLYFile(path, blob) : pcl::io::loadPCDFile(path, blob);
+  } catch (const std::exception& e) {
+    throw IoError(path, std::string("PCL could not parse the file: ") + e.what());
+  }
+  if (status < 0) throw IoError(path, "PCL could not parse the file (see the message above)");
+  for (const char* axis : {"x", "y", "z"}) {
+    if (!has_field(blob, axis)) throw IoError(path, std::string("no '") + axis + "' field");
+  }
+  const bool with_intensity = has_field(blob, "intensity");
+  PointCloud cloud;
+  if (with_intensity) {
+    pcl::PointCloud<pcl::PointXYZI> points;
+    pcl::fromPCLPointCloud2(blob, points);
+    for (const auto& p : points) {
+      const Eigen::Vector3d q(p.x, p.y, p.z);
+      if (!q.allFinite()) {
+        ++cloud.dropped_nonfinite;
+        continue;
+      }
+      cloud.points.push_back(q);
+      cloud.intensity.push_back(p.intensity);
+    }
+  } else {
+    pcl::PointCloud<pcl::PointXYZ> points;
+    pcl::fromPCLPointCloud2(blob, points);
+    for (const auto& p : points) {
+      const Eigen::Vector3d q(p.x, p.y, p.z);
+      if (!q.allFinite()) {
+        ++cloud.dropped_nonfinite;
+        continue;
+      }
+      cloud.points.push_back(q);
+    }
+  }
+  return cloud;
+}
+
+}  // namespace topomap::io

@@ -1,0 +1,160 @@
+#include "io/kitti_files.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "io/error.hpp"
+#include "io/text_parsing.hpp"
+
+namespace topomap::io {
+
+namespace {
+
+Eigen::Matrix<double, 3, 4> to_3x4(const std::vector<double>& v, std::size_t first) {
+  Eigen::Matrix<double, 3, 4> m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = v[first + static_cast<std::size_t>(4 * r + c)];
+  return m;
+}
+
+/// A 3x4 [R | t] as an isometry; R is re-orthonormalised only if it is within 1e-4 of a rotation,
+/// which KITTI's printed 6-digit matrices are, and rejected otherwise.
+Eigen::Isometry3d to_isometry(const Eigen::Matrix<double, 3, 4>& m, const std::string& path, std::size_t line) {
+  const Eigen::Matrix3d R = m.leftCols<3>();
+  const double orthogonality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
+  if (orthogonality_error > 1e-4 || R.determinant() < 0.0) {
+    throw IoError(path, line, "the 3x3 block is not a rotation (|R^T R - I| = " +
+                                  std::to_string(orthogonality_error) + ")");
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+  T.translation() = m.col(3);
+  return T;
+}
+
+std::string format_3x4(const Eigen::Matrix<double, 3, 4>& m) {
+  std::string s;
+  char buf[32];
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      std::snprintf(buf, sizeof(buf), "%.12e", m(r, c));
+      if (!s.empty()) s += ' ';
+      s += buf;
+    }
+  }
+  return s;
+}
+
+std::ofstream open_for_writing(const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw IoError(path, "cannot open for writing");
+  return out;
+}
+
+void finish_writing(std::ofstream& out, const std::string& path) {
+  out.flush();
+  if (!out) throw IoError(path, "write failed (disk full?)");
+}
+
+}  // namespace
+
+Poses read_kitti_poses(const std::string& path) {
+  std::ifstream in = detail::open_for_reading(path);
+  Poses poses;
+  std::string text;
+  std::vector<double> numbers;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (detail::is_blank_or_comment(text)) continue;
+    detail::parse_numbers_or_throw(path, line, text, numbers);
+    detail::require_finite_count(path, line, numbers, 12, "pose (3x4 row-major)");
+    poses.push_back(to_isometry(to_3x4(numbers, 0), path, line));
+  }
+  return poses;
+}
+
+void write_kitti_poses(const std::string& path, const Poses& poses) {
+  std::ofstream out = open_for_writing(path);
+  for (const auto& T : poses) out << format_3x4(T.matrix().topRows<3>()) << '\n';
+  finish_writing(out, path);
+}
+
+Calibration read_kitti_calib(const std::string& path) {
+  std::ifstream in = detail::open_for_reading(path);
+  Calibration calib;
+  for (auto& P : calib.P) P.setZero();
+  bool has_tr = false;
+  std::string text;
+  std::vector<double> numbers;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (detail::is_blank_or_comment(text)) continue;
+    const auto colon = text.find(':');
+    if (colon == std::string::npos) throw IoError(path, line, "expected 'KEY: 12 numbers'");
+    const std::string key = text.substr(0, colon);
+    detail::parse_numbers_or_throw(path, line, std::string_view(text).substr(colon + 1), numbers);
+    if (key == "Tr" || key == "Tr_velo_to_cam") {
+      detail::require_finite_count(path, line, numbers, 12, key);
+      calib.T_cam0_velo = to_isometry(to_3x4(numbers, 0), path, line);
+      has_tr = true;
+    } else if (key.size() == 2 && key[0] == 'P' && key[1] >= '0' && key[1] <= '3') {
+      detail::require_finite_count(path, line, numbers, 12, key);
+      calib.P[key[1] - '0'] = to_3x4(numbers, 0);
+    }
+  }
+  if (!has_tr) throw IoError(path, "no 'Tr:' line (velodyne to cam0 transform)");
+  return calib;
+}
+
+void write_kitti_calib(const std::string& path, const Calibration& calib) {
+  std::ofstream out = open_for_writing(path);
+  for (int i = 0; i < 4; ++i) out << 'P' << i << ": " << format_3x4(calib.P[i]) << '\n';
+  out << "Tr: " << format_3x4(calib.T_cam0_velo.matrix().topRows<3>()) << '\n';
+  finish_writing(out, path);
+}
+
+std::vector<double> read_kitti_times(const std::string& path) {
+  std::ifstream in = detail::open_for_reading(path);
+  std::vector<double> times;
+  std::string text;
+  std::vector<double> numbers;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (detail::is_blank_or_comment(text)) continue;
+    detail::parse_numbers_or_throw(path, line, text, numbers);
+    detail::require_finite_count(path, line, numbers, 1, "timestamp");
+    if (!times.empty() && numbers[0] < times.back()) {
+      throw IoError(path, line, "timestamp decreases (" + std::to_string(numbers[0]) + " after " +
+                                    std::to_string(times.back()) + ")");
+    }
+    times.push_back(numbers[0]);
+  }
+  return times;
+}
+
+void write_kitti_times(const std::string& path, const std::vector<double>& times) {
+  std::ofstream out = open_for_writing(path);
+  char buf[32];
+  for (double t : times) {
+    std::snprintf(buf, sizeof(buf), "%.6e", t);
+    out << buf << '\n';
+  }
+  finish_writing(out, path);
+}
+
+Poses camera_to_lidar_poses(const Poses& T_cam0_cami, const Eigen::Isometry3d& T_cam0_velo) {
+  Poses out;
+  out.reserve(T_cam0_cami.size());
+  const Eigen::Isometry3d T_velo_cam0 = T_cam0_velo.inverse();
+  for (const auto& T : T_cam0_cami) out.push_back(T_velo_cam0 * T * T_cam0_velo);
+  return out;
+}
+
+Poses lidar_to_camera_poses(const Poses& T_world_lidar, const Eigen::Isometry3d& T_cam0_velo) {
+  Poses out;
+  out.reserve(T_world_lidar.size());
+  const Eigen::Isometry3d T_velo_cam0 = T_cam0_velo.inverse();
+  for (const auto& T : T_world_lidar) out.push_back(T_cam0_velo * T * T_velo_cam0);
+  return out;
+}
+
+}  // namespace topomap::io

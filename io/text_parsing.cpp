@@ -1,0 +1,79 @@
+#include "io/text_parsing.hpp"
+
+#include <charconv>
+#include <algorithm>
+#include <cmath>
+
+#include "io/error.hpp"
+
+namespace topomap::io::detail {
+
+std::ifstream open_for_reading(const std::string& path, bool binary) {
+  std::ifstream in(path, binary ? std::ios::binary : std::ios::in);
+  if (!in) throw IoError(path, "cannot open for reading (missing or unreadable)");
+  return in;
+}
+
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
+}  // namespace
+
+long parse_numbers(std::string_view line, std::vector<double>& numbers) {
+  numbers.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    if (i >= line.size()) break;
+    std::size_t end = i;
+    while (end < line.size() && !is_space(line[end])) ++end;
+    const char* first = line.data() + i;
+    if (*first == '+') ++first;  // from_chars does not take a leading '+'
+    double value = 0.0;
+    auto [ptr, ec] = std::from_chars(first, line.data() + end, value);
+    if (ec != std::errc() || ptr != line.data() + end) return static_cast<long>(numbers.size());
+    numbers.push_back(value);
+    i = end;
+  }
+  return -1;
+}
+
+void parse_numbers_or_throw(const std::string& path, std::size_t line, std::string_view text,
+                            std::vector<double>& numbers) {
+  const long bad = parse_numbers(text, numbers);
+  if (bad < 0) return;
+  std::size_t i = 0;
+  for (long token = 0; token <= bad; ++token) {
+    while (i < text.size() && is_space(text[i])) ++i;
+    if (token == bad) break;
+    while (i < text.size() && !is_space(text[i])) ++i;
+  }
+  std::size_t end = i;
+  while (end < text.size() && !is_space(text[end])) ++end;
+  throw IoError(path, line,
+                "token " + std::to_string(bad + 1) + " is not a number: '" +
+                    std::string(text.substr(i, std::min<std::size_t>(end - i, 40))) + "'");
+}
+
+bool is_blank_or_comment(std::string_view line) {
+  for (char c : line) {
+    if (c == '#') return true;
+    if (!is_space(c)) return false;
+  }
+  return true;
+}
+
+void require_finite_count(const std::string& path, std::size_t line, const std::vector<double>& numbers,
+                          std::size_t expected, std::string_view what) {
+  if (numbers.size() != expected) {
+    throw IoError(path, line,
+                  std::string(what) + ": expected " + std::to_string(expected) + " numbers, found " +
+                      std::to_string(numbers.size()));
+  }
+  for (std::size_t k = 0; k < numbers.size(); ++k) {
+    if (!std::isfinite(numbers[k])) {
+      throw IoError(path, line, std::string(what) + ": value " + std::to_string(k + 1) + " is not finite");
+    }
+  }
+}
+
+}  // namespace topomap::io::detail

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Internal helpers of io/: reading text files line by line with numbers checked.
+
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace topomap::io::detail {
+
+/// Opens `path` for reading; throws IoError("cannot open") when it does not exist or is unreadable.
+std::ifstream open_for_reading(const std::string& path, bool binary = false);
+
+/// Splits `line` on white space and parses every token as a double (locale independent).
+/// Returns the index of the first token that is not a number, or -1 when all parsed.
+/// Non-finite values ("nan", "inf") parse; the caller decides whether to accept them.
+long parse_numbers(std::string_view line, std::vector<double>& numbers);
+
+/// parse_numbers, throwing IoError(path, line, ...) that quotes the first token that is not a number.
+void parse_numbers_or_throw(const std::string& path, std::size_t line, std::string_view text,
+                            std::vector<double>& numbers);
+
+/// True when the line is empty, only white space, or a '#' comment.
+bool is_blank_or_comment(std::string_view line);
+
+/// Throws IoError(path, line, ...) unless `numbers` holds exactly `expected` finite values.
+void require_finite_count(const std::string& path, std::size_t line, const std::vector<double>& numbers,
+                          std::size_t expected, std::string_view what);
+
+}  // namespace topomap::io::detail

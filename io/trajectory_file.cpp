@@ -1,0 +1,50 @@
+#include "io/trajectory_file.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include "io/error.hpp"
+#include "io/text_parsing.hpp"
+
+namespace topomap::io {
+
+void write_tum_trajectory(const std::string& path, const std::vector<double>& times, const Poses& poses) {
+  if (times.size() != poses.size()) {
+    throw IoError(path, "cannot write: " + std::to_string(poses.size()) + " poses but " +
+                            std::to_string(times.size()) + " timestamps");
+  }
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw IoError(path, "cannot open for writing");
+  char buf[256];
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d t = poses[i].translation();
+    const Eigen::Quaterniond q(poses[i].rotation());
+    std::snprintf(buf, sizeof(buf), "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", times[i], t.x(), t.y(), t.z(),
+                  q.x(), q.y(), q.z(), q.w());
+    out << buf;
+  }
+  out.flush();
+  if (!out) throw IoError(path, "write failed (disk full?)");
+}
+
+Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {
+  std::ifstream in = detail::open_for_reading(path);
+  Poses poses;
+  std::string text;
+  std::vector<double> v;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (detail::is_blank_or_comment(text)) continue;
+    detail::parse_numbers_or_throw(path, line, text, v);
+    detail::require_finite_count(path, line, v, 8, "TUM pose (time tx ty tz qx qy qz qw)");
+    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    if (q.norm() < 1e-6) throw IoError(path, line, "quaternion has zero length");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = q.normalized().toRotationMatrix();
+    T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    poses.push_back(T);
+    if (times) times->push_back(v[0]);
+  }
+  return poses;
+}
+
+}  // namespace topomap::io

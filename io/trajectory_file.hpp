@@ -1,0 +1,18 @@
+#pragma once
+/// \file
+/// Trajectories in the formats evaluation tools read: KITTI (3x4 per line) and TUM
+/// (`time tx ty tz qx qy qz qw`).
+
+#include <string>
+#include <vector>
+
+#include "io/kitti_files.hpp"
+
+namespace topomap::io {
+
+/// Writes `time tx ty tz qx qy qz qw` per pose (TUM RGB-D format; evo and rpg tools read it).
+void write_tum_trajectory(const std::string& path, const std::vector<double>& times, const Poses& poses);
+/// Reads a TUM trajectory; throws IoError naming the line for a line without 8 finite numbers.
+Poses read_tum_trajectory(const std::string& path, std::vector<double>* times = nullptr);
+
+}  // namespace topomap::io

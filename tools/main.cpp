@@ -1,0 +1,55 @@
+// The `topomap` program: one executable, one subcommand per file (see command_registry.hpp).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+
+#include "tools/command_registry.hpp"
+
+namespace topomap::tools {
+
+namespace {
+std::vector<Command>& registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace
+
+bool register_command(Command command) {
+  registry().push_back(std::move(command));
+  return true;
+}
+
+const std::vector<Command>& registered_commands() {
+  std::sort(registry().begin(), registry().end(), [](const Command& a, const Command& b) {
+    return a.order != b.order ? a.order < b.order : a.name < b.name;
+  });
+  return registry();
+}
+
+}  // namespace topomap::tools
+
+int main(int argc, char** argv) {
+  using topomap::tools::registered_commands;
+  CLI::App app{"topomap: deformable topological maps of free space, built directly on lidar point clouds"};
+  app.require_subcommand(1, 1);
+  std::function<int()> action;
+  for (const auto& command : registered_commands()) {
+    CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    auto run = std::make_shared<std::function<int()>>();
+    *run = command.setup(*sub);
+    sub->callback([run, &action] { action = *run; });
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    return action ? action() : 2;
+  } catch (const std::exception& e) {
+    std::cerr << "topomap " << app.get_subcommands().front()->get_name() << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
