@@ -34,7 +34,9 @@ find_package(yaml-cpp REQUIRED)
 
 # Folders are modules: one static library each; the include root is the repository root,
 # so headers are included as "io/kitti_sequence.hpp", "polytope/polytope.hpp", ...
-foreach(module io polytope posegraph mapping)
+set(TOPOMAP_MODULES "io;polytope;posegraph;mapping" CACHE STRING
+    "Modules to build; a subset (io always included) speeds up work on one module")
+foreach(module ${TOPOMAP_MODULES})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -8,6 +8,9 @@
 #include <pcl/point_types.h>
 
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 
 #include "io/cloud_file.hpp"
 #include "io/error.hpp"
@@ -21,12 +24,47 @@ bool has_field(const pcl::PCLPointCloud2& blob, const std::string& name) {
   }
   return false;
 }
+/// PCL's readers trust their input and can crash on garbage, so the header is checked here first:
+/// a PCD needs FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, POINTS and DATA before its data; a PLY needs
+/// "ply", a format line, a vertex element and end_header. Throws IoError naming the line.
+void check_header(const std::string& path, bool is_ply) {
+  std::ifstream in(path);
+  std::string line;
+  std::set<std::string> keys;
+  constexpr std::size_t kMaxHeaderLines = 200;
+  for (std::size_t n = 1; n <= kMaxHeaderLines && std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (is_ply && n == 1 && key != "ply") throw IoError(path, 1, "not a PLY file (first line is not 'ply')");
+    if (key.empty() || key[0] == '#' || key == "comment") continue;
+    keys.insert(key);
+    if (is_ply && key == "element") {
+      std::string name;
+      words >> name;
+      keys.insert("element " + name);
+    }
+    const bool done = is_ply ? key == "end_header" : key == "DATA";
+    if (!done) continue;
+    const std::vector<std::string> required =
+        is_ply ? std::vector<std::string>{"format", "element vertex"}
+               : std::vector<std::string>{"FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "POINTS"};
+    for (const auto& r : required) {
+      if (!keys.count(r)) throw IoError(path, n, "header ends without '" + r + "'");
+    }
+    return;
+  }
+  throw IoError(path, std::string("no '") + (is_ply ? "end_header" : "DATA") + "' line within the first " +
+                          std::to_string(kMaxHeaderLines) + " lines: not a " + (is_ply ? "PLY" : "PCD") + " file");
+}
+
 }  // namespace
 
 PointCloud read_pcl_file(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw IoError(path, "cannot open for reading (missing or not a file)");
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   const bool is_ply = std::filesystem::path(path).extension() == ".ply";
+  check_header(path, is_ply);
   pcl::PCLPointCloud2 blob;
   int status = -1;
   try {
