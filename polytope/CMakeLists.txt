@@ -1,0 +1,24 @@
+# topomap_polytope: convex point-free polytopes from point clouds. Depends on Eigen only (qhull privately).
+find_package(Qhull REQUIRED)
+
+add_library(topomap_polytope STATIC
+  box.cpp
+  chebyshev.cpp
+  convex_hull.cpp
+  convexify.cpp
+  generate.cpp
+  polytope.cpp
+  qhull_hull.cpp
+  redundancy.cpp
+  sphere_flip.cpp
+  verify_repair.cpp)
+target_include_directories(topomap_polytope PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r)
+
+if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_polytope bench/bench_polytope.cpp)
+  target_include_directories(bench_polytope PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_polytope PRIVATE topomap_warnings topomap_polytope topomap_io benchmark::benchmark)
+  target_compile_definitions(bench_polytope PRIVATE TOPOMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()

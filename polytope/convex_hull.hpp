@@ -1,0 +1,66 @@
+#pragma once
+/// \file
+/// Three-dimensional quickhull in double precision with an absolute tolerance.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <vector>
+
+namespace topomap::polytope {
+
+/// Convex hull of a point set, as outward triangles over indices into that set. A point within
+/// `tolerance` (absolute distance, same unit as the points) of a facet counts as on or inside it, so
+/// such points never become vertices. Reusing one object avoids reallocating its buffers.
+class ConvexHull3 {
+ public:
+  /// Returns false when the points are all within tolerance of a plane (no 3D hull).
+  bool compute(const std::vector<Eigen::Vector3d>& points, double tolerance);
+
+  const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
+  /// Unit outward normal and offset (n.x = offset) of each triangle.
+  const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
+  const std::vector<double>& offsets() const { return offsets_; }
+  /// Indices of the points that are hull vertices, ascending.
+  const std::vector<int>& vertices() const { return vertices_; }
+  /// Eye points that could not be added because their visible region was not a disk (left out).
+  int skipped_points() const { return skipped_; }
+
+ private:
+  struct Face {
+    std::array<int, 3> v;
+    std::array<int, 3> nbr;  ///< nbr[k] is across edge v[k] -> v[(k+1)%3]
+    Eigen::Vector3d n;
+    double offset;
+    int head;      ///< first outside point (linked through next_)
+    int furthest;  ///< outside point of largest distance
+    double furthest_distance;
+    bool alive;
+    bool visible;
+  };
+
+  bool initial_simplex(const std::vector<Eigen::Vector3d>& p, double tol);
+  int add_face(int a, int b, int c, const std::vector<Eigen::Vector3d>& p);
+  void assign(int point, int face, double distance);
+  void horizon(int face, int from_edge, const Eigen::Vector3d& eye, double tol);
+  /// Adds the furthest outside point of face `start`; false when its visible region is not a disk.
+  bool add_point(int start, const std::vector<Eigen::Vector3d>& p, double tol);
+  void collect(std::size_t n_points);
+
+  std::vector<Face> faces_;
+  std::vector<int> next_;
+  std::vector<int> pending_;
+  std::vector<int> visible_;
+  std::vector<std::pair<int, int>> horizon_;  ///< (face, edge) of the visible side, in order
+  std::vector<int> new_faces_;
+  std::vector<int> orphans_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<Eigen::Vector3d> normals_;
+  std::vector<double> offsets_;
+  std::vector<int> vertices_;
+  std::vector<char> is_vertex_;
+  Eigen::Vector3d inside_ = Eigen::Vector3d::Zero();
+  int skipped_ = 0;
+};
+
+}  // namespace topomap::polytope

@@ -1,0 +1,200 @@
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "polytope/box.hpp"
+#include "polytope/chebyshev.hpp"
+#include "polytope/convexify.hpp"
+#include "polytope/face_geometry.hpp"
+#include "polytope/pipeline.hpp"
+#include "polytope/qhull_hull.hpp"
+#include "polytope/redundancy.hpp"
+#include "polytope/sphere_flip.hpp"
+#include "polytope/verify_repair.hpp"
+
+namespace topomap::polytope {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double elapsed_ms(Clock::time_point& since) {
+  const auto now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+  since = now;
+  return ms;
+}
+
+void check_arguments(const Eigen::Vector3d& query, const Options& options) {
+  const Box& box = options.box;
+  if (!query.allFinite()) throw std::invalid_argument("polytope: the query point is not finite");
+  if (!(box.min.array() < box.max.array()).all()) throw std::invalid_argument("polytope: empty box");
+  if (!(options.margin >= 0.0)) throw std::invalid_argument("polytope: negative margin");
+  if (options.radius <= 0.0 && !(options.radius_factor > 0.5))
+    throw std::invalid_argument("polytope: radius_factor must exceed 0.5");
+  const double depth = depth_in_box(box, query);
+  if (!(depth > options.margin)) {
+    std::ostringstream msg;
+    msg << "polytope: the query is " << depth << " m inside the box, not more than the margin " << options.margin;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+}  // namespace
+
+void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
+                             const Options& options, Polytope& out) {
+  local_.clear();
+  refs_.clear();
+  const Box& box = options.box;
+  const double clearance = std::max(options.margin, options.min_clearance);
+  double nearest = std::numeric_limits<double>::infinity();
+  std::size_t nearest_index = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d& p = points[i];
+    if (!p.allFinite()) {
+      ++out.counts.dropped_nonfinite;
+      continue;
+    }
+    if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) {
+      ++out.counts.outside_box;
+      continue;
+    }
+    local_.push_back(p - query);
+    refs_.push_back({PointRef::Kind::input, static_cast<std::uint32_t>(i)});
+    const double d = local_.back().norm();
+    if (d < nearest) nearest = d, nearest_index = i;
+  }
+  if (nearest <= clearance) {
+    std::ostringstream msg;
+    msg << "polytope: input point " << nearest_index << " is " << nearest << " m from the query, not more than "
+        << clearance << " m (margin " << options.margin << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  n_real_ = local_.size();
+  out.box_points = box_surface_points(box, options.box_face_samples);
+  for (std::size_t k = 0; k < out.box_points.size(); ++k) {
+    local_.push_back(out.box_points[k] - query);
+    refs_.push_back({PointRef::Kind::box, static_cast<std::uint32_t>(k)});
+  }
+}
+
+void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
+  double farthest = 0.0;
+  for (const auto& p : local_) farthest = std::max(farthest, p.norm());
+  out.radius = options.radius > 0.0 ? options.radius : options.radius_factor * farthest;
+  if (!(out.radius > 0.5 * farthest))
+    throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
+  auto t = Clock::now();
+  sphere_flip(local_, out.radius, flipped_);
+  out.timings.flip_ms = elapsed_ms(t);
+  triangles_.clear();
+  bool ok = false;
+  if (options.hull == HullBackend::qhull) {
+    ok = qhull_triangles(flipped_, triangles_);
+  } else {
+    ok = hull_.compute(flipped_, options.hull_tolerance);
+    triangles_ = hull_.triangles();
+  }
+  if (!ok) throw std::logic_error("polytope: no 3D hull of the flipped points");
+  // Hull vertices, by index, are the star polytope's vertices; its triangles are the hull's.
+  star_index_.assign(local_.size(), -1);
+  star_local_.clear();
+  out.star_vertices.clear();
+  out.star_triangles.clear();
+  for (auto triangle : triangles_) {
+    for (int& v : triangle) {
+      if (star_index_[v] < 0) {
+        star_index_[v] = static_cast<int>(star_local_.size());
+        star_local_.push_back(local_[v]);
+        out.star_vertices.push_back(refs_[v]);
+      }
+      v = star_index_[v];
+    }
+    out.star_triangles.push_back(triangle);
+  }
+  out.counts.flipped_points = local_.size();
+  out.counts.star_vertices = star_local_.size();
+}
+
+Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& options, Polytope& out) {
+  Planes kept;
+  for (int pass = 0; pass < 16; ++pass) {
+    ++out.counts.redundancy_passes;
+    double min_depth = std::numeric_limits<double>::infinity();
+    for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
+    if (min_depth < 1e-3) centre = chebyshev_ball(planes).centre;
+    if (!remove_redundant(planes, centre, aux_hull_, kept, vertices_local_))
+      throw std::logic_error("polytope: redundancy removal found no bounded polytope");
+    for (Plane& p : kept) {
+      if (p.source.kind == PlaneSource::Kind::box) continue;
+      for (const Plane& q : planes)  // a plane that coincides with a box face is that face
+        if (q.source.kind == PlaneSource::Kind::box && (q.n - p.n).norm() < 1e-9 && std::abs(q.offset - p.offset) < 1e-9)
+          p = q;
+    }
+    find_violators(kept, local_, n_real_, options.verify_tolerance, violators_);
+    if (violators_.empty()) return kept;
+    out.counts.repaired_violations += violators_.size();
+    out.counts.repair_planes += static_cast<std::size_t>(
+        repair(kept, local_, refs_, violators_, options.margin, options.verify_tolerance));
+    planes = kept;
+  }
+  throw std::logic_error("polytope: verify-and-repair did not converge");
+}
+
+void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out) {
+  const auto m = static_cast<Eigen::Index>(planes.size());
+  out.query = query;
+  out.A.resize(m, 3);
+  out.b.resize(m);
+  out.plane_sources.clear();
+  out.query_depth = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    out.A.row(i) = planes[i].n.transpose();
+    out.b[i] = planes[i].offset + planes[i].n.dot(query);
+    out.plane_sources.push_back(planes[i].source);
+    out.query_depth = std::min(out.query_depth, planes[i].offset);
+  }
+  out.vertices.clear();
+  for (const auto& v : vertices_local_) out.vertices.push_back(v + query);
+  const ChebyshevBall ball = chebyshev_ball(planes);
+  out.interior_point = ball.centre + query;
+  out.interior_depth = ball.radius;
+  compute_faces_and_volume(out, query, 1e-7);
+}
+
+Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
+                                const Options& options) {
+  check_arguments(query, options);
+  Polytope out;
+  out.counts.input_points = points.size();
+  const auto start = Clock::now();
+  auto t = start;
+  crop(points, query, options, out);
+  out.timings.crop_ms = elapsed_ms(t);
+  star_polytope(options, out);
+  out.timings.hull_ms = elapsed_ms(t) - out.timings.flip_ms;
+  Planes planes = convexify(star_local_, out.star_vertices, 1e-9, aux_hull_);
+  for (Plane& p : planes)
+    if (p.offset < options.margin) p.offset = options.margin, p.source.offset_at_margin = true;
+  for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
+  out.timings.convexify_ms = elapsed_ms(t);
+  const Planes kept = reduce_verify_repair(std::move(planes), options, out);
+  out.timings.verify_ms = elapsed_ms(t);
+  finish(kept, query, out);
+  out.timings.redundancy_ms = elapsed_ms(t);
+  out.timings.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return out;
+}
+
+Polytope generate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
+                  const Options& options) {
+  thread_local PolytopeGenerator generator;
+  return generator.run(points, query, options);
+}
+
+}  // namespace topomap::polytope

@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// The stages of generate() with their reusable buffers (one generator per thread).
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "polytope/convex_hull.hpp"
+#include "polytope/plane.hpp"
+#include "polytope/polytope.hpp"
+
+namespace topomap::polytope {
+
+class PolytopeGenerator {
+ public:
+  Polytope run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query, const Options& options);
+
+ private:
+  /// Drops non-finite points, crops to the box, moves to the query frame, appends box virtual points.
+  void crop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query, const Options& options,
+            Polytope& out);
+  /// Sphere flip, hull of the flipped points, star-convex polytope (out.star_*).
+  void star_polytope(const Options& options, Polytope& out);
+  /// Redundancy removal, verification against the points and repair, until nothing is inside.
+  Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
+  /// Fills A, b, vertices, faces, volume and depths in the input frame.
+  void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
+
+  std::vector<Eigen::Vector3d> local_;    ///< cropped points then box points, query frame
+  std::vector<PointRef> refs_;            ///< what each entry of local_ is
+  std::size_t n_real_ = 0;                ///< local_[0, n_real_) are input points
+  std::vector<Eigen::Vector3d> flipped_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<int> star_index_;
+  std::vector<Eigen::Vector3d> star_local_;
+  std::vector<Eigen::Vector3d> vertices_local_;
+  std::vector<int> violators_;
+  ConvexHull3 hull_;
+  ConvexHull3 aux_hull_;
+};
+
+}  // namespace topomap::polytope

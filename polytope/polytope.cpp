@@ -1,0 +1,52 @@
+#include <algorithm>
+#include <cmath>
+
+#include "polytope/face_geometry.hpp"
+
+namespace topomap::polytope {
+
+bool Polytope::contains(const Eigen::Vector3d& x, double tolerance) const {
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+    if (A.row(i).dot(x) > b[i] + tolerance) return false;
+  return true;
+}
+
+Eigen::Vector3d Polytope::position(const PointRef& ref, const std::vector<Eigen::Vector3d>& input) const {
+  return ref.kind == PointRef::Kind::box ? box_points.at(ref.index) : input.at(ref.index);
+}
+
+void compute_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside, double tolerance) {
+  const auto& vertices = polytope.vertices;
+  polytope.faces.assign(static_cast<std::size_t>(polytope.b.size()), {});
+  polytope.volume_m3 = 0.0;
+  for (Eigen::Index i = 0; i < polytope.b.size(); ++i) {
+    const Eigen::Vector3d n = polytope.A.row(i).transpose();
+    std::vector<int>& face = polytope.faces[static_cast<std::size_t>(i)];
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+      if (std::abs(n.dot(vertices[v]) - polytope.b[i]) <= tolerance) {
+        face.push_back(static_cast<int>(v));
+        centroid += vertices[v];
+      }
+    if (face.size() < 3) continue;
+    centroid /= static_cast<double>(face.size());
+    const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+    std::vector<std::pair<double, int>> by_angle;
+    for (int v : face) {
+      const Eigen::Vector3d r = vertices[v] - centroid;
+      by_angle.emplace_back(std::atan2(w.dot(r), u.dot(r)), v);
+    }
+    std::sort(by_angle.begin(), by_angle.end());
+    Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < by_angle.size(); ++k) {
+      face[k] = by_angle[k].second;
+      const Eigen::Vector3d& a = vertices[by_angle[k].second];
+      const Eigen::Vector3d& c = vertices[by_angle[(k + 1) % by_angle.size()].second];
+      area_vector += (a - centroid).cross(c - centroid);
+    }
+    const double area = 0.5 * area_vector.dot(n);
+    polytope.volume_m3 += area * (polytope.b[i] - n.dot(inside)) / 3.0;
+  }
+}
+
+}  // namespace topomap::polytope

@@ -1,0 +1,116 @@
+#pragma once
+/// \file
+/// Large convex point-free polytopes around a query point, directly on a point cloud
+/// (sphere flipping, star-convex polytope, convexification; see docs/algorithm.md).
+/// Everything is in the frame of the input points, metres; this header depends on Eigen only.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace topomap::polytope {
+
+/// Axis-aligned box in the input frame, metres. Bounds the polytope in every direction.
+struct Box {
+  Eigen::Vector3d min{-10.0, -10.0, -10.0};
+  Eigen::Vector3d max{10.0, 10.0, 10.0};
+};
+
+/// paper: the paper's method plus verify-and-repair. large: paper, then enlarged (docs/algorithm.md).
+enum class Mode { paper, large };
+
+/// Which convex hull runs on the flipped points (the other hulls always use the own quickhull).
+enum class HullBackend { quickhull, qhull };
+
+struct Options {
+  Box box;                         ///< crop and bound, input frame
+  double radius = 0.0;             ///< sphere-flip radius R, metres; <= 0: radius_factor * largest distance
+  double radius_factor = 1.5;      ///< used when radius <= 0; must exceed 0.5
+  double margin = 0.0;             ///< every plane is at least this far from the query, metres
+  double min_clearance = 1e-6;     ///< a point closer than max(margin, this) to the query is an error
+  double hull_tolerance = 1e-9;    ///< absolute distance (m) under which a point counts as on a hull facet
+  double verify_tolerance = 1e-9;  ///< point p is outside when some plane has a.p >= b - this
+  int box_face_samples = 2;        ///< virtual points per box edge between the corners (grid on each face)
+  Mode mode = Mode::paper;
+  HullBackend hull = HullBackend::quickhull;
+};
+
+/// A point that defines geometry: an input point (index into the input array) or a box virtual point
+/// (index into Polytope::box_points).
+struct PointRef {
+  enum class Kind : std::uint8_t { input, box };
+  Kind kind = Kind::input;
+  std::uint32_t index = 0;
+};
+
+/// How a plane can be rebuilt from points, so that it follows the points when their poses change.
+struct PlaneSource {
+  enum class Kind : std::uint8_t {
+    box,    ///< face `box_face` of the box (0..5 = -x,+x,-y,+y,-z,+z)
+    facet,  ///< normal of triangle normal_refs (oriented away from the query), through offset_ref
+    axis,   ///< normal along box face `box_face`'s outward axis, through offset_ref
+    ray,    ///< normal along offset_ref - query, through offset_ref
+  };
+  Kind kind = Kind::box;
+  int box_face = 0;
+  std::array<PointRef, 3> normal_refs{};
+  PointRef offset_ref{};
+  bool offset_at_margin = false;  ///< offset is normal.query + margin instead of through offset_ref
+};
+
+/// Wall-clock time of each stage, milliseconds.
+struct Timings {
+  double crop_ms = 0, flip_ms = 0, hull_ms = 0, convexify_ms = 0, verify_ms = 0, redundancy_ms = 0,
+         enlarge_ms = 0, total_ms = 0;
+};
+
+struct Counts {
+  std::size_t input_points = 0;
+  std::size_t dropped_nonfinite = 0;   ///< NaN or Inf coordinate, ignored
+  std::size_t outside_box = 0;         ///< cropped away (they cannot be inside: the box bounds the result)
+  std::size_t flipped_points = 0;      ///< points in the box plus box virtual points
+  std::size_t star_vertices = 0;
+  std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
+  std::size_t repair_planes = 0;        ///< planes added by the repair
+  std::size_t redundancy_passes = 0;
+};
+
+/// The result: the convex polytope {x : A x <= b} (rows of A are unit normals) and how it was made.
+struct Polytope {
+  Eigen::MatrixX3d A;
+  Eigen::VectorXd b;
+  std::vector<PlaneSource> plane_sources;  ///< one per row of A
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::vector<int>> faces;  ///< per row of A: vertex indices, counter-clockwise seen from outside
+
+  std::vector<PointRef> star_vertices;               ///< the point-free star-convex polytope's vertices
+  std::vector<std::array<int, 3>> star_triangles;    ///< indices into star_vertices, outward
+  std::vector<Eigen::Vector3d> box_points;           ///< the box virtual points, input frame
+
+  Eigen::Vector3d query = Eigen::Vector3d::Zero();
+  Eigen::Vector3d interior_point = Eigen::Vector3d::Zero();  ///< Chebyshev centre
+  double interior_depth = 0.0;  ///< radius of the largest ball centred at interior_point, metres
+  double query_depth = 0.0;     ///< distance from the query to the nearest plane, metres
+  double volume_m3 = 0.0;
+  double radius = 0.0;          ///< sphere-flip radius used, metres
+
+  Timings timings;
+  Counts counts;
+
+  /// True when a.x <= b + tolerance for every plane.
+  bool contains(const Eigen::Vector3d& x, double tolerance = 0.0) const;
+  double volume() const { return volume_m3; }
+  std::size_t plane_count() const { return static_cast<std::size_t>(b.size()); }
+  /// Position of a point reference: the input array or box_points.
+  Eigen::Vector3d position(const PointRef& ref, const std::vector<Eigen::Vector3d>& input) const;
+};
+
+/// Builds the polytope around `query` (input frame). Throws std::invalid_argument when the query is
+/// outside the box shrunk by the margin, or closer than max(margin, min_clearance) to a finite point
+/// (the message gives the distance and the point's index). An empty cloud gives the box.
+Polytope generate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
+                  const Options& options = {});
+
+}  // namespace topomap::polytope

@@ -1,0 +1,23 @@
+#pragma once
+/// \file
+/// Verification of the point-free guarantee against every point, and repair of violations.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "polytope/plane.hpp"
+
+namespace topomap::polytope {
+
+/// Indices of the first `count` points that are strictly inside: n_i.p < offset_i - tolerance for every
+/// plane i (query frame).
+void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& points_local, std::size_t count,
+                    double tolerance, std::vector<int>& violators);
+
+/// Adds, for each violator not yet cut off, a plane through it: the nearest plane shifted onto the point
+/// when that keeps the query at least `margin` inside, else the plane normal to the ray from the query.
+/// Shallowest violators first, so that one new plane cuts off several. Returns the number of planes added.
+int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local, const std::vector<PointRef>& refs,
+           const std::vector<int>& violators, double margin, double tolerance);
+
+}  // namespace topomap::polytope
