@@ -6,8 +6,11 @@
 namespace topomap::polytope {
 
 namespace {
-double distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& unit_dir) {
-  return (p - a).cross(unit_dir).norm();
+double squared_distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& unit_dir) {
+  const Eigen::Vector3d r = p - a;
+  const double along = r.dot(unit_dir);
+  return r.squaredNorm() - along * along;
 }
 }  // namespace
 
@@ -56,9 +59,9 @@ bool ConvexHull3::initial_simplex(const std::vector<Eigen::Vector3d>& p, double 
   if (std::sqrt(best) <= tol) return false;
   const Eigen::Vector3d dir = (p[i1] - p[i0]).normalized();
   int i2 = -1;
-  best = tol;
+  best = tol * tol;
   for (int i = 0; i < static_cast<int>(p.size()); ++i) {
-    const double d = distance_to_line(p[i], p[i0], dir);
+    const double d = squared_distance_to_line(p[i], p[i0], dir);
     if (d > best) best = d, i2 = i;
   }
   if (i2 < 0) return false;
@@ -176,6 +179,7 @@ bool ConvexHull3::compute(const std::vector<Eigen::Vector3d>& points, double tol
   vertices_.clear();
   skipped_ = 0;
   next_.assign(points.size(), -1);
+  faces_.reserve(8 * points.size() + 16);
   is_vertex_.assign(points.size(), 0);
   if (points.size() < 4 || !initial_simplex(points, tolerance)) return false;
   for (int f = 0; f < 4; ++f) pending_.push_back(f);

@@ -22,10 +22,41 @@ void merge_close(std::vector<Eigen::Vector3d>& points, double tolerance) {
   }
   points.swap(merged);
 }
+/// Coplanar hull facets give (nearly) identical planes; their dual points would be too close for a
+/// well-conditioned dual hull. Keeps the tightest of each group.
+Planes without_duplicates(const Planes& planes, double tolerance) {
+  std::vector<int> order(planes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return planes[a].n.x() != planes[b].n.x() ? planes[a].n.x() < planes[b].n.x() : a < b;
+  });
+  std::vector<char> dropped(planes.size(), 0);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Plane& p = planes[order[i]];
+    if (dropped[order[i]]) continue;
+    for (std::size_t j = i + 1; j < order.size() && planes[order[j]].n.x() - p.n.x() <= tolerance; ++j) {
+      const Plane& q = planes[order[j]];
+      if (dropped[order[j]] || (q.n - p.n).lpNorm<Eigen::Infinity>() > tolerance ||
+          std::abs(q.offset - p.offset) > tolerance)
+        continue;
+      // Prefer the tighter plane; on a tie the box face, which needs no points to rebuild.
+      const bool keep_q = q.offset < p.offset - 1e-15 ||
+                          (q.offset <= p.offset + 1e-15 && q.source.kind == PlaneSource::Kind::box);
+      dropped[keep_q ? order[i] : order[j]] = 1;
+      if (keep_q) break;
+    }
+  }
+  Planes unique;
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    if (!dropped[i]) unique.push_back(planes[i]);
+  return unique;
+}
+
 }  // namespace
 
-bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
+bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
                       std::vector<Eigen::Vector3d>& vertices) {
+  const Planes planes = without_duplicates(all_planes, 1e-9);
   kept.clear();
   vertices.clear();
   std::vector<Eigen::Vector3d> dual(planes.size());
@@ -36,7 +67,7 @@ bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, Conve
     dual[i] = planes[i].n / depth;
     scale = std::max(scale, 1.0 / depth);
   }
-  if (!hull.compute(dual, 1e-12 * scale)) return false;
+  if (!hull.compute(dual, 1e-11 * scale)) return false;
   for (int i : hull.vertices()) kept.push_back(planes[i]);
   for (std::size_t f = 0; f < hull.triangles().size(); ++f) {
     const double h = hull.offsets()[f];
@@ -52,7 +83,16 @@ bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, Conve
       vertices.push_back(centre + hull.normals()[f] / h);
   }
   merge_close(vertices, 1e-9);
-  return true;
+  // A dual vertex on a dual facet's plane is a plane touching the polytope in an edge or a vertex only:
+  // redundant too. The caller verifies the points again after this.
+  Planes faces;
+  for (const Plane& p : kept) {
+    int on_plane = 0;
+    for (const auto& v : vertices) on_plane += std::abs(p.signed_distance(v)) <= 1e-7 ? 1 : 0;
+    if (on_plane >= 3) faces.push_back(p);
+  }
+  kept.swap(faces);
+  return kept.size() >= 4;
 }
 
 }  // namespace topomap::polytope

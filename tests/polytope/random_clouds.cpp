@@ -1,0 +1,121 @@
+#include "random_clouds.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace topomap::polytope::testing {
+
+namespace {
+
+using Rng = std::mt19937_64;
+
+Eigen::Vector3d uniform_in(const Box& box, Rng& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  return box.min + Eigen::Vector3d(u(rng), u(rng), u(rng)).cwiseProduct(box.max - box.min);
+}
+
+Eigen::Vector3d unit_vector(Rng& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Eigen::Vector3d v(g(rng), g(rng), g(rng));
+  return v.norm() > 1e-12 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+void add_shape(int shape, int n, const Box& box, Rng& rng, std::vector<Eigen::Vector3d>& pts) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d centre = 0.5 * (box.min + box.max);
+  const double size = (box.max - box.min).minCoeff();
+  switch (shape) {
+    case 0:  // uniform
+      for (int i = 0; i < n; ++i) pts.push_back(uniform_in(box, rng));
+      break;
+    case 1: {  // spherical shell
+      const double r = size * (0.1 + 0.4 * (u(rng) + 1.0) / 2.0);
+      for (int i = 0; i < n; ++i) pts.push_back(centre + r * unit_vector(rng));
+      break;
+    }
+    case 2: {  // a few planes (coplanar points)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d normal = unit_vector(rng), origin = uniform_in(box, rng);
+        const Eigen::Vector3d a = normal.unitOrthogonal(), b = normal.cross(a);
+        for (int i = 0; i < n / 3; ++i) pts.push_back(origin + size * (u(rng) * a + u(rng) * b));
+      }
+      break;
+    }
+    case 3: {  // collinear
+      const Eigen::Vector3d dir = unit_vector(rng), origin = uniform_in(box, rng);
+      for (int i = 0; i < n; ++i) pts.push_back(origin + size * u(rng) * dir);
+      break;
+    }
+    case 4: {  // duplicates
+      const int distinct = std::max(1, n / 8);
+      for (int i = 0; i < distinct; ++i) {
+        const Eigen::Vector3d p = uniform_in(box, rng);
+        for (int k = 0; k < 8; ++k) pts.push_back(p);
+      }
+      break;
+    }
+    case 5:  // integer grid: many exact zeros and coplanar, cospherical quadruples
+      for (int i = 0; i < n; ++i) {
+        Eigen::Vector3d p = uniform_in(box, rng);
+        pts.push_back(p.array().round().matrix());
+      }
+      break;
+    case 6: {  // a random half-space only: the other side is empty and not axis-aligned
+      const Eigen::Vector3d normal = unit_vector(rng);
+      for (int i = 0; pts.size() < static_cast<std::size_t>(n) && i < 20 * n; ++i) {
+        const Eigen::Vector3d p = uniform_in(box, rng);
+        if (normal.dot(p - centre) < -0.05 * size) pts.push_back(p);
+      }
+      break;
+    }
+    default: {  // clusters
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::Vector3d c = uniform_in(box, rng);
+        for (int i = 0; i < n / 4; ++i) pts.push_back(c + 0.05 * size * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+RandomCase random_case(unsigned seed) {
+  Rng rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  RandomCase c;
+  const Eigen::Vector3d half(0.5 + 10.0 * u(rng), 0.5 + 10.0 * u(rng), 0.5 + 5.0 * u(rng));
+  const Eigen::Vector3d centre = (u(rng) < 0.3) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(
+      200.0 * (u(rng) - 0.5), 200.0 * (u(rng) - 0.5), 20.0 * (u(rng) - 0.5));
+  c.options.box.min = centre - half;
+  c.options.box.max = centre + half;
+  const int shape = static_cast<int>(seed % 9);
+  static const std::array<const char*, 9> names{"uniform", "shell", "planes", "line", "duplicates",
+                                                "grid", "halfspace", "clusters", "empty"};
+  c.shape = names[shape];
+  const int n = shape == 8 ? 0 : 1 + static_cast<int>(u(rng) * (u(rng) < 0.9 ? 200 : 3000));
+  if (shape != 8) add_shape(shape, n, c.options.box, rng, c.points);
+  // Some points outside the box, which must be ignored.
+  for (int i = 0; i < n / 10; ++i) {
+    const Eigen::Vector3d r(2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0, 2.0 * u(rng) - 1.0);
+    c.points.push_back(centre + 3.0 * half.cwiseProduct(r));
+  }
+  c.options.margin = u(rng) < 0.5 ? 0.0 : 0.1 * u(rng) * half.minCoeff();
+  c.options.radius_factor = 1.0 + u(rng);
+  c.options.box_face_samples = static_cast<int>(u(rng) * 4);
+  const double clearance = std::max(0.05, c.options.margin) * 1.01;
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    Box inner = c.options.box;
+    inner.min.array() += 1.01 * c.options.margin + 1e-3;
+    inner.max.array() -= 1.01 * c.options.margin + 1e-3;
+    c.query = uniform_in(inner, rng);
+    bool clear = true;
+    for (const auto& p : c.points) clear = clear && (p - c.query).norm() > clearance;
+    if (clear) {
+      c.query_clear = true;
+      break;
+    }
+  }
+  return c;
+}
+
+}  // namespace topomap::polytope::testing
