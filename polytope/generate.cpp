@@ -178,9 +178,16 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.crop_ms = elapsed_ms(t);
   star_polytope(options, out);
   out.timings.hull_ms = elapsed_ms(t) - out.timings.flip_ms;
-  Planes planes = convexify(star_local_, out.star_vertices, 1e-9, aux_hull_);
-  for (Plane& p : planes)
+  Planes planes;
+  for (Plane& p : convexify(star_local_, out.star_vertices, 1e-9, aux_hull_)) {
+    // A plane made of box points only separates no input point: the box planes bound that side (box points
+    // hidden by other box points would otherwise cut the box's corners). The verification catches the rest.
+    bool virtual_only = p.source.offset_ref.kind == PointRef::Kind::box;
+    for (const PointRef& r : p.source.normal_refs) virtual_only = virtual_only && r.kind == PointRef::Kind::box;
+    if (virtual_only) continue;
     if (p.offset < options.margin) p.offset = options.margin, p.source.offset_at_margin = true;
+    planes.push_back(p);
+  }
   for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
   out.timings.convexify_ms = elapsed_ms(t);
   const Planes kept = reduce_verify_repair(std::move(planes), options, out);
