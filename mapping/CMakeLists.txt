@@ -13,3 +13,5 @@ target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
                                               ${PCL_FILTERS_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
+# GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
+set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")

@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// Every tunable of the mapping pipeline, with the defaults a user gets, and its YAML form.
+
+#include <Eigen/Core>
+#include <string>
+
+namespace topomap::mapping {
+
+struct MappingConfig {
+  // Keyframes and polytopes
+  double voxel_size = 0.3;  ///< keyframe cloud resolution, metres
+  Eigen::Vector3d box_min{-10.0, -10.0, -1.5};  ///< polytope bounding box around the sensor, lidar frame, m
+  Eigen::Vector3d box_max{10.0, 10.0, 1.5};     ///< (the paper's 20 x 20 x 3 m)
+  double exit_margin = 1.0;        ///< a new keyframe when the sensor leaves the polytope shrunk by this, m
+  double robot_radius = 0.0;       ///< polytope safety margin around the query, m
+  double min_point_range = 0.5;    ///< points nearer the sensor than this are ignored (vehicle returns), m
+  double max_point_range = 80.0;   ///< points farther than this are not kept in keyframes, m
+  int neighbour_keyframes = 0;     ///< points of this many previous keyframes join a polytope's input
+  std::string polytope_mode = "paper";  ///< paper | large
+
+  // Odometry from registration when the sequence has no poses
+  std::string registration = "gicp";  ///< gicp | icp
+  double odometry_voxel_size = 0.5;   ///< m
+
+  // Loop closure
+  bool loop_closure = true;
+  double loop_search_radius = 10.0;    ///< keyframe positions within this distance are candidates, m
+  int loop_min_keyframe_gap = 30;      ///< skip the most recent keyframes
+  int loop_max_candidates = 3;         ///< nearest candidates verified per keyframe
+  double loop_max_fitness = 0.3;       ///< mean squared correspondence distance accepted, m^2
+  double loop_max_correspondence = 2.0;  ///< registration correspondence distance, m
+  std::string loop_loss = "cauchy";    ///< cauchy | huber | none
+  double loop_loss_scale = 1.0;        ///< in whitened error units
+
+  // Edge uncertainties (standard deviations) that set the information matrices
+  double odometry_sigma_translation = 0.05;  ///< m
+  double odometry_sigma_rotation = 0.005;    ///< rad
+  double loop_sigma_translation = 0.1;       ///< m
+  double loop_sigma_rotation = 0.01;         ///< rad
+
+  // Solver
+  int solver_max_iterations = 50;
+  int solver_threads = 1;
+  double connectivity_min_depth = 0.05;  ///< overlap depth for an edge between polytopes, m
+
+  /// Throws std::invalid_argument naming the first invalid field.
+  void validate() const;
+};
+
+/// Reads a YAML file; unknown keys and wrong types are errors that name the file and the key.
+/// Keys missing from the file keep their defaults.
+MappingConfig load_config(const std::string& path);
+/// The configuration as YAML text (every key), as written next to a map.
+std::string to_yaml(const MappingConfig& config);
+
+}  // namespace topomap::mapping

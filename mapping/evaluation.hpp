@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// Ground-truth evaluation of a map (for simulated sequences, which have a true trajectory and world).
+
+#include <vector>
+
+#include "io/kitti_files.hpp"
+#include "mapping/map_geometry.hpp"
+#include "mapping/topo_map.hpp"
+
+namespace topomap::mapping {
+
+/// RMSE of keyframe positions against `T_world_lidar_truth` (indexed by frame index), metres. The
+/// estimate is expressed in the truth's frame by matching the first keyframe's pose.
+double ate_rmse(const TopoMap& map, const io::Poses& T_world_lidar_truth, PoseSet which);
+
+/// The map with every keyframe at its odometry pose and the polytopes deformed accordingly: what the
+/// map would be without loop closure.
+TopoMap placed_by_odometry(const TopoMap& map);
+
+/// Surface samples (truth frame, metres) lying more than `depth` metres inside any polytope of `map`,
+/// after matching the map's first keyframe to its true pose. Each sample counts once.
+std::size_t points_inside(const TopoMap& map, const io::Poses& T_world_lidar_truth,
+                          const std::vector<Eigen::Vector3d>& surface_truth, double depth);
+
+}  // namespace topomap::mapping

@@ -1,0 +1,152 @@
+#include "mapping/keyframe_manager.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "mapping/connectivity.hpp"
+#include "mapping/loop_closure.hpp"
+#include "mapping/polytope_factory.hpp"
+#include "mapping/reproject.hpp"
+#include "mapping/voxel_filter.hpp"
+#include "posegraph/pose_graph.hpp"
+#include "posegraph/solver.hpp"
+
+namespace topomap::mapping {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Information of [translation; vec(q)] from standard deviations; vec(q) is half the rotation angle.
+posegraph::Matrix6d information(double sigma_translation, double sigma_rotation) {
+  posegraph::Matrix6d omega = posegraph::Matrix6d::Zero();
+  const double sigma_q = 0.5 * sigma_rotation;
+  omega.diagonal() << Eigen::Vector3d::Constant(1.0 / (sigma_translation * sigma_translation)),
+      Eigen::Vector3d::Constant(1.0 / (sigma_q * sigma_q));
+  return omega;
+}
+
+posegraph::RobustLoss loop_loss(const MappingConfig& config) {
+  if (config.loop_loss == "huber") return posegraph::RobustLoss::huber(config.loop_loss_scale);
+  if (config.loop_loss == "cauchy") return posegraph::RobustLoss::cauchy(config.loop_loss_scale);
+  return posegraph::RobustLoss::none();
+}
+}  // namespace
+
+KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log)
+    : config_(config), log_(std::move(log)), graph_(std::make_unique<posegraph::PoseGraph>()) {
+  config_.validate();
+}
+
+KeyframeManager::~KeyframeManager() = default;
+
+bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world, double step) const {
+  if (!has_current_polytope_) return true;
+  // Shrunk by at least 1.5 steps, so that the next frame still lies inside the polytope we leave:
+  // consecutive polytopes then always overlap.
+  const double margin = std::max(config_.exit_margin, 1.5 * step);
+  const MapPolytope& p = map_.polytopes[current_polytope_];
+  return !p.contains(position_world, -margin);
+}
+
+void KeyframeManager::add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
+                                const Eigen::Isometry3d& T_odom_lidar) {
+  ++stats_.frames;
+  const Eigen::Isometry3d T_world_lidar = T_world_odom_ * T_odom_lidar;
+  const Eigen::Vector3d position = T_world_lidar.translation();
+  const double step = stats_.frames > 1 ? (position - last_position_).norm() : 0.0;
+  last_position_ = position;
+  if (needs_keyframe(position, step)) make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
+}
+
+void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
+                                    const std::vector<Eigen::Vector3d>& scan_local,
+                                    const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar) {
+  Keyframe kf;
+  kf.id = static_cast<KeyframeId>(map_.keyframes.size());
+  kf.frame_index = frame_index;
+  kf.time = time;
+  kf.T_world_keyframe_odometry = T_odom_lidar;
+  kf.T_world_keyframe = T_world_lidar;
+  kf.points_local = voxel_downsample(scan_local, config_.voxel_size, config_.min_point_range, config_.max_point_range);
+  map_.keyframes.push_back(std::move(kf));
+
+  const auto start = Clock::now();
+  MapPolytope polytope;
+  PolytopeFailure failure;
+  const bool made = make_polytope(map_, map_.keyframes.back().id, scan_local, config_, polytope, failure);
+  stats_.polytope_seconds += seconds_since(start);
+  if (!made) {
+    // Drop the keyframe: the next frame tries again; the odometry chain stays intact.
+    map_.keyframes.pop_back();
+    ++stats_.polytope_failures;
+    ++stats_.skipped["polytope generation failed"];
+    if (log_ && stats_.polytope_failures <= 5) log_("frame " + std::to_string(frame_index) + ": " + failure.reason);
+    return;
+  }
+  const Keyframe& added = map_.keyframes.back();
+  graph_->add_node(added.id, added.T_world_keyframe);
+  if (added.id > 0) {
+    const Keyframe& prev = map_.keyframes[added.id - 1];
+    graph_->add_odometry_edge(prev.id, added.id, prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry,
+                              information(config_.odometry_sigma_translation, config_.odometry_sigma_rotation));
+  }
+  current_polytope_ = polytope.id;
+  has_current_polytope_ = true;
+  map_.polytopes.push_back(std::move(polytope));
+  if (config_.loop_closure && close_loops(added.id)) solve_and_deform();
+}
+
+bool KeyframeManager::close_loops(KeyframeId current) {
+  bool any = false;
+  for (KeyframeId old : loop_candidates(map_, current, config_)) {
+    const auto start = Clock::now();
+    double fitness = 0.0;
+    const auto loop = verify_loop(map_, old, current, config_, &fitness);
+    stats_.registration_seconds += seconds_since(start);
+    if (!loop) {
+      ++stats_.loops_rejected;
+      continue;
+    }
+    graph_->add_loop_edge(old, current, loop->T_old_new,
+                          information(config_.loop_sigma_translation, config_.loop_sigma_rotation), loop_loss(config_));
+    loops_.emplace_back(old, current);
+    ++stats_.loops_accepted;
+    any = true;
+    if (log_) {
+      std::ostringstream msg;
+      msg << "loop: keyframe " << current << " -> " << old << " (frames " << map_.keyframes[current].frame_index
+          << " -> " << map_.keyframes[old].frame_index << "), fitness " << fitness << " m^2";
+      log_(msg.str());
+    }
+    break;  // one verified loop per keyframe is enough to pull the graph in
+  }
+  return any;
+}
+
+void KeyframeManager::solve_and_deform() {
+  const auto start = Clock::now();
+  posegraph::SolverOptions options;
+  options.max_iterations = config_.solver_max_iterations;
+  options.num_threads = config_.solver_threads;
+  const posegraph::SolveSummary summary = posegraph::solve(*graph_, options);
+  ++stats_.solves;
+  if (!summary.usable) {
+    ++stats_.skipped["pose-graph solve unusable: " + summary.message];
+    return;
+  }
+  io::Poses poses;
+  for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));
+  const ReprojectStats deform = reproject(map_, poses);
+  stats_.deformation_points_inside += deform.points_inside;
+  const Keyframe& last = map_.keyframes.back();
+  T_world_odom_ = last.T_world_keyframe * last.T_world_keyframe_odometry.inverse();
+  update_connectivity(map_, config_.connectivity_min_depth);
+  stats_.solve_seconds += seconds_since(start);
+}
+
+void KeyframeManager::finish() { update_connectivity(map_, config_.connectivity_min_depth); }
+
+}  // namespace topomap::mapping

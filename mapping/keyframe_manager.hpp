@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// The mapping pipeline, frame by frame: keyframe and polytope whenever the sensor leaves the current
+/// polytope, pose-graph node and odometry edge, loop closure, solve, whole-map deformation.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapping/config.hpp"
+#include "mapping/topo_map.hpp"
+
+namespace topomap::posegraph {
+class PoseGraph;
+}
+
+namespace topomap::mapping {
+
+/// Counters a run reports; every skipped step is counted with its reason.
+struct MappingStats {
+  std::size_t frames = 0;
+  std::size_t loops_accepted = 0, loops_rejected = 0;
+  std::size_t solves = 0;
+  double solve_seconds = 0.0, polytope_seconds = 0.0, registration_seconds = 0.0;
+  std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
+  std::size_t deformation_points_inside = 0;   ///< see ReprojectStats
+  std::map<std::string, std::size_t> skipped;  ///< reason -> count
+};
+
+class KeyframeManager {
+ public:
+  /// `log` receives one line per notable event (loop accepted, polytope failure); may be empty.
+  KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log = {});
+  ~KeyframeManager();
+
+  /// Processes one frame: `scan_local` in the lidar frame (metres), `T_odom_lidar` its odometry pose,
+  /// `frame_index` and `time` (s) as in the sequence.
+  void add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
+                 const Eigen::Isometry3d& T_odom_lidar);
+
+  /// Solves any pending loop edges and brings the connectivity up to date.
+  void finish();
+
+  const TopoMap& map() const { return map_; }
+  TopoMap& map() { return map_; }
+  const MappingStats& stats() const { return stats_; }
+  const std::vector<std::pair<KeyframeId, KeyframeId>>& loops() const { return loops_; }
+
+ private:
+  bool needs_keyframe(const Eigen::Vector3d& position_world, double step) const;
+  void make_keyframe(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
+                     const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar);
+  bool close_loops(KeyframeId current);
+  void solve_and_deform();
+
+  MappingConfig config_;
+  std::function<void(const std::string&)> log_;
+  TopoMap map_;
+  std::unique_ptr<posegraph::PoseGraph> graph_;
+  std::vector<std::pair<KeyframeId, KeyframeId>> loops_;
+  MappingStats stats_;
+  /// T_world_odom: maps odometry poses into the corrected world (identity until the first solve).
+  Eigen::Isometry3d T_world_odom_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+  bool has_current_polytope_ = false;
+  PolytopeId current_polytope_ = 0;
+};
+
+}  // namespace topomap::mapping

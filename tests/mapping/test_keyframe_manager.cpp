@@ -1,0 +1,105 @@
+// The pipeline on a synthetic corridor: keyframes when the sensor leaves its polytope, overlapping
+// polytopes free of every wall point, and a deformation that moves polytopes with their keyframes.
+#include "mapping/keyframe_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mapping/reproject.hpp"
+
+namespace topomap::mapping {
+namespace {
+
+/// Walls of a corridor 8 m wide along x (y = +-4), closed at x = -10 and x = 110, sampled every 0.2 m.
+std::vector<Eigen::Vector3d> corridor_world() {
+  std::vector<Eigen::Vector3d> points;
+  for (double z = -1.7; z <= 2.5; z += 0.2) {
+    for (double x = -10.0; x <= 110.0; x += 0.2) {
+      points.emplace_back(x, -4.0, z);
+      points.emplace_back(x, 4.0, z);
+    }
+    for (double y = -4.0; y <= 4.0; y += 0.2) {
+      points.emplace_back(-10.0, y, z);
+      points.emplace_back(110.0, y, z);
+    }
+  }
+  return points;
+}
+
+struct CorridorRun {
+  std::vector<Eigen::Vector3d> world = corridor_world();
+  MappingConfig config;
+  std::unique_ptr<KeyframeManager> manager;
+
+  CorridorRun() {
+    config.loop_closure = false;
+    manager = std::make_unique<KeyframeManager>(config);
+    for (int i = 0; i <= 100; ++i) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.translation() = Eigen::Vector3d(i, 0.3 * std::sin(0.1 * i), 0.0);
+      std::vector<Eigen::Vector3d> scan;
+      for (const auto& p : world)
+        if ((p - T.translation()).norm() < 40.0) scan.push_back(T.inverse() * p);
+      manager->add_frame(static_cast<std::size_t>(i), 0.1 * i, scan, T);
+    }
+    manager->finish();
+  }
+};
+
+TEST(KeyframeManager, CorridorKeyframesPolytopesAndConnectivity) {
+  CorridorRun run;
+  const TopoMap& map = run.manager->map();
+  EXPECT_GE(map.keyframes.size(), 6u);   // 100 m with polytopes at most 20 m long
+  EXPECT_LE(map.keyframes.size(), 40u);  // but not one per frame
+  EXPECT_EQ(map.polytopes.size(), map.keyframes.size());
+  EXPECT_EQ(run.manager->stats().polytope_failures, 0u);
+  // Consecutive polytopes overlap: at least a chain of edges.
+  EXPECT_GE(map.edges.size(), map.polytopes.size() - 1);
+  for (std::size_t i = 1; i < map.polytopes.size(); ++i) {
+    bool linked = false;
+    for (const auto& e : map.edges) linked |= (e.i == i - 1 && e.j == i) || (e.i == i && e.j == i - 1);
+    EXPECT_TRUE(linked) << "polytopes " << i - 1 << " and " << i << " do not overlap";
+  }
+  for (const auto& polytope : map.polytopes) {
+    EXPECT_GT(polytope.volume_m3, 50.0);
+    for (const auto& p : run.world) ASSERT_FALSE(polytope.contains(p, -1e-6)) << "wall point inside";
+  }
+  // Every frame's sensor position is in some polytope.
+  for (int i = 0; i <= 100; ++i) {
+    const Eigen::Vector3d s(i, 0.3 * std::sin(0.1 * i), 0.0);
+    bool inside = false;
+    for (const auto& polytope : map.polytopes) inside |= polytope.contains(s);
+    EXPECT_TRUE(inside) << "frame " << i;
+  }
+}
+
+TEST(KeyframeManager, DeformationMovesPolytopesWithTheirKeyframes) {
+  CorridorRun run;
+  TopoMap map = run.manager->map();
+  const TopoMap before = map;
+  io::Poses poses;
+  std::vector<Eigen::Isometry3d> motion;
+  for (const auto& kf : map.keyframes) {
+    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();  // a bend growing along the corridor
+    M.rotate(Eigen::AngleAxisd(0.002 * kf.T_world_keyframe.translation().x(), Eigen::Vector3d::UnitZ()));
+    M.translation() = Eigen::Vector3d(0.0, 0.01 * kf.T_world_keyframe.translation().x(), 0.0);
+    motion.push_back(M);
+    poses.push_back(M * kf.T_world_keyframe);
+  }
+  const ReprojectStats stats = reproject(map, poses);
+  EXPECT_EQ(stats.polytopes, map.polytopes.size());
+  EXPECT_EQ(stats.points_inside, 0u);
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
+    const MapPolytope& a = before.polytopes[k];
+    const MapPolytope& b = map.polytopes[k];
+    EXPECT_NEAR(a.volume_m3, b.volume_m3, 1e-6 * a.volume_m3);
+    const Eigen::Isometry3d& M = motion[a.anchor];
+    EXPECT_TRUE(b.contains(M * a.interior_world, 1e-9));
+    for (const auto& v : a.vertices_world) EXPECT_TRUE(b.contains(M * v, 1e-6));
+    // Free of the wall points as its keyframe saw them, moved with it.
+    const Keyframe& kf = map.keyframes[a.anchor];
+    for (const auto& p : kf.points_local) ASSERT_FALSE(b.contains(kf.T_world_keyframe * p, -1e-6));
+  }
+}
+
+}  // namespace
+}  // namespace topomap::mapping
