@@ -1,0 +1,142 @@
+#include "mapping/map_geometry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace topomap::mapping {
+
+namespace {
+
+/// Outward unit normal of box face f (0..5 = -x,+x,-y,+y,-z,+z) in the anchor frame.
+Eigen::Vector3d box_face_normal(int face) {
+  if (face < 0 || face > 5) throw std::out_of_range("box face " + std::to_string(face) + " is not in 0..5");
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  n(face / 2) = face % 2 == 0 ? -1.0 : 1.0;
+  return n;
+}
+
+/// Offset of box face f in the anchor frame: n.x <= offset.
+double box_face_offset(const MapPolytope& polytope, int face) {
+  const int axis = face / 2;
+  return face % 2 == 0 ? -polytope.box_min_local(axis) : polytope.box_max_local(axis);
+}
+
+const Keyframe& anchor_of(const TopoMap& map, const MapPolytope& polytope) {
+  if (polytope.anchor >= map.keyframes.size()) {
+    throw std::out_of_range("polytope " + std::to_string(polytope.id) + ": anchor keyframe " +
+                            std::to_string(polytope.anchor) + " is not in the map");
+  }
+  return map.keyframes[polytope.anchor];
+}
+
+}  // namespace
+
+const Eigen::Isometry3d& keyframe_pose(const Keyframe& keyframe, PoseSet poses) {
+  return poses == PoseSet::odometry ? keyframe.T_world_keyframe_odometry : keyframe.T_world_keyframe;
+}
+
+Eigen::Vector3d point_world(const TopoMap& map, const MapPolytope& polytope, const PointRef& ref,
+                            PoseSet poses) {
+  const std::string where = "polytope " + std::to_string(polytope.id) + ": ";
+  if (ref.is_box()) {
+    if (ref.index >= polytope.box_points_local.size()) {
+      throw std::out_of_range(where + "box point " + std::to_string(ref.index) + " does not exist");
+    }
+    return keyframe_pose(anchor_of(map, polytope), poses) * polytope.box_points_local[ref.index];
+  }
+  if (ref.keyframe >= map.keyframes.size()) {
+    throw std::out_of_range(where + "keyframe " + std::to_string(ref.keyframe) + " is not in the map");
+  }
+  const Keyframe& keyframe = map.keyframes[ref.keyframe];
+  if (ref.index >= keyframe.points_local.size()) {
+    throw std::out_of_range(where + "point " + std::to_string(ref.index) + " of keyframe " +
+                            std::to_string(ref.keyframe) + " does not exist");
+  }
+  return keyframe_pose(keyframe, poses) * keyframe.points_local[ref.index];
+}
+
+WorldPlane plane_world(const TopoMap& map, const MapPolytope& polytope, const PlaneRef& plane,
+                       PoseSet poses) {
+  const Eigen::Isometry3d& T_world_anchor = keyframe_pose(anchor_of(map, polytope), poses);
+  const Eigen::Vector3d query_world = T_world_anchor * polytope.query_local;
+  WorldPlane out;
+  Eigen::Vector3d through = query_world;
+  switch (plane.kind) {
+    case PlaneRef::Kind::box:
+      out.normal = T_world_anchor.linear() * box_face_normal(plane.box_face);
+      out.offset = box_face_offset(polytope, plane.box_face) + out.normal.dot(T_world_anchor.translation());
+      break;
+    case PlaneRef::Kind::facet: {
+      const Eigen::Vector3d p0 = point_world(map, polytope, plane.normal_refs[0], poses);
+      const Eigen::Vector3d p1 = point_world(map, polytope, plane.normal_refs[1], poses);
+      const Eigen::Vector3d p2 = point_world(map, polytope, plane.normal_refs[2], poses);
+      const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+      if (!(n.norm() > 1e-12)) {
+        throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": degenerate facet triangle");
+      }
+      out.normal = n.normalized();
+      if (out.normal.dot((p0 + p1 + p2) / 3.0 - query_world) < 0.0) out.normal = -out.normal;
+      through = point_world(map, polytope, plane.offset_ref, poses);
+      out.offset = out.normal.dot(through);
+      break;
+    }
+    case PlaneRef::Kind::axis:
+      out.normal = T_world_anchor.linear() * box_face_normal(plane.box_face);
+      through = point_world(map, polytope, plane.offset_ref, poses);
+      out.offset = out.normal.dot(through);
+      break;
+    case PlaneRef::Kind::ray: {
+      through = point_world(map, polytope, plane.offset_ref, poses);
+      const Eigen::Vector3d ray = through - query_world;
+      if (!(ray.norm() > 1e-12)) {
+        throw std::runtime_error("polytope " + std::to_string(polytope.id) +
+                                 ": ray plane point at the query");
+      }
+      out.normal = ray.normalized();
+      out.offset = out.normal.dot(through);
+      break;
+    }
+  }
+  if (plane.offset_at_margin) out.offset = out.normal.dot(query_world) + polytope.margin;
+  return out;
+}
+
+void halfspaces_world(const TopoMap& map, const MapPolytope& polytope, PoseSet poses, Eigen::MatrixX3d& A,
+                      Eigen::VectorXd& b) {
+  const auto n = static_cast<Eigen::Index>(polytope.planes.size());
+  A.resize(n, 3);
+  b.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const WorldPlane plane = plane_world(map, polytope, polytope.planes[static_cast<std::size_t>(k)], poses);
+    A.row(k) = plane.normal.transpose();
+    b(k) = plane.offset;
+  }
+}
+
+HalfspaceMesh rebuild_polytope(const TopoMap& map, MapPolytope& polytope, PoseSet poses) {
+  halfspaces_world(map, polytope, poses, polytope.A_world, polytope.b_world);
+  HalfspaceMesh mesh = mesh_of_halfspaces(polytope.A_world, polytope.b_world);
+  if (!mesh.ok) throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": " + mesh.problem);
+  polytope.vertices_world = mesh.vertices;
+  polytope.interior_world = mesh.interior;
+  polytope.interior_depth = mesh.depth;
+  polytope.volume_m3 = mesh.volume;
+  polytope.aabb_min = polytope.aabb_max = mesh.vertices.front();
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    polytope.aabb_min = polytope.aabb_min.cwiseMin(v);
+    polytope.aabb_max = polytope.aabb_max.cwiseMax(v);
+  }
+  return mesh;
+}
+
+bool poses_differ(const TopoMap& map, double translation_m, double rotation_rad) {
+  for (const Keyframe& keyframe : map.keyframes) {
+    const Eigen::Isometry3d delta = keyframe.T_world_keyframe_odometry.inverse() * keyframe.T_world_keyframe;
+    if (delta.translation().norm() > translation_m) return true;
+    if (Eigen::AngleAxisd(delta.linear()).angle() > rotation_rad) return true;
+  }
+  return false;
+}
+
+}  // namespace topomap::mapping
