@@ -12,7 +12,7 @@ struct MappingConfig {
   double voxel_size = 0.3;  ///< keyframe cloud resolution, metres
   Eigen::Vector3d box_min{-10.0, -10.0, -1.5};  ///< polytope bounding box around the sensor, lidar frame, m
   Eigen::Vector3d box_max{10.0, 10.0, 1.5};     ///< (the paper's 20 x 20 x 3 m)
-  double exit_margin = 1.0;        ///< a new keyframe when the sensor leaves the polytope shrunk by this, m
+  double exit_margin = 1.0;  ///< a keyframe when the sensor leaves the polytope shrunk by this (at most half its depth), m
   double robot_radius = 0.0;       ///< polytope safety margin around the query, m
   double min_point_range = 0.5;    ///< points nearer the sensor than this are ignored (vehicle returns), m
   double max_point_range = 80.0;   ///< points farther than this are not kept in keyframes, m

@@ -42,13 +42,17 @@ KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void
 
 KeyframeManager::~KeyframeManager() = default;
 
-bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world, double step) const {
+bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world, const Eigen::Vector3d& velocity) const {
   if (!has_current_polytope_) return true;
-  // Shrunk by at least 1.5 steps, so that the next frame still lies inside the polytope we leave:
-  // consecutive polytopes then always overlap.
-  const double margin = std::max(config_.exit_margin, 1.5 * step);
   const MapPolytope& p = map_.polytopes[current_polytope_];
-  return !p.contains(position_world, -margin);
+  // The margin is capped at half the polytope's depth at its own sensor position: a 3 m tall box leaves
+  // 1.5 m above and below the sensor, and a larger margin would make a keyframe at every frame.
+  const Eigen::Vector3d query = map_.keyframes[p.anchor].T_world_keyframe * p.query_local;
+  const double depth = -(p.A_world * query - p.b_world).maxCoeff();
+  const double margin = std::min(config_.exit_margin, 0.5 * depth);
+  // Leave now, or be outside the polytope itself at the next frame at this velocity: the new keyframe
+  // is then still inside the old polytope, so consecutive polytopes overlap.
+  return !p.contains(position_world, -margin) || !p.contains(position_world + velocity);
 }
 
 void KeyframeManager::add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
@@ -56,9 +60,9 @@ void KeyframeManager::add_frame(std::size_t frame_index, double time, const std:
   ++stats_.frames;
   const Eigen::Isometry3d T_world_lidar = T_world_odom_ * T_odom_lidar;
   const Eigen::Vector3d position = T_world_lidar.translation();
-  const double step = stats_.frames > 1 ? (position - last_position_).norm() : 0.0;
+  const Eigen::Vector3d velocity = stats_.frames > 1 ? Eigen::Vector3d(position - last_position_) : Eigen::Vector3d::Zero();
   last_position_ = position;
-  if (needs_keyframe(position, step)) make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
+  if (needs_keyframe(position, velocity)) make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
 }
 
 void KeyframeManager::make_keyframe(std::size_t frame_index, double time,

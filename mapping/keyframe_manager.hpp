@@ -49,7 +49,7 @@ class KeyframeManager {
   const std::vector<std::pair<KeyframeId, KeyframeId>>& loops() const { return loops_; }
 
  private:
-  bool needs_keyframe(const Eigen::Vector3d& position_world, double step) const;
+  bool needs_keyframe(const Eigen::Vector3d& position_world, const Eigen::Vector3d& velocity) const;
   void make_keyframe(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                      const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar);
   bool close_loops(KeyframeId current);
