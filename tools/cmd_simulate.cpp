@@ -1,0 +1,71 @@
+// `topomap simulate`: writes a simulated KITTI-format sequence with ground truth.
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "tools/command_registry.hpp"
+#include "tools/simulate/simulator.hpp"
+
+namespace {
+
+using topomap::simulate::SimulationOptions;
+
+void print_progress(std::size_t done, std::size_t total) {
+  // On a terminal the line is rewritten in place; in a log every report is its own line.
+  static const bool terminal = isatty(fileno(stdout)) != 0;
+  std::cout << (terminal ? "\r" : "") << "simulate: frame " << done << " of " << total
+            << (terminal && done < total ? "" : "\n") << std::flush;
+}
+
+int run(const SimulationOptions& options) {
+  topomap::simulate::SimulationCallbacks callbacks;
+  callbacks.note = [](const std::string& message) { std::cout << "simulate: " << message << "\n"; };
+  callbacks.progress = print_progress;
+  std::cout << "simulate: " << options.frames << " frames, " << options.lidar << ", seed " << options.seed
+            << " -> " << options.out_dir << "\n";
+  const auto s = topomap::simulate::simulate_sequence(options, callbacks);
+  std::printf("simulate: trajectory %s, frames %zu..%zu, %.0f m driven\n", s.trajectory_source.c_str(),
+              options.first, options.first + s.frames - 1, s.path_length);
+  std::printf("simulate: world %zu objects, %zu triangles; %zu surface samples at %.2f m\n", s.objects,
+              s.triangles, s.surface_points, options.surface_spacing);
+  std::printf(
+      "simulate: odometry drift (KITTI metric, %zu segments): %.2f %% translation, %.4f deg/m rotation\n",
+      s.drift.segments, s.drift.translation_percent, s.drift.rotation_deg_per_m);
+  std::printf("simulate: %zu points; world %.2f s, scans %.2f s on %u threads (%.1f frames/s)\n", s.points,
+              s.seconds_world, s.seconds_scans, s.threads, static_cast<double>(s.frames) / s.seconds_scans);
+  std::printf(
+      "simulate: wrote %s (velodyne/, calib.txt, times.txt, poses.txt, poses_odometry.txt, world.json, "
+      "world_surface.ply)\n",
+      options.out_dir.c_str());
+  return 0;
+}
+
+const bool registered = topomap::tools::register_command(
+    {"simulate",
+     "write a simulated KITTI-format sequence with ground truth (world, poses, drifting odometry)", 20,
+     [](CLI::App& sub) {
+       auto opt = std::make_shared<SimulationOptions>();
+       sub.add_option("--out", opt->out_dir, "output folder (KITTI layout)")->required();
+       sub.add_option("--frames", opt->frames, "number of frames (10 Hz)")
+           ->capture_default_str()
+           ->check(CLI::PositiveNumber);
+       sub.add_option("--first", opt->first, "first frame of the trajectory to use")->capture_default_str();
+       sub.add_option("--trajectory", opt->trajectory_path,
+                      "KITTI poses file (cam0 frame) or 'builtin' for the built-in loop; default: "
+                      "../shared/data/kitti/poses/00.txt when present, else the built-in loop");
+       sub.add_option("--lidar", opt->lidar, "sensor model")
+           ->capture_default_str()
+           ->check(CLI::IsMember({"vlp16", "hdl64"}));
+       sub.add_option("--seed", opt->seed, "random seed of world, noise and drift")->capture_default_str();
+       sub.add_option("--threads", opt->threads, "ray-casting threads (0: all cores)")->capture_default_str();
+       sub.add_option("--surface-spacing", opt->surface_spacing,
+                      "spacing of world_surface.ply samples, metres")
+           ->capture_default_str()
+           ->check(CLI::PositiveNumber);
+       return std::function<int()>([opt] { return run(*opt); });
+     }});
+
+}  // namespace

@@ -1,0 +1,134 @@
+#include "tools/simulate/world_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "tools/simulate/path_samples.hpp"
+#include "tools/simulate/rng.hpp"
+
+namespace topomap::simulate {
+
+namespace {
+
+constexpr double kStep = 1.0;  // path sampling for the layout, metres
+
+/// Places objects one at a time, refusing those that would stand on the road, off the ground or on another.
+class Placer {
+ public:
+  Placer(const World& world, const std::vector<PathSample>& path, const WorldOptions& options)
+      : world_(world), index_(path, 10.0), options_(options) {}
+
+  /// Lowest ground under the footprint (corners and centre), or nothing when part of it has no ground.
+  std::optional<double> lowest_ground(const Footprint& f) const {
+    double lowest = std::numeric_limits<double>::infinity();
+    auto points = f.corners();
+    for (const Eigen::Vector2d& p : {points[0], points[1], points[2], points[3], f.center}) {
+      const std::optional<double> z = world_.ground.height_at(p.x(), p.y());
+      if (!z) return std::nullopt;
+      lowest = std::min(lowest, *z);
+    }
+    return lowest;
+  }
+
+  bool try_place(const Footprint& f, double clearance) {
+    if (index_.distance_to_path(f, clearance) < clearance) return false;
+    if (!lowest_ground(f)) return false;
+    for (const Footprint& other : placed_) {
+      if (f.overlaps(other, options_.object_gap)) return false;
+    }
+    placed_.push_back(f);
+    return true;
+  }
+
+ private:
+  const World& world_;
+  PathIndex index_;
+  const WorldOptions& options_;
+  std::vector<Footprint> placed_;
+};
+
+/// Walks along one side of the path (side = +1 left, -1 right), calling `propose(sample, side, rng)` at
+/// distances drawn by `spacing(rng)`.
+void walk_side(const std::vector<PathSample>& path, double side, Rng rng,
+               const std::function<double(Rng&)>& spacing,
+               const std::function<void(const PathSample&, double, Rng&)>& propose) {
+  for (double s = rng.uniform(0.0, 10.0); s < static_cast<double>(path.size()) * kStep; s += spacing(rng)) {
+    propose(path[static_cast<std::size_t>(s / kStep)], side, rng);
+  }
+}
+
+Footprint beside(const PathSample& at, double side, double offset, double along, double across) {
+  Footprint f;
+  f.center = at.position.head<2>() + side * offset * at.left();
+  f.half_size = Eigen::Vector2d(0.5 * along, 0.5 * across);
+  f.yaw = std::atan2(at.tangent.y(), at.tangent.x());
+  return f;
+}
+
+}  // namespace
+
+World layout_world(const io::Poses& T_world_lidar, const WorldOptions& options, std::uint64_t seed) {
+  const std::vector<PathSample> path = sample_path(T_world_lidar, kStep, options.extension);
+  std::vector<Eigen::Vector3d> ground_points;
+  for (std::size_t i = 0; i < path.size(); i += 2) {
+    ground_points.push_back(path[i].position - options.sensor_height * path[i].up);
+  }
+  World world;
+  world.ground = ground_under_trajectory(ground_points, options.ground_radius, options.ground_cell,
+                                         options.ground_smoothing);
+  Placer placer(world, path, options);
+  std::uint64_t stream = 0;
+  for (double side : {1.0, -1.0}) {
+    walk_side(
+        path, side, Rng::stream(seed, ++stream),
+        [](Rng& r) { return r.chance(0.15) ? r.uniform(25.0, 45.0) : r.uniform(12.0, 28.0); },
+        [&](const PathSample& at, double sd, Rng& r) {
+          const double along = r.uniform(10.0, 26.0), across = r.uniform(8.0, 20.0);
+          const double height = r.uniform(4.0, 20.0);
+          const Footprint f = beside(at, sd, r.uniform(9.0, 14.0) + 0.5 * across, along, across);
+          if (!placer.try_place(f, options.building_clearance)) return;
+          const double base = *placer.lowest_ground(f) - 0.5;
+          const double centre_ground = *world.ground.height_at(f.center.x(), f.center.y());
+          world.boxes.push_back({SurfaceLabel::building, f.center,
+                                 Eigen::Vector3d(along, across, height + centre_ground - base), f.yaw, base});
+        });
+  }
+  for (double side : {1.0, -1.0}) {
+    walk_side(
+        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(6.0, 14.0); },
+        [&](const PathSample& at, double sd, Rng& r) {
+          if (!r.chance(0.35)) return;
+          const Footprint f = beside(at, sd, r.uniform(3.6, 4.2), 4.4, 1.8);
+          if (!placer.try_place(f, options.verge_clearance - 0.9)) return;
+          const double base = *placer.lowest_ground(f) - 0.2;
+          const double centre_ground = *world.ground.height_at(f.center.x(), f.center.y());
+          world.boxes.push_back({SurfaceLabel::car, f.center,
+                                 Eigen::Vector3d(4.4, 1.8, 1.5 + centre_ground - base), f.yaw, base});
+        });
+    walk_side(
+        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(18.0, 35.0); },
+        [&](const PathSample& at, double sd, Rng& r) {
+          const double radius = r.uniform(0.08, 0.2);
+          const Footprint f = beside(at, sd, r.uniform(4.5, 6.0), 2 * radius, 2 * radius);
+          if (!placer.try_place(f, options.verge_clearance)) return;
+          const double ground = *world.ground.height_at(f.center.x(), f.center.y());
+          world.poles.push_back({f.center, radius, r.uniform(4.0, 9.0) + 0.3, ground - 0.3});
+        });
+    walk_side(
+        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(5.0, 12.0); },
+        [&](const PathSample& at, double sd, Rng& r) {
+          if (!r.chance(0.6)) return;
+          const double crown = r.uniform(1.5, 3.0);
+          const Footprint f = beside(at, sd, r.uniform(5.5, 8.0) + crown, 2 * crown, 2 * crown);
+          if (!placer.try_place(f, options.verge_clearance)) return;
+          const double ground = *world.ground.height_at(f.center.x(), f.center.y());
+          world.trees.push_back(
+              {f.center, r.uniform(0.15, 0.3), crown + r.uniform(1.5, 3.5) + 0.3, crown, ground - 0.3});
+        });
+  }
+  return world;
+}
+
+}  // namespace topomap::simulate
