@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// Little-endian byte writing and bounds-checked reading for the map file, and its block checksum.
+
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include "io/error.hpp"
+
+namespace topomap::mapping::map_file {
+
+/// 64-bit checksum of a block (docs/formats.md): over 8-byte little-endian words w (the tail zero-padded),
+/// h = rotl(h ^ w, 29) * 0x9E3779B97F4A7C15 from h = 0x243F6A8885A308D3, then h ^ byte count.
+std::uint64_t checksum(const char* data, std::size_t bytes);
+
+class ByteWriter {
+ public:
+  void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
+  void u32(std::uint32_t v) {
+    for (int s = 0; s < 32; s += 8) u8(static_cast<std::uint8_t>(v >> s));
+  }
+  void u64(std::uint64_t v) {
+    for (int s = 0; s < 64; s += 8) u8(static_cast<std::uint8_t>(v >> s));
+  }
+  void f64(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    u64(bits);
+  }
+  void bytes(const std::string& s) { out_ += s; }
+  void pad_to(std::size_t alignment) {
+    while (out_.size() % alignment != 0) u8(0);
+  }
+  std::size_t size() const { return out_.size(); }
+  std::string& data() { return out_; }
+
+ private:
+  std::string out_;
+};
+
+/// Reads a range of a byte string; running past its end throws io::IoError at the offending byte.
+class ByteReader {
+ public:
+  ByteReader(const std::string& data, std::size_t begin, std::size_t end, const std::string& file)
+      : data_(data), offset_(begin), end_(end), file_(file) {}
+
+  std::uint8_t u8() {
+    need(1);
+    return static_cast<std::uint8_t>(data_[offset_++]);
+  }
+  std::uint32_t u32() {
+    need(4);
+    std::uint32_t v = 0;
+    for (int s = 0; s < 32; s += 8)
+      v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data_[offset_++])) << s;
+    return v;
+  }
+  std::uint64_t u64() {
+    need(8);
+    std::uint64_t v = 0;
+    for (int s = 0; s < 64; s += 8)
+      v |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(data_[offset_++])) << s;
+    return v;
+  }
+  double f64() {
+    const std::uint64_t bits = u64();
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  std::size_t offset() const { return offset_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  void need(std::size_t n) const {
+    if (end_ - offset_ < n) {
+      throw io::IoError::at_byte(file_, offset_,
+                                 "file ends inside a record (" + std::to_string(n) + " bytes needed, " +
+                                     std::to_string(end_ - offset_) + " left)");
+    }
+  }
+  const std::string& data_;
+  std::size_t offset_, end_;
+  const std::string& file_;
+};
+
+}  // namespace topomap::mapping::map_file

@@ -1,0 +1,78 @@
+// Atomic write and whole-file read of map files.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/error.hpp"
+#include "mapping/map_file.hpp"
+
+namespace topomap::mapping {
+
+namespace {
+
+std::string system_error(const std::string& what) {
+  return what + ": " + std::strerror(errno);
+}
+
+void write_all(int fd, const std::string& bytes, const std::string& path) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw io::IoError(path, system_error("cannot write"));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+/// Makes the rename durable: the folder's entry is flushed too (best effort where folders cannot be opened).
+void sync_folder(const std::filesystem::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void save_map(const std::string& path, const TopoMap& map, const MapSaveOptions& options) {
+  const std::string bytes = encode_map(map, options);
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+  const std::filesystem::path temporary =
+      folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw io::IoError(path, system_error("cannot create " + temporary.string()));
+  try {
+    write_all(fd, bytes, temporary.string());
+    if (::fsync(fd) != 0) throw io::IoError(temporary.string(), system_error("fsync failed"));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
+  if (::close(fd) != 0 || ::rename(temporary.c_str(), target.c_str()) != 0) {
+    const std::string message = system_error("cannot replace it with " + temporary.string());
+    ::unlink(temporary.c_str());
+    throw io::IoError(path, message);
+  }
+  sync_folder(folder);
+}
+
+TopoMap load_map(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::IoError(path, "cannot open for reading");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw io::IoError(path, "cannot determine its size");
+  in.seekg(0, std::ios::beg);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (!in.read(bytes.data(), size)) throw io::IoError(path, "cannot read");
+  return decode_map(bytes, path);
+}
+
+}  // namespace topomap::mapping

@@ -1,0 +1,260 @@
+// Map file: save then load gives the same map, the same bytes every time, atomic writes, and every kind
+// of damage reported with its place instead of a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "io/error.hpp"
+#include "map_test_support.hpp"
+#include "mapping/map_file.hpp"
+#include "mapping/map_file_bytes.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace topomap::mapping {
+namespace {
+
+using testing::expect_same_map;
+using testing::small_map;
+
+/// The file's header, parsed, and where its data section starts.
+nlohmann::json header_of(const std::string& bytes, std::size_t* data_begin = nullptr) {
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, 4);
+  if (data_begin != nullptr) *data_begin = (16 + length + 7) / 8 * 8;
+  return nlohmann::json::parse(bytes.substr(16, length));
+}
+
+/// Byte offset of record `record` of block `name`.
+std::size_t record_offset(const std::string& bytes, const std::string& name, std::size_t record) {
+  std::size_t data_begin = 0;
+  const nlohmann::json header = header_of(bytes, &data_begin);
+  for (const auto& block : header["blocks"]) {
+    if (block["name"] == name) {
+      return data_begin + block["offset"].get<std::size_t>() +
+             record * block["record_bytes"].get<std::size_t>();
+    }
+  }
+  ADD_FAILURE() << "no block " << name;
+  return 0;
+}
+
+/// Overwrites bytes at `offset` with `value`.
+template <typename T>
+std::string raw_patched(std::string bytes, std::size_t offset, T value) {
+  std::memcpy(bytes.data() + offset, &value, sizeof value);
+  return bytes;
+}
+
+/// Overwrites bytes at `offset` with `value`, then fixes the block checksums so that only the
+/// semantic check can catch the change.
+template <typename T>
+std::string patched(std::string bytes, std::size_t offset, T value) {
+  bytes = raw_patched(bytes, offset, value);
+  std::size_t data_begin = 0;
+  const nlohmann::json header = header_of(bytes, &data_begin);
+  for (const auto& block : header["blocks"]) {
+    const std::size_t begin = data_begin + block["offset"].get<std::size_t>();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(
+                      map_file::checksum(bytes.data() + begin, block["bytes"].get<std::size_t>())));
+    const std::string stored = block["checksum"].get<std::string>();
+    const std::size_t at = bytes.find(stored);
+    if (at < data_begin) bytes.replace(at, 16, hex);
+  }
+  return bytes;
+}
+
+/// The same data section under a different header.
+std::string with_header(const std::string& bytes, const nlohmann::json& header) {
+  std::size_t data_begin = 0;
+  header_of(bytes, &data_begin);
+  const std::string text = header.dump(1);
+  std::string out = bytes.substr(0, 12);
+  const auto length = static_cast<std::uint32_t>(text.size());
+  out.append(reinterpret_cast<const char*>(&length), 4);
+  out += text;
+  out.resize((out.size() + 7) / 8 * 8, '\0');
+  return out + bytes.substr(data_begin);
+}
+
+/// decode_map must throw io::IoError naming the file and containing `expected`.
+void expect_rejected(const std::string& bytes, const std::string& expected) {
+  try {
+    decode_map(bytes, "damaged.topomap");
+    ADD_FAILURE() << "accepted a file that should fail with: " << expected;
+  } catch (const io::IoError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("damaged.topomap: ", 0), 0u) << message;
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+  }
+}
+
+TEST(MapFile, SaveThenLoadGivesTheSameMapWithAllPoints) {
+  topomap::testing::TempDir dir;
+  const TopoMap map = small_map();
+  MapSaveOptions options;
+  options.all_points = true;
+  save_map(dir.file("map.topomap"), map, options);
+  expect_same_map(map, load_map(dir.file("map.topomap")));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1)
+      << "temporary file left behind";
+}
+
+TEST(MapFile, ReferencedPointsOnlyKeepTheGeometryAndTheReferences) {
+  TopoMap map = small_map();
+  map.keyframes[1].points_local.push_back({30.0, 30.0, 0.0});  // referenced by nobody: dropped
+  const TopoMap loaded = decode_map(encode_map(map), "map");
+  ASSERT_EQ(loaded.keyframes.size(), map.keyframes.size());
+  EXPECT_EQ(loaded.keyframes[1].points_local.size(), map.keyframes[1].points_local.size() - 1);
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
+    EXPECT_EQ(loaded.polytopes[k].A_world, map.polytopes[k].A_world);
+    for (const PoseSet poses : {PoseSet::optimised, PoseSet::odometry}) {
+      Eigen::MatrixX3d A_original, A_loaded;
+      Eigen::VectorXd b_original, b_loaded;
+      halfspaces_world(map, map.polytopes[k], poses, A_original, b_original);
+      halfspaces_world(loaded, loaded.polytopes[k], poses, A_loaded, b_loaded);
+      EXPECT_EQ(A_original, A_loaded) << "polytope " << k;  // the re-indexed references hit the same points
+      EXPECT_EQ(b_original, b_loaded) << "polytope " << k;
+    }
+  }
+  EXPECT_EQ(encode_map(loaded), encode_map(map));
+}
+
+TEST(MapFile, SameMapGivesTheSameBytes) {
+  topomap::testing::TempDir dir;
+  const TopoMap map = small_map();
+  save_map(dir.file("a.topomap"), map);
+  save_map(dir.file("a.topomap"), map);  // replaces the existing file
+  std::ifstream in(dir.file("a.topomap"), std::ios::binary);
+  const std::string on_disk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(on_disk, encode_map(small_map()));
+  EXPECT_EQ(encode_map(load_map(dir.file("a.topomap"))), on_disk);
+}
+
+TEST(MapFile, FailedSaveLeavesNothingAndNamesTheFile) {
+  topomap::testing::TempDir dir;
+  const std::string path = dir.file("missing_folder/map.topomap");
+  try {
+    save_map(path, small_map());
+    ADD_FAILURE() << "saved into a missing folder";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_map(dir.file("nothing.topomap")), io::IoError);
+}
+
+TEST(MapFile, EncodeRefusesAnInconsistentMap) {
+  TopoMap map = small_map();
+  map.polytopes[2].star_vertices.push_back({1, 100000});
+  EXPECT_THROW(encode_map(map), std::invalid_argument);
+}
+
+TEST(MapFile, EveryTruncationIsReported) {
+  const std::string bytes = encode_map(small_map());
+  for (std::size_t length = 0; length < bytes.size(); length += (length < 400 ? 1 : 97)) {
+    EXPECT_THROW(decode_map(bytes.substr(0, length), "cut"), io::IoError) << "length " << length;
+  }
+}
+
+TEST(MapFile, PreambleProblems) {
+  const std::string bytes = encode_map(small_map());
+  expect_rejected("TOPO", "preamble");
+  expect_rejected("NOTAMAP" + bytes.substr(7), "byte 0: not a topomap map file");
+  expect_rejected(raw_patched(bytes, 8, std::uint32_t{2}),
+                  "byte 8: format version 2, this build reads version 1");
+  expect_rejected(raw_patched(bytes, 12, std::uint32_t{1u << 30}), "byte 12: header length");
+  std::string not_json = bytes;
+  not_json[16] = '#';
+  expect_rejected(not_json, "byte 16: header: not valid JSON");
+}
+
+TEST(MapFile, HeaderProblemsNameTheirJsonPointer) {
+  const std::string bytes = encode_map(small_map());
+  nlohmann::json header = header_of(bytes);
+  nlohmann::json wrong = header;
+  wrong["version"] = "1";
+  expect_rejected(with_header(bytes, wrong), "header /version: has type string");
+  wrong = header;
+  wrong["blocks"][3]["records"] = 5;
+  expect_rejected(with_header(bytes, wrong), "header /blocks/3/bytes: is not records x record_bytes");
+  wrong = header;
+  wrong["blocks"][9]["offset"] = wrong["blocks"][9]["offset"].get<std::uint64_t>() + 8000000;
+  expect_rejected(with_header(bytes, wrong), "header /blocks/9/offset: block lies outside the file");
+  wrong = header;
+  wrong.erase("source");
+  expect_rejected(with_header(bytes, wrong), "header /source: missing");
+}
+
+TEST(MapFile, CorruptBytesFailTheChecksum) {
+  std::string bytes = encode_map(small_map());
+  bytes[record_offset(bytes, "points", 3) + 2] ^= 0x10;
+  expect_rejected(bytes, "block points: checksum");
+}
+
+TEST(MapFile, IndexOutOfRangeIsReportedAtItsByte) {
+  const std::string bytes = encode_map(small_map());
+  const std::size_t anchor = record_offset(bytes, "polytopes", 4) + 4;
+  expect_rejected(
+      patched(bytes, anchor, std::uint32_t{77}),
+      "byte " + std::to_string(anchor) + ": polytope 4: anchor keyframe 77 out of range (6 keyframes)");
+  const std::size_t star = record_offset(bytes, "star_vertices", 2);
+  expect_rejected(patched(bytes, star + 4, std::uint32_t{9999}),
+                  "byte " + std::to_string(star) + ": polytope 0 star vertex");
+  const std::size_t edge = record_offset(bytes, "edges", 1);
+  expect_rejected(patched(bytes, edge + 4, std::uint32_t{6}),
+                  "byte " + std::to_string(edge) + ": edge 1: joins polytopes");
+  const std::size_t kind = record_offset(bytes, "plane_refs", 7);
+  expect_rejected(patched(bytes, kind, std::uint8_t{9}), "plane kind 9 is not 0..3");
+  const std::size_t range = record_offset(bytes, "polytopes", 1) + 176;
+  expect_rejected(patched(bytes, range, std::uint64_t{1}), "box points [1, +8) are not the next records");
+}
+
+TEST(MapFile, NonFiniteAndNonUnitNumbersAreReported) {
+  const std::string bytes = encode_map(small_map());
+  const std::size_t offset = record_offset(bytes, "halfspaces", 5) + 24;
+  expect_rejected(patched(bytes, offset, std::numeric_limits<double>::quiet_NaN()),
+                  "byte " + std::to_string(offset) + ": polytope 0 plane 5 offset: number is not finite");
+  expect_rejected(patched(bytes, record_offset(bytes, "halfspaces", 9), 0.5), "normal has length");
+  expect_rejected(patched(bytes, record_offset(bytes, "keyframes", 2) + 40, 3.0),
+                  "keyframe 2 odometry pose: pose is not a rotation");
+  expect_rejected(patched(bytes, record_offset(bytes, "points", 0), std::numeric_limits<double>::infinity()),
+                  "not finite");
+}
+
+TEST(MapFile, EmptyPolytopeIsReported) {
+  const std::string bytes = encode_map(small_map());
+  expect_rejected(patched(bytes, record_offset(bytes, "polytopes", 3) + 160, -1.0),
+                  "polytope 3: empty polytope");
+  // Interior claims more depth than the halfspaces give it.
+  expect_rejected(patched(bytes, record_offset(bytes, "polytopes", 3) + 160, 50.0),
+                  "interior point is not inside");
+}
+
+TEST(MapFile, RandomDamageNeverEscapesAsAnythingButIoError) {
+  const std::string bytes = encode_map(small_map());
+  std::size_t data_begin = 0;
+  header_of(bytes, &data_begin);
+  std::mt19937 random(11);
+  std::uniform_int_distribution<std::size_t> where(data_begin, bytes.size() - 1);
+  std::uniform_int_distribution<int> value(0, 255);
+  std::size_t rejected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::string damaged = patched(bytes, where(random), static_cast<std::uint8_t>(value(random)));
+    try {
+      decode_map(damaged, "random");
+    } catch (const io::IoError&) {
+      ++rejected;
+    }  // any other exception type fails the test
+  }
+  EXPECT_GT(rejected, 100u);  // many bytes are free (coordinates); flags, ids and ranges are not
+}
+
+}  // namespace
+}  // namespace topomap::mapping
