@@ -49,6 +49,8 @@ const std::map<std::string, Field>& fields() {
       {"odometry_voxel_size", scalar(&MappingConfig::odometry_voxel_size)},
       {"loop_closure", scalar(&MappingConfig::loop_closure)},
       {"loop_search_radius", scalar(&MappingConfig::loop_search_radius)},
+      {"loop_drift_fraction", scalar(&MappingConfig::loop_drift_fraction)},
+      {"loop_min_match_score", scalar(&MappingConfig::loop_min_match_score)},
       {"loop_min_keyframe_gap", scalar(&MappingConfig::loop_min_keyframe_gap)},
       {"loop_max_candidates", scalar(&MappingConfig::loop_max_candidates)},
       {"loop_max_fitness", scalar(&MappingConfig::loop_max_fitness)},
@@ -85,6 +87,8 @@ void MappingConfig::validate() const {
   require(registration == "gicp" || registration == "icp", "registration", "must be gicp or icp");
   require(odometry_voxel_size > 0.0, "odometry_voxel_size", "must be > 0 m");
   require(loop_search_radius > 0.0, "loop_search_radius", "must be > 0 m");
+  require(loop_drift_fraction >= 0.0 && loop_drift_fraction < 1.0, "loop_drift_fraction", "must be in [0, 1)");
+  require(loop_min_match_score > 0.0 && loop_min_match_score <= 1.0, "loop_min_match_score", "must be in (0, 1]");
   require(loop_min_keyframe_gap >= 1, "loop_min_keyframe_gap", "must be >= 1");
   require(loop_max_candidates >= 1, "loop_max_candidates", "must be >= 1");
   require(loop_max_fitness > 0.0, "loop_max_fitness", "must be > 0 m^2");

@@ -25,7 +25,10 @@ struct MappingConfig {
 
   // Loop closure
   bool loop_closure = true;
-  double loop_search_radius = 10.0;    ///< keyframe positions within this distance are candidates, m
+  double loop_search_radius = 10.0;    ///< keyframe positions within this distance are candidates, m,
+  double loop_drift_fraction = 0.02;   ///< plus this fraction of the path driven between the two keyframes
+                                       ///< (odometry drift grows with distance); also widens the matching search
+  double loop_min_match_score = 0.5;   ///< fraction of grid cells the correlative match must overlap
   int loop_min_keyframe_gap = 30;      ///< skip the most recent keyframes
   int loop_max_candidates = 3;         ///< nearest candidates verified per keyframe
   double loop_max_fitness = 0.3;       ///< mean squared correspondence distance accepted, m^2
