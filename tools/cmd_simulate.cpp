@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -14,8 +15,12 @@ namespace {
 using topomap::simulate::SimulationOptions;
 
 void print_progress(std::size_t done, std::size_t total) {
-  // On a terminal the line is rewritten in place; in a log every report is its own line.
+  // On a terminal the line is rewritten in place twice a second; in a log a line every 5 seconds.
   static const bool terminal = isatty(fileno(stdout)) != 0;
+  static auto last_line = std::chrono::steady_clock::now();
+  const auto now = std::chrono::steady_clock::now();
+  if (!terminal && done < total && now - last_line < std::chrono::seconds(5)) return;
+  last_line = now;
   std::cout << (terminal ? "\r" : "") << "simulate: frame " << done << " of " << total
             << (terminal && done < total ? "" : "\n") << std::flush;
 }
