@@ -1,0 +1,137 @@
+#include "mapping/map_query_report.hpp"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace topomap::mapping {
+
+namespace {
+
+nlohmann::json point_json(const Eigen::Vector3d& p) {
+  return nlohmann::json::array({p.x(), p.y(), p.z()});
+}
+
+std::string point_text(const Eigen::Vector3d& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", p.x(), p.y(), p.z());
+  return text;
+}
+
+std::string metres(double v) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3f", v);
+  return text;
+}
+
+std::string ids_text(const std::vector<PolytopeId>& ids, const char* separator) {
+  std::string text;
+  for (std::size_t k = 0; k < ids.size(); ++k) text += (k ? separator : "") + std::to_string(ids[k]);
+  return text;
+}
+
+void add_path(nlohmann::json& out, const FreePath& path) {
+  out["waypoints"] = nlohmann::json::array();
+  for (const Eigen::Vector3d& w : path.waypoints) out["waypoints"].push_back(point_json(w));
+  out["polytopes"] = path.polytopes;
+  out["length_m"] = path.length_m;
+  if (!path.found) out["reason"] = path.reason;
+}
+
+std::string waypoints_text(const FreePath& path) {
+  std::string text;
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    text += "  " + point_text(path.waypoints[k]);
+    if (k < path.polytopes.size()) text += "  -- in polytope " + std::to_string(path.polytopes[k]) + " -->";
+    text += "\n";
+  }
+  return text;
+}
+
+std::string unknown_text(const MapIndex& index, std::int64_t id) {
+  const std::size_t n = index.map().polytopes.size();
+  return "polytope " + std::to_string(id) + " is not in the map (it has " + std::to_string(n) + " polytopes" +
+         (n > 0 ? ", ids 0.." + std::to_string(n - 1) : std::string()) + ")";
+}
+
+}  // namespace
+
+std::string report_info(const MapIndex& index, bool json) {
+  const TopoMap& map = index.map();
+  double total = 0.0;
+  for (const MapPolytope& p : map.polytopes) total += p.volume_m3;
+  const double mean = map.polytopes.empty() ? 0.0 : total / static_cast<double>(map.polytopes.size());
+  if (!json) {
+    return "source: " + map.source + "\nkeyframes " + std::to_string(map.keyframes.size()) + ", polytopes " +
+           std::to_string(map.polytopes.size()) + ", edges " + std::to_string(map.edges.size()) +
+           ", connected components " + std::to_string(index.components()) + "\nvolume: total " +
+           metres(total) + " m^3, mean " + metres(mean) + " m^3\n";
+  }
+  nlohmann::json out = {{"source", map.source},
+                        {"keyframes", map.keyframes.size()},
+                        {"polytopes", map.polytopes.size()},
+                        {"edges", map.edges.size()},
+                        {"connected_components", index.components()},
+                        {"total_volume_m3", total},
+                        {"mean_volume_m3", mean},
+                        {"polytope_list", nlohmann::json::array()}};
+  for (const MapPolytope& p : map.polytopes) {
+    out["polytope_list"].push_back({{"id", p.id},
+                                    {"keyframe", p.anchor},
+                                    {"volume", p.volume_m3},
+                                    {"interior", point_json(p.interior_world)}});
+  }
+  return out.dump() + "\n";
+}
+
+std::string report_contains(const MapIndex& index, const Eigen::Vector3d& x, bool json) {
+  const std::vector<PolytopeId> inside = index.containing(x);
+  if (json) {
+    return nlohmann::json({{"point", point_json(x)}, {"inside", !inside.empty()}, {"polytopes", inside}})
+               .dump() +
+           "\n";
+  }
+  if (inside.empty()) return "point " + point_text(x) + " is outside every polytope\n";
+  return "point " + point_text(x) + " is inside " + std::to_string(inside.size()) +
+         (inside.size() == 1 ? " polytope: " : " polytopes: ") + ids_text(inside, " ") + "\n";
+}
+
+std::string report_connected(const MapIndex& index, std::int64_t i, std::int64_t j, bool json) {
+  nlohmann::json out = {{"i", i}, {"j", j}};
+  FreePath path;
+  std::string unknown;
+  if (!index.known(i)) unknown = unknown_text(index, i);
+  if (unknown.empty() && !index.known(j)) unknown = unknown_text(index, j);
+  if (unknown.empty()) {
+    path = index.path_between(static_cast<PolytopeId>(i), static_cast<PolytopeId>(j));
+  } else {
+    path.reason = unknown;
+  }
+  if (json) {
+    out["known"] = unknown.empty();
+    out["connected"] = path.found;
+    add_path(out, path);
+    return out.dump() + "\n";
+  }
+  const std::string pair = "polytopes " + std::to_string(i) + " and " + std::to_string(j);
+  if (!unknown.empty()) return unknown + "\n";
+  if (!path.found) return pair + " are not connected: " + path.reason + "\n";
+  return pair + " are connected: " + ids_text(path.polytopes, " -> ") + " (" + metres(path.length_m) +
+         " m between their interior points)\n" + waypoints_text(path);
+}
+
+std::string report_path(const MapIndex& index, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                        bool json) {
+  const FreePath path = index.path(from, to);
+  if (json) {
+    nlohmann::json out = {{"from", point_json(from)}, {"to", point_json(to)}, {"found", path.found}};
+    add_path(out, path);
+    return out.dump() + "\n";
+  }
+  if (!path.found)
+    return "no path from " + point_text(from) + " to " + point_text(to) + ": " + path.reason + "\n";
+  return "path of " + metres(path.length_m) + " m through " + std::to_string(path.polytopes.size()) +
+         " segments, polytopes " + ids_text(path.polytopes, " -> ") + "\n" + waypoints_text(path);
+}
+
+}  // namespace topomap::mapping
