@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "io/cloud_file.hpp"
+#include "io/error.hpp"
 #include "io/kitti_sequence.hpp"
 #include "io/trajectory_file.hpp"
 #include "mapping/config.hpp"
@@ -54,9 +55,9 @@ io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<s
 
 void write_trajectory(const std::string& stem, const std::vector<double>& times, const io::Poses& poses,
                       const std::optional<io::Calibration>& calib) {
-  write_tum_trajectory(stem + "_tum.txt", times, poses);
+  io::write_tum_trajectory(stem + "_tum.txt", times, poses);
   // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
-  write_kitti_poses(stem + "_kitti.txt", calib ? io::lidar_to_camera_poses(poses, calib->T_cam0_velo) : poses);
+  io::write_kitti_poses(stem + "_kitti.txt", calib ? io::lidar_to_camera_poses(poses, calib->T_cam0_velo) : poses);
 }
 
 int run(const BuildOptions& opt) {
@@ -87,8 +88,17 @@ int run(const BuildOptions& opt) {
   std::vector<double> times;
   io::Poses T_odom;
   Progress progress(last - first + 1, opt.quiet);
+  std::size_t unreadable = 0;
   for (std::size_t i = first; i <= last && !g_interrupted; ++i) {
-    const io::Frame frame = sequence.read(i);
+    io::Frame frame;
+    try {
+      frame = sequence.read(i);
+    } catch (const io::IoError& e) {
+      // One bad scan in a long sequence costs that frame, not the run: counted and reported.
+      ++unreadable;
+      std::cerr << "\nskipped frame: " << e.what() << "\n";
+      continue;
+    }
     const Eigen::Isometry3d T = frame.T_world_lidar ? *frame.T_world_lidar : scan_odometry.add(frame.cloud.points);
     manager.add_frame(frame.index, frame.time, frame.cloud.points, T);
     frames.push_back(frame.index);
@@ -99,6 +109,8 @@ int run(const BuildOptions& opt) {
   }
   manager.finish();
   progress.done();
+  const double seconds = progress.seconds();
+  if (frames.empty()) throw std::runtime_error("no frame of " + opt.sequence + " could be read");
   if (g_interrupted) std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";
 
   mapping::TopoMap& map = manager.map();
@@ -119,8 +131,9 @@ int run(const BuildOptions& opt) {
   metrics["loops"] = stats.loops_accepted;
   metrics["loops_rejected"] = stats.loops_rejected;
   metrics["edges"] = map.edges.size();
-  metrics["seconds"] = progress.seconds();
-  metrics["frames_per_second"] = static_cast<double>(frames.size()) / std::max(progress.seconds(), 1e-9);
+  metrics["seconds"] = seconds;
+  metrics["unreadable_frames"] = unreadable;
+  metrics["frames_per_second"] = static_cast<double>(frames.size()) / std::max(seconds, 1e-9);
   metrics["polytope_seconds"] = stats.polytope_seconds;
   metrics["solve_seconds"] = stats.solve_seconds;
   metrics["registration_seconds"] = stats.registration_seconds;
@@ -148,7 +161,7 @@ int run(const BuildOptions& opt) {
   std::ofstream(fs::path(opt.out) / "metrics.json") << metrics.dump(2) << "\n";
   std::cout << "frames " << frames.size() << ", keyframes " << map.keyframes.size() << ", polytopes "
             << map.polytopes.size() << ", loops " << stats.loops_accepted << ", edges " << map.edges.size() << ", "
-            << progress.seconds() << " s\n";
+            << seconds << " s\n";
   for (const char* key : {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }

@@ -1,0 +1,107 @@
+// The program as a user runs it: simulate a sequence with a loop, build its map from the drifting
+// odometry, and check what metrics.json reports against the ground truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/temp_dir.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kTopomap = std::string(TOPOMAP_BINARY_DIR) + "/bin/topomap";
+
+int run(const std::string& args) { return std::system((kTopomap + " " + args + " >/dev/null 2>&1").c_str()); }
+
+std::uintmax_t folder_bytes(const fs::path& folder) {
+  std::uintmax_t bytes = 0;
+  for (const auto& e : fs::recursive_directory_iterator(folder))
+    if (e.is_regular_file()) bytes += e.file_size();
+  return bytes;
+}
+
+/// One lap of the built-in 606 m loop plus 93 frames of revisit: drift, then a loop closure.
+class LoopSequence : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new topomap::testing::TempDir();
+    const std::string seq = dir_->file("seq");
+    ASSERT_EQ(run("simulate --out " + seq + " --frames 850 --trajectory builtin --seed 3"), 0);
+    ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("out") + " --quiet"),
+              0);
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static nlohmann::json metrics() {
+    std::ifstream in(dir_->file("out/metrics.json"));
+    return nlohmann::json::parse(in);
+  }
+  static topomap::testing::TempDir* dir_;
+};
+topomap::testing::TempDir* LoopSequence::dir_ = nullptr;
+
+TEST_F(LoopSequence, WritesEveryOutput) {
+  for (const char* name : {"map.topomap", "metrics.json", "config.yaml", "trajectory_odometry_kitti.txt",
+                           "trajectory_odometry_tum.txt", "trajectory_optimized_kitti.txt",
+                           "trajectory_optimized_tum.txt"}) {
+    EXPECT_TRUE(fs::exists(dir_->file("out/") + name)) << name;
+  }
+  const nlohmann::json m = metrics();
+  for (const char* key : {"frames", "keyframes", "polytopes", "loops", "seconds", "frames_per_second",
+                          "ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["frames"], 850);
+  EXPECT_GT(m["keyframes"].get<int>(), 30);
+  EXPECT_EQ(m["polytopes"], m["keyframes"]);
+}
+
+/// Mean position error over frames [first, last] of a KITTI trajectory against the ground truth, metres.
+double mean_error(const std::string& estimate, const std::string& truth, std::size_t first, std::size_t last) {
+  std::ifstream e(estimate), t(truth);
+  std::vector<double> a(12), b(12);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i <= last; ++i) {
+    for (auto& v : a) e >> v;
+    for (auto& v : b) t >> v;
+    if (!e || !t) break;
+    if (i < first) continue;
+    sum += std::hypot(a[3] - b[3], a[7] - b[7], a[11] - b[11]);
+    ++n;
+  }
+  return n ? sum / static_cast<double>(n) : 1e9;
+}
+
+TEST_F(LoopSequence, LoopClosureReducesTrajectoryErrorAndPointsInside) {
+  const nlohmann::json m = metrics();
+  EXPECT_GE(m["loops"].get<int>(), 1);
+  EXPECT_LT(m["ate_optimized_m"].get<double>(), m["ate_odometry_m"].get<double>());
+  EXPECT_LE(m["gt_points_inside_after"].get<long>(), m["gt_points_inside_before"].get<long>());
+  // On the revisit (frames 757-849 retrace frames 0-92) the loop pulls the drifted odometry back.
+  const std::string truth = dir_->file("seq/poses.txt");
+  const double odometry = mean_error(dir_->file("out/trajectory_odometry_kitti.txt"), truth, 757, 849);
+  const double optimised = mean_error(dir_->file("out/trajectory_optimized_kitti.txt"), truth, 757, 849);
+  EXPECT_GT(odometry, 1.0);  // the test means something only if the odometry has drifted
+  EXPECT_LT(optimised, 0.4 * odometry) << "odometry " << odometry << " m, optimised " << optimised << " m";
+}
+
+TEST_F(LoopSequence, MapIsUnderOnePercentOfTheRawScans) {
+  const auto raw = folder_bytes(dir_->file("seq/velodyne"));
+  const auto map = fs::file_size(dir_->file("out/map.topomap"));
+  EXPECT_LT(static_cast<double>(map), 0.01 * static_cast<double>(raw)) << map << " bytes vs " << raw;
+}
+
+TEST(EndToEnd, BadInputFailsWithoutOutput) {
+  topomap::testing::TempDir dir;
+  fs::create_directories(dir.path() / "seq" / "velodyne");
+  dir.write("seq/velodyne/000000.bin", std::string(17, '\0'));
+  EXPECT_NE(run("build " + dir.file("seq") + " --out " + dir.file("out")), 0);
+  EXPECT_FALSE(fs::exists(dir.file("out/map.topomap")));
+}
+
+}  // namespace
