@@ -3,3 +3,5 @@ topomap_add_test(test_world_layout SOURCES test_world_layout.cpp LIBS topomap_si
 topomap_add_test(test_trajectory SOURCES test_trajectory.cpp LIBS topomap_simulate)
 topomap_add_test(test_odometry_drift SOURCES test_odometry_drift.cpp LIBS topomap_simulate)
 topomap_add_test(test_simulator SOURCES test_simulator.cpp LIBS topomap_simulate topomap_io nlohmann_json::nlohmann_json)
+topomap_add_test(test_lidar SOURCES test_lidar.cpp LIBS topomap_simulate)
+topomap_add_test(test_surface_samples SOURCES test_surface_samples.cpp LIBS topomap_simulate topomap_io)

@@ -2,6 +2,8 @@
 // sensor height below the sensor, and a seed always gives the same world.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "tools/simulate/footprint.hpp"
 #include "tools/simulate/ground.hpp"
 #include "tools/simulate/path_samples.hpp"
@@ -95,6 +97,32 @@ TEST_F(LoopWorld, SameSeedSameWorldOtherSeedOtherWorld) {
   const World other = layout_world(poses, options, 43);
   ASSERT_FALSE(other.boxes.empty());
   EXPECT_NE(other.boxes.front().center_xy, world.boxes.front().center_xy);
+}
+
+TEST(KittiWorld, SensorIsTheKittiHeightAboveTheGroundExceptWhereTheTruthDisagreesWithItself) {
+  const std::string path = std::string(TOPOMAP_SHARED_DIR) + "/data/kitti/poses/00.txt";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (../shared absent)";
+  const io::Poses poses = kitti_trajectory(path, kitti00_calibration().T_cam0_velo, 0, 1700);
+  const WorldOptions options;
+  const World world = layout_world(poses, options, 1);
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    // KITTI's ground truth is 0.7-0.9 m higher on frames 113-203 than on their revisit 1563-1636, so one
+    // ground cannot lie 1.73 m below both passes: test the poses with no other pass within 10 m.
+    bool other_pass_near = false;
+    for (std::size_t j = 0; j < poses.size() && !other_pass_near; ++j) {
+      const std::size_t gap = i > j ? i - j : j - i;
+      other_pass_near =
+          gap > 100 && (poses[j].translation() - poses[i].translation()).head<2>().norm() < 10.0;
+    }
+    if (other_pass_near) continue;
+    const Eigen::Vector3d p = poses[i].translation();
+    const auto ground = world.ground.height_at(p.x(), p.y());
+    ASSERT_TRUE(ground.has_value()) << "frame " << i;
+    EXPECT_NEAR(p.z() - *ground, options.sensor_height, 0.1) << "frame " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1400u);
 }
 
 TEST(GroundHeightfield, InterpolatesOnTheTwoTrianglesOfEachCell) {

@@ -44,26 +44,25 @@ struct VertexEstimate {
 
 VertexEstimate estimate_vertex(const Eigen::Vector2d& xy, const std::vector<Eigen::Vector3d>& ground_points,
                                double smoothing) {
-  const double cutoff2 = 9.0 * smoothing * smoothing;
+  VertexEstimate estimate;
+  double nearest2 = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& g : ground_points)
+    nearest2 = std::min(nearest2, (g.head<2>() - xy).squaredNorm());
+  estimate.nearest_distance = std::sqrt(nearest2);
+  // Narrow near the path, so that the ground stays the sensor height below every pose even where two passes
+  // of a loop disagree in height; wider away from it, so that the gaps between streets are smooth.
+  const double sigma = std::max(smoothing, 0.5 * estimate.nearest_distance);
+  const double cutoff2 = 9.0 * sigma * sigma;
   double weight_sum = 0.0;
   double weighted_z = 0.0;
-  double nearest2 = std::numeric_limits<double>::infinity();
-  double nearest_z = 0.0;
   for (const Eigen::Vector3d& g : ground_points) {
     const double d2 = (g.head<2>() - xy).squaredNorm();
-    if (d2 < nearest2) {
-      nearest2 = d2;
-      nearest_z = g.z();
-    }
-    if (d2 < cutoff2) {
-      const double w = std::exp(-0.5 * d2 / (smoothing * smoothing));
-      weight_sum += w;
-      weighted_z += w * g.z();
-    }
+    if (d2 >= cutoff2) continue;
+    const double w = std::exp(-0.5 * d2 / (sigma * sigma));
+    weight_sum += w;
+    weighted_z += w * g.z();
   }
-  VertexEstimate estimate;
-  estimate.nearest_distance = std::sqrt(nearest2);
-  estimate.height = weight_sum > 1e-9 ? weighted_z / weight_sum : nearest_z;
+  estimate.height = weighted_z / weight_sum;  // the nearest point is always within the cutoff
   return estimate;
 }
 

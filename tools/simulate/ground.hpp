@@ -48,8 +48,9 @@ class GroundHeightfield {
 
 /// Ground beneath a vehicle: `ground_points` are world points directly under the sensor along the
 /// trajectory (sensor position minus its mounting height). Vertex heights are a Gaussian-weighted mean
-/// of those points' z (standard deviation `smoothing`), so the ground follows the road's slope without
-/// steps; cells farther than `radius` from every point are left out.
+/// of those points' z, with standard deviation max(`smoothing`, half the distance to the nearest point):
+/// the ground follows the road closely and is smooth between roads, without steps. Cells farther than
+/// `radius` from every point are left out.
 GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points, double radius,
                                           double cell_size, double smoothing);
 

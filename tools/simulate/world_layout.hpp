@@ -15,7 +15,7 @@ struct WorldOptions {
   double sensor_height = 1.73;      ///< lidar above the ground, as on the KITTI car
   double ground_radius = 110.0;     ///< ground exists within this distance of the path
   double ground_cell = 2.0;         ///< heightfield cell edge
-  double ground_smoothing = 8.0;    ///< std. deviation of the height smoothing along the path
+  double ground_smoothing = 2.0;    ///< std. deviation of the height smoothing at the path (grows away)
   double extension = 60.0;          ///< the path is extended straight on by this much at both ends
   double building_clearance = 8.0;  ///< no building closer to any point of the path
   double verge_clearance = 3.0;     ///< no pole, tree or car closer to the path
