@@ -7,6 +7,7 @@ add_library(topomap_polytope STATIC
   convex_hull.cpp
   convexify.cpp
   generate.cpp
+  hull_prefilter.cpp
   polytope.cpp
   qhull_hull.cpp
   redundancy.cpp

@@ -155,13 +155,13 @@ bool ConvexHull3::add_point(int start, const std::vector<Eigen::Vector3d>& p, do
     for (int q = faces_[f].head; q >= 0;) {
       const int next = next_[q];
       if (q != eye) {
+        int best_face = -1;
+        double best_d = tol;
         for (int nf : new_faces_) {
           const double d = faces_[nf].n.dot(p[q]) - faces_[nf].offset;
-          if (d > tol) {
-            assign(q, nf, d);
-            break;
-          }
+          if (d > best_d) best_d = d, best_face = nf;
         }
+        if (best_face >= 0) assign(q, best_face, best_d);
       }
       q = next;
     }
@@ -211,11 +211,45 @@ bool ConvexHull3::compute(const std::vector<Eigen::Vector3d>& points, double tol
     if (face.furthest < 0 && kept >= 0) face.furthest = kept;
   }
   collect(points.size());
+  edge_normals_.resize(triangles_.size());
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edge_normals_[t][k] = points[triangles_[t][k]].cross(points[triangles_[t][(k + 1) % 3]]);
   return true;
+}
+
+int ConvexHull3::locate(const Eigen::Vector3d& x, int start) const {
+  const int n = static_cast<int>(triangles_.size());
+  int t = (start >= 0 && start < n) ? start : 0;
+  // Walk towards the triangle whose three edge planes through the origin all have x on their inner side.
+  for (int step = 0; step < 64 + n / 4; ++step) {
+    const auto& e = edge_normals_[t];
+    int exit = -1;
+    double worst = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double side = e[k].dot(x);
+      if (side < worst) worst = side, exit = k;
+    }
+    if (exit < 0) return t;
+    t = neighbors_[t][exit];
+  }
+  int best = 0;
+  double best_ratio = -1e300;
+  for (int i = 0; i < n; ++i) {
+    const double ratio = normals_[i].dot(x) / offsets_[i];
+    if (ratio > best_ratio) best_ratio = ratio, best = i;
+  }
+  return best;
 }
 
 void ConvexHull3::collect(std::size_t n_points) {
   is_vertex_.assign(n_points, 0);
+  alive_index_.assign(faces_.size(), -1);
+  neighbors_.clear();
+  for (std::size_t i = 0; i < faces_.size(); ++i)
+    if (faces_[i].alive) alive_index_[i] = static_cast<int>(neighbors_.size()), neighbors_.push_back(faces_[i].nbr);
+  for (auto& nbr : neighbors_)
+    for (int& g : nbr) g = alive_index_[g];
   for (const Face& f : faces_) {
     if (!f.alive) continue;
     triangles_.push_back(f.v);

@@ -23,6 +23,11 @@ class ConvexHull3 {
   const std::vector<double>& offsets() const { return offsets_; }
   /// Indices of the points that are hull vertices, ascending.
   const std::vector<int>& vertices() const { return vertices_; }
+  /// Per triangle, the triangles across its edges v0v1, v1v2, v2v0.
+  const std::vector<std::array<int, 3>>& neighbors() const { return neighbors_; }
+  /// The triangle whose cone from the origin contains `direction` (the origin must be strictly inside the
+  /// hull), found by walking across edges from triangle `start`; a full scan if the walk stalls.
+  int locate(const Eigen::Vector3d& direction, int start) const;
   /// Eye points that could not be added because their visible region was not a disk (left out).
   int skipped_points() const { return skipped_; }
 
@@ -55,6 +60,9 @@ class ConvexHull3 {
   std::vector<int> new_faces_;
   std::vector<int> orphans_;
   std::vector<std::array<int, 3>> triangles_;
+  std::vector<std::array<int, 3>> neighbors_;
+  std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< v[k] x v[k+1]: the cone's side planes
+  std::vector<int> alive_index_;
   std::vector<Eigen::Vector3d> normals_;
   std::vector<double> offsets_;
   std::vector<int> vertices_;

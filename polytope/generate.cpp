@@ -9,6 +9,7 @@
 #include "polytope/chebyshev.hpp"
 #include "polytope/convexify.hpp"
 #include "polytope/face_geometry.hpp"
+#include "polytope/hull_prefilter.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/redundancy.hpp"
@@ -96,8 +97,11 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   if (options.hull == HullBackend::qhull) {
     ok = qhull_triangles(flipped_, triangles_);
   } else {
-    ok = hull_.compute(flipped_, options.hull_tolerance);
-    triangles_ = hull_.triangles();
+    hull_candidates(flipped_, options.hull_tolerance, aux_hull_, candidates_);
+    candidate_points_.clear();
+    for (int i : candidates_) candidate_points_.push_back(flipped_[i]);
+    ok = hull_.compute(candidate_points_, options.hull_tolerance);
+    for (const auto& c : hull_.triangles()) triangles_.push_back({candidates_[c[0]], candidates_[c[1]], candidates_[c[2]]});
   }
   if (!ok) throw std::logic_error("polytope: no 3D hull of the flipped points");
   // Hull vertices, by index, are the star polytope's vertices; its triangles are the hull's.

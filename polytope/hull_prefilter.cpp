@@ -1,0 +1,72 @@
+#include "polytope/hull_prefilter.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace topomap::polytope {
+
+namespace {
+
+/// Cell of direction x in a cube map with g x g cells per cube face.
+int cube_cell(const Eigen::Vector3d& x, int g) {
+  const Eigen::Vector3d a = x.cwiseAbs();
+  const int axis = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
+  const double inv = 1.0 / a[axis];
+  const double s = x[(axis + 1) % 3] * inv, t = x[(axis + 2) % 3] * inv;
+  const int i = std::min(g - 1, static_cast<int>((s + 1.0) * 0.5 * g));
+  const int j = std::min(g - 1, static_cast<int>((t + 1.0) * 0.5 * g));
+  const int face = 2 * axis + (x[axis] > 0.0 ? 1 : 0);
+  return (face * g + std::max(0, i)) * g + std::max(0, j);
+}
+
+}  // namespace
+
+void hull_candidates(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
+                     std::vector<int>& keep) {
+  const int n = static_cast<int>(points.size());
+  keep.clear();
+  auto keep_all = [&] {
+    keep.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) keep[i] = i;
+  };
+  if (n < 1000) return keep_all();
+  const int g = std::clamp(static_cast<int>(std::sqrt(n / 150.0)), 4, 24);
+  std::vector<int> farthest(static_cast<std::size_t>(6 * g * g), -1);
+  std::vector<double> radius(farthest.size(), -1.0);
+  std::vector<int> cell(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double r = points[i].squaredNorm();
+    if (!(r > 0.0)) return keep_all();
+    cell[i] = cube_cell(points[i], g);
+    if (r > radius[cell[i]]) radius[cell[i]] = r, farthest[cell[i]] = i;
+  }
+  std::vector<Eigen::Vector3d> sample;
+  std::vector<char> in_sample(static_cast<std::size_t>(n), 0);
+  for (int i : farthest)
+    if (i >= 0) sample.push_back(points[i]), in_sample[i] = 1;
+  if (!scratch.compute(sample, tolerance)) return keep_all();
+  for (double d : scratch.offsets())
+    if (!(d > tolerance)) return keep_all();
+  // Start each walk at the facet hit by the ray through its cell's centre: a step or two from the answer.
+  std::vector<int> start(farthest.size(), 0);
+  int facet = 0;
+  for (int face = 0; face < 6; ++face)
+    for (int i = 0; i < g; ++i)
+      for (int j = 0; j < g; ++j) {
+        Eigen::Vector3d centre;
+        centre[face / 2] = face % 2 ? 1.0 : -1.0;
+        centre[(face / 2 + 1) % 3] = (i + 0.5) * 2.0 / g - 1.0;
+        centre[(face / 2 + 2) % 3] = (j + 0.5) * 2.0 / g - 1.0;
+        facet = scratch.locate(centre, facet);
+        start[(face * g + i) * g + j] = facet;
+      }
+  for (int i = 0; i < n; ++i) {
+    if (!in_sample[i]) {
+      facet = scratch.locate(points[i], start[cell[i]]);
+      if (scratch.normals()[facet].dot(points[i]) - scratch.offsets()[facet] < -tolerance) continue;
+    }
+    keep.push_back(i);
+  }
+}
+
+}  // namespace topomap::polytope
