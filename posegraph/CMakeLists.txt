@@ -1,0 +1,19 @@
+# posegraph/: SE(3) and SE(2) pose-graph optimisation on Ceres, and the g2o interchange format.
+# Ceres stays inside this folder's .cpp files; the public headers use Eigen only.
+find_package(Ceres 2.1 REQUIRED)
+
+add_library(topomap_posegraph STATIC
+  pose_graph.cpp
+  information.cpp
+  g2o_error.cpp
+  edge_error.cpp
+  residuals.cpp
+  solver.cpp
+  initialise.cpp
+  g2o_line.cpp
+  g2o_reader.cpp
+  g2o_writer.cpp
+  false_loops.cpp
+  compare.cpp)
+target_include_directories(topomap_posegraph PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_warnings)

@@ -1,0 +1,10 @@
+# Unit tests of posegraph/, one file per component, and the real benchmark graphs of ../shared.
+topomap_add_test(test_posegraph_information SOURCES test_information.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_pose_graph SOURCES test_pose_graph.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_edge_error SOURCES test_edge_error.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_solver SOURCES test_solver.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_initialise SOURCES test_initialise.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_g2o_reader SOURCES test_g2o_reader.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_g2o_writer SOURCES test_g2o_writer.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_false_loops SOURCES test_false_loops.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_real_graphs SOURCES test_real_graphs.cpp LIBS topomap_posegraph)

@@ -1,0 +1,77 @@
+#include "posegraph/false_loops.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+
+#include "posegraph/compare.hpp"
+
+namespace topomap::posegraph {
+namespace {
+
+PoseGraph chain(int count) {
+  PoseGraph graph;
+  Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+  step.translation().x() = 1.0;
+  for (int i = 0; i < count; ++i) graph.add_node(i, Eigen::Isometry3d(Eigen::Translation3d(i, 0, 0)));
+  for (int i = 0; i + 1 < count; ++i) graph.add_odometry_edge(i, i + 1, step, Matrix6d::Identity() * (i + 1));
+  return graph;
+}
+
+TEST(FalseLoops, AddsTheFractionOfNewDistinctLoopEdges) {
+  PoseGraph graph = chain(101);
+  FalseLoopOptions options;
+  options.fraction = 0.1;
+  EXPECT_EQ(add_false_loops(graph, options), 10u);
+  ASSERT_EQ(graph.edges().size(), 110u);
+  std::set<std::pair<NodeId, NodeId>> pairs;
+  for (std::size_t k = 100; k < 110; ++k) {
+    const Edge& edge = graph.edges()[k];
+    EXPECT_EQ(edge.kind, EdgeKind::kLoop);
+    EXPECT_EQ(edge.loss.type, RobustLoss::Type::kCauchy);
+    EXPECT_NE(edge.from, edge.to);
+    EXPECT_GT(std::abs(edge.to - edge.from), 1);
+    EXPECT_LE(edge.T_from_to.translation().cwiseAbs().maxCoeff(), 1.0);  // median edge length
+    EXPECT_TRUE(pairs.insert({std::min(edge.from, edge.to), std::max(edge.from, edge.to)}).second);
+  }
+}
+
+TEST(FalseLoops, SameSeedSameLoops) {
+  PoseGraph a = chain(50), b = chain(50), c = chain(50);
+  FalseLoopOptions options;
+  options.fraction = 0.2;
+  add_false_loops(a, options);
+  add_false_loops(b, options);
+  options.seed = 2;
+  add_false_loops(c, options);
+  EXPECT_EQ(a.edges().back().from, b.edges().back().from);
+  EXPECT_TRUE(a.edges().back().T_from_to.isApprox(b.edges().back().T_from_to));
+  EXPECT_FALSE(a.edges().back().T_from_to.isApprox(c.edges().back().T_from_to));
+}
+
+TEST(FalseLoops, RejectsTinyGraphsAndBadFractions) {
+  PoseGraph tiny = chain(2);
+  EXPECT_THROW(add_false_loops(tiny, {}), std::invalid_argument);
+  PoseGraph graph = chain(10);
+  FalseLoopOptions options;
+  options.fraction = 1.5;
+  EXPECT_THROW(add_false_loops(graph, options), std::invalid_argument);
+}
+
+TEST(PoseDistance, MeasuresSharedNodes) {
+  PoseGraph a = chain(5), b = chain(5);
+  Eigen::Isometry3d moved = b.pose(4);
+  moved.translation().y() += 2.0;
+  moved.rotate(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
+  b.set_pose(4, moved);
+  const PoseDistance d = pose_distance(a, b);
+  EXPECT_EQ(d.nodes, 5u);
+  EXPECT_NEAR(d.max_translation, 2.0, 1e-12);
+  EXPECT_NEAR(d.rms_translation, std::sqrt(4.0 / 5.0), 1e-12);
+  EXPECT_NEAR(d.max_rotation, 0.1, 1e-12);
+  EXPECT_THROW(pose_distance(a, PoseGraph()), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace topomap::posegraph

@@ -1,0 +1,129 @@
+#include "posegraph/g2o_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "posegraph/g2o_error.hpp"
+#include "posegraph/information.hpp"
+#include "posegraph/se2.hpp"
+
+namespace topomap::posegraph {
+namespace {
+
+const std::string kIdentity21 = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1";
+
+PoseGraph parse(const std::string& text, const G2oReadOptions& options = {}) {
+  std::istringstream in(text);
+  return parse_g2o(in, "test.g2o", options);
+}
+
+/// The message of the G2oError thrown by parsing `text`, checking that it names the line.
+std::string error_of(const std::string& text, std::size_t line) {
+  try {
+    parse(text);
+  } catch (const G2oError& e) {
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.file(), "test.g2o");
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for: " << text;
+  return {};
+}
+
+TEST(G2oReader, ReadsSe3VerticesEdgesAndFix) {
+  const PoseGraph graph = parse(
+      "# comment\n"
+      "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n"
+      "\n"
+      "VERTEX_SE3:QUAT 1 1 2 3 0 0 0.7071067811865476 0.7071067811865476\n"
+      "VERTEX_SE3:QUAT 2 2 2 3 0 0 0 1\n"
+      "EDGE_SE3:QUAT 0 1 1 2 3 0 0 0 1 1 0.5 0 0 0 0 2 0 0 0 0 3 0 0 0 4 0 0 5 0 6\n"
+      "EDGE_SE3:QUAT 0 2 2 2 3 0 0 0 1" +
+      kIdentity21 +
+      "\n"
+      "FIX 1\n");
+  EXPECT_EQ(graph.dimension(), Dimension::kSE3);
+  ASSERT_EQ(graph.nodes().size(), 3u);
+  EXPECT_TRUE(graph.pose(1).translation().isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_NEAR(yaw_of(graph.pose(1)), M_PI / 2, 1e-12);
+  ASSERT_EQ(graph.edges().size(), 2u);
+  const Edge& first = graph.edges()[0];
+  EXPECT_EQ(first.kind, EdgeKind::kOdometry);
+  EXPECT_EQ(first.information(0, 1), 0.5);
+  EXPECT_EQ(first.information(1, 0), 0.5);
+  EXPECT_EQ(first.information(5, 5), 6.0);
+  EXPECT_EQ(first.information(3, 3), 4.0);
+  EXPECT_EQ(graph.edges()[1].kind, EdgeKind::kLoop);
+  EXPECT_TRUE(graph.is_held(1));
+  EXPECT_FALSE(graph.is_held(0));
+}
+
+TEST(G2oReader, ReadsSe2AndGivesLoopsTheLoss) {
+  G2oReadOptions options;
+  options.loop_loss = RobustLoss::cauchy(2.0);
+  const PoseGraph graph = parse(
+      "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0.5\nVERTEX_SE2 2 1 1 1.0\n"
+      "EDGE_SE2 0 1 1 0 0.5 10 1 2 20 3 30\nEDGE_SE2 1 2 0 1 0.5 1 0 0 1 0 1\nEDGE_SE2 2 0 0 0 0 1 0 0 1 0 "
+      "1\n",
+      options);
+  EXPECT_EQ(graph.dimension(), Dimension::kSE2);
+  EXPECT_NEAR(yaw_of(graph.pose(1)), 0.5, 1e-15);
+  Eigen::Matrix3d expected;
+  expected << 10, 1, 2, 1, 20, 3, 2, 3, 30;
+  EXPECT_EQ(se2_information(graph.edges()[0].information), expected);
+  EXPECT_EQ(graph.edges()[0].loss.type, RobustLoss::Type::kNone);
+  EXPECT_EQ(graph.edges()[2].kind, EdgeKind::kLoop);
+  EXPECT_EQ(graph.edges()[2].loss.type, RobustLoss::Type::kCauchy);
+}
+
+TEST(G2oReader, WithoutVerticesChainsTheEdges) {
+  const PoseGraph graph = parse(
+      "EDGE_SE2 0 1 1 0 1.5707963267948966 1 0 0 1 0 1\n"
+      "EDGE_SE2 1 2 1 0 0 1 0 0 1 0 1\n");
+  ASSERT_EQ(graph.nodes().size(), 3u);
+  EXPECT_TRUE(graph.pose(2).translation().isApprox(Eigen::Vector3d(1, 1, 0), 1e-12));
+  EXPECT_TRUE(graph.is_held(0));
+}
+
+TEST(G2oReader, BadLinesNameTheLine) {
+  const std::string v0 = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n";
+  const std::string v1 = "VERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n";
+  EXPECT_NE(error_of(v0 + "VERTEX_XY 1 2 3\n", 2).find("unsupported line type 'VERTEX_XY'"),
+            std::string::npos);
+  EXPECT_NE(error_of(v0 + "VERTEX_SE3:QUAT 1 1 2 3 0 0 0\n", 2).find("needs 8 values, found 7"),
+            std::string::npos);
+  EXPECT_NE(error_of(v0 + "VERTEX_SE3:QUAT 1 1 2 x 0 0 0 1\n", 2).find("'x' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of("\n\n" + v0 + "VERTEX_SE3:QUAT 1 nan 0 0 0 0 0 1\n", 4).find("not a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of(v0 + "VERTEX_SE3:QUAT 1.5 0 0 0 0 0 0 1\n", 2).find("not a vertex id"),
+            std::string::npos);
+  EXPECT_NE(error_of(v0 + "VERTEX_SE3:QUAT 1 0 0 0 0 0 0 0\n", 2).find("quaternion"), std::string::npos);
+  EXPECT_NE(error_of(v0 + v0, 2).find("defined twice"), std::string::npos);
+  EXPECT_NE(
+      error_of(v0 + v1 + "EDGE_SE3:QUAT 0 2 1 0 0 0 0 0 1" + kIdentity21 + "\n", 3).find("not in the graph"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of(v0 + v1 + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1" + " -1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n",
+               3)
+          .find("positive semi-definite"),
+      std::string::npos);
+  EXPECT_NE(error_of(v0 + "VERTEX_SE2 1 0 0 0\n", 2).find("mixed"), std::string::npos);
+  EXPECT_NE(error_of(v0 + "FIX 3\n", 2).find("does not exist"), std::string::npos);
+  EXPECT_NE(error_of(v0 + "FIX\n", 2).find("at least one"), std::string::npos);
+}
+
+TEST(G2oReader, DisconnectedEdgeOnlyFileAndMissingFileAreErrors) {
+  EXPECT_THROW(parse("EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\nEDGE_SE2 2 3 1 0 0 1 0 0 1 0 1\n"), G2oError);
+  try {
+    read_g2o("/nonexistent/graph.g2o");
+    ADD_FAILURE() << "no error";
+  } catch (const G2oError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/graph.g2o"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace topomap::posegraph

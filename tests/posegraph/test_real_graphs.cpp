@@ -1,0 +1,90 @@
+// The real and standard benchmark graphs of ../shared/data/posegraphs, solved from the files' own
+// vertices; reference chi2 values (g2o convention) from ../shared/data/README.md.
+#include <gtest/gtest.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "posegraph/edge_error.hpp"
+#include "posegraph/g2o_reader.hpp"
+#include "posegraph/g2o_writer.hpp"
+#include "posegraph/solver.hpp"
+
+namespace topomap::posegraph {
+namespace {
+
+std::string graph_path(const std::string& name) {
+  return std::string(TOPOMAP_SHARED_DIR) + "/data/posegraphs/" + name + ".g2o";
+}
+
+struct Reference {
+  std::string name;
+  std::size_t nodes;
+  std::size_t edges;
+  double chi2_final;
+};
+
+void PrintTo(const Reference& reference, std::ostream* out) {
+  *out << reference.name;
+}
+
+class RealGraph : public ::testing::TestWithParam<Reference> {};
+
+TEST_P(RealGraph, FinalChi2IsWithinOnePercentOfTheReference) {
+  const Reference& ref = GetParam();
+  const std::string path = graph_path(ref.name);
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph graph = read_g2o(path);
+  EXPECT_EQ(graph.nodes().size(), ref.nodes);
+  EXPECT_EQ(graph.edges().size(), ref.edges);
+  const SolveSummary summary = solve(graph);
+  EXPECT_TRUE(summary.usable) << summary.message;
+  EXPECT_NEAR(summary.chi2_final, ref.chi2_final, 0.01 * ref.chi2_final);
+  EXPECT_NEAR(chi2(graph), summary.chi2_final, 1e-12 * summary.chi2_final);
+}
+
+INSTANTIATE_TEST_SUITE_P(Benchmarks, RealGraph,
+                         ::testing::Values(Reference{"parking-garage", 1661, 6275, 1.2387},
+                                           Reference{"intel", 1728, 2512, 45.00},
+                                           Reference{"sphere2500", 2500, 4949, 727.15},
+                                           Reference{"city10000", 10000, 20687, 511.98}),
+                         [](const ::testing::TestParamInfo<Reference>& test) {
+                           std::string name = test.param.name;
+                           for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return name;
+                         });
+
+TEST(RealGraphs, ParkingGarageInitialChi2MatchesG2o) {
+  // A check of the chi2 convention that does not depend on the solver.
+  const std::string path = graph_path("parking-garage");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  EXPECT_NEAR(chi2(read_g2o(path)), 16720.02, 0.01);
+}
+
+TEST(RealGraphs, WritingAndReadingBackKeepsChi2) {
+  const std::string path = graph_path("intel");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph graph = read_g2o(path);
+  solve(graph);
+  std::stringstream text;
+  write_g2o(text, graph);
+  const PoseGraph back = parse_g2o(text, "intel (written)");
+  EXPECT_NEAR(chi2(back), chi2(graph), 1e-9 * chi2(graph));
+}
+
+TEST(RealGraphs, Torus3DReachesAtLeastThePublishedLocalMinimum) {
+  // About half a minute single-threaded: run with TOPOMAP_SLOW_TESTS=1.
+  if (std::getenv("TOPOMAP_SLOW_TESTS") == nullptr) GTEST_SKIP() << "slow (~30 s): set TOPOMAP_SLOW_TESTS=1";
+  const std::string path = graph_path("torus3D");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph graph = read_g2o(path);
+  const SolveSummary summary = solve(graph);
+  EXPECT_TRUE(summary.usable) << summary.message;
+  EXPECT_LT(summary.chi2_final, 27913.0 * 1.01);
+}
+
+}  // namespace
+}  // namespace topomap::posegraph
