@@ -145,6 +145,15 @@ void KeyframeManager::solve_and_deform() {
   for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));
   const ReprojectStats deform = reproject(map_, poses);
   stats_.deformation_points_inside += deform.points_inside;
+  for (PolytopeId id : deform.violated) {
+    PolytopeFailure failure;
+    if (regenerate_polytope(map_, id, config_, failure)) {
+      ++stats_.polytopes_repaired;
+    } else {
+      ++stats_.skipped["repair after deformation failed: polytope left with points inside"];
+      if (log_) log_("polytope " + std::to_string(id) + ": repair failed: " + failure.reason);
+    }
+  }
   const Keyframe& last = map_.keyframes.back();
   T_world_odom_ = last.T_world_keyframe * last.T_world_keyframe_odometry.inverse();
   update_connectivity(map_, config_.connectivity_min_depth);

@@ -25,7 +25,8 @@ struct MappingStats {
   std::size_t solves = 0;
   double solve_seconds = 0.0, polytope_seconds = 0.0, registration_seconds = 0.0;
   std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
-  std::size_t deformation_points_inside = 0;   ///< see ReprojectStats
+  std::size_t deformation_points_inside = 0;   ///< see ReprojectStats, before repair
+  std::size_t polytopes_repaired = 0;          ///< regenerated after a deformation left points inside
   std::map<std::string, std::size_t> skipped;  ///< reason -> count
 };
 

@@ -16,6 +16,7 @@ struct GeneratorInput {
   std::vector<Eigen::Vector3d> points;
   std::vector<PointRef> origin;
   std::size_t n_raw = 0;
+  bool raw_is_points_local = false;  ///< the "raw" points are the anchor's points_local themselves
 };
 
 GeneratorInput gather(const TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vector3d>& scan_local,
@@ -54,7 +55,7 @@ class RefTranslator {
 
   PointRef operator()(const polytope::PointRef& ref) {
     if (ref.kind == polytope::PointRef::Kind::box) return {PointRef::kBoxPoint, ref.index};
-    if (ref.index >= in_.n_raw) return in_.origin.at(ref.index);
+    if (ref.index >= in_.n_raw || in_.raw_is_points_local) return in_.origin.at(ref.index);
     auto [it, inserted] = raw_to_local_.try_emplace(ref.index, static_cast<std::uint32_t>(anchor_.points_local.size()));
     if (inserted) anchor_.points_local.push_back(in_.points[ref.index]);
     return {anchor_.id, it->second};
@@ -82,9 +83,10 @@ PlaneRef translate(const polytope::PlaneSource& source, RefTranslator& tr) {
 
 }  // namespace
 
-bool make_polytope(TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vector3d>& scan_local,
-                   const MappingConfig& config, MapPolytope& out, PolytopeFailure& failure) {
-  const GeneratorInput in = gather(map, anchor, scan_local, config);
+namespace {
+
+bool generate_into(TopoMap& map, KeyframeId anchor, const GeneratorInput& in, const MappingConfig& config,
+                   PolytopeId id, MapPolytope& out, PolytopeFailure& failure) {
   polytope::Options options;
   options.box.min = config.box_min;
   options.box.max = config.box_max;
@@ -100,7 +102,7 @@ bool make_polytope(TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vec
   Keyframe& kf = map.keyframes.at(anchor);
   RefTranslator translate_ref(in, kf);
   out = MapPolytope();
-  out.id = static_cast<PolytopeId>(map.polytopes.size());
+  out.id = id;
   out.anchor = anchor;
   out.box_min_local = config.box_min;
   out.box_max_local = config.box_max;
@@ -111,9 +113,26 @@ bool make_polytope(TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vec
     out.source_keyframes.push_back(static_cast<KeyframeId>(k));
   for (const auto& ref : result.star_vertices) out.star_vertices.push_back(translate_ref(ref));
   for (const auto& source : result.plane_sources) out.planes.push_back(translate(source, translate_ref));
-
   // The derived geometry comes from the references, exactly as after any later deformation.
   rebuild_polytope(map, out, PoseSet::optimised);
+  return true;
+}
+
+}  // namespace
+
+bool make_polytope(TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vector3d>& scan_local,
+                   const MappingConfig& config, MapPolytope& out, PolytopeFailure& failure) {
+  const GeneratorInput in = gather(map, anchor, scan_local, config);
+  return generate_into(map, anchor, in, config, static_cast<PolytopeId>(map.polytopes.size()), out, failure);
+}
+
+bool regenerate_polytope(TopoMap& map, PolytopeId id, const MappingConfig& config, PolytopeFailure& failure) {
+  const KeyframeId anchor = map.polytopes.at(id).anchor;
+  GeneratorInput in = gather(map, anchor, map.keyframes.at(anchor).points_local, config);
+  in.raw_is_points_local = true;
+  MapPolytope rebuilt;
+  if (!generate_into(map, anchor, in, config, id, rebuilt, failure)) return false;
+  map.polytopes[id] = std::move(rebuilt);
   return true;
 }
 

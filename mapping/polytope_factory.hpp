@@ -25,4 +25,10 @@ struct PolytopeFailure {
 bool make_polytope(TopoMap& map, KeyframeId anchor, const std::vector<Eigen::Vector3d>& scan_local,
                    const MappingConfig& config, MapPolytope& out, PolytopeFailure& failure);
 
+/// Generates polytope `id` again in place from what the map keeps (its anchor's points_local and its
+/// neighbour keyframes' points, under the current poses): the repair for a polytope drawn on several
+/// keyframes that a deformation left with points inside. Returns false and fills `failure` when the
+/// generator rejects the input; the polytope is then left as it was.
+bool regenerate_polytope(TopoMap& map, PolytopeId id, const MappingConfig& config, PolytopeFailure& failure);
+
 }  // namespace topomap::mapping

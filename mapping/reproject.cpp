@@ -35,7 +35,10 @@ ReprojectStats reproject(TopoMap& map, const io::Poses& T_world_keyframe) {
     if (polytope.source_keyframes.size() > 1) {
       const std::size_t inside = count_points_inside(map, polytope);
       stats.points_inside += inside;
-      stats.polytopes_violated += inside > 0 ? 1 : 0;
+      if (inside > 0) {
+        ++stats.polytopes_violated;
+        stats.violated.push_back(polytope.id);
+      }
     }
   }
   return stats;

@@ -15,6 +15,7 @@ struct ReprojectStats {
   /// (their keyframes moved relative to each other), and those points. Zero when polytopes draw on their
   /// anchor keyframe only: such a polytope moves rigidly with its keyframe and stays free.
   std::size_t polytopes_violated = 0, points_inside = 0;
+  std::vector<PolytopeId> violated;  ///< to repair (polytope_factory.hpp: regenerate_polytope)
 };
 
 /// Sets keyframe k's pose to T_world_keyframe[k], rebuilds every polytope (halfspaces, vertices, volume)

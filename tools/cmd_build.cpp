@@ -139,6 +139,7 @@ int run(const BuildOptions& opt) {
   metrics["registration_seconds"] = stats.registration_seconds;
   metrics["polytope_failures"] = stats.polytope_failures;
   metrics["deformation_points_inside"] = stats.deformation_points_inside;
+  metrics["polytopes_repaired"] = stats.polytopes_repaired;
   metrics["skipped"] = stats.skipped;
   metrics["interrupted"] = g_interrupted.load();
   double volume = 0.0;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
 
 namespace topomap::mapping {
@@ -30,8 +31,9 @@ struct CorridorRun {
   MappingConfig config;
   std::unique_ptr<KeyframeManager> manager;
 
-  CorridorRun() {
+  explicit CorridorRun(int neighbour_keyframes = 0) {
     config.loop_closure = false;
+    config.neighbour_keyframes = neighbour_keyframes;
     manager = std::make_unique<KeyframeManager>(config);
     for (int i = 0; i <= 100; ++i) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -98,6 +100,31 @@ TEST(KeyframeManager, DeformationMovesPolytopesWithTheirKeyframes) {
     // Free of the wall points as its keyframe saw them, moved with it.
     const Keyframe& kf = map.keyframes[a.anchor];
     for (const auto& p : kf.points_local) ASSERT_FALSE(b.contains(kf.T_world_keyframe * p, -1e-6));
+  }
+}
+
+TEST(KeyframeManager, NonRigidDeformationIsFoundAndRepaired) {
+  CorridorRun run(2);  // polytopes draw on their keyframe and the two before it
+  TopoMap map = run.manager->map();
+  io::Poses poses;
+  for (const auto& kf : map.keyframes) {
+    Eigen::Isometry3d T = kf.T_world_keyframe;  // every other keyframe 0.6 m sideways: walls disagree
+    if (kf.id % 2) T.translation().y() += 0.6;
+    poses.push_back(T);
+  }
+  const ReprojectStats stats = reproject(map, poses);
+  ASSERT_GT(stats.polytopes_violated, 0u);
+  for (PolytopeId id : stats.violated) {
+    PolytopeFailure failure;
+    ASSERT_TRUE(regenerate_polytope(map, id, run.config, failure)) << failure.reason;
+  }
+  for (const auto& polytope : map.polytopes) {
+    EXPECT_GT(polytope.volume_m3, 10.0);
+    for (KeyframeId k : polytope.source_keyframes) {
+      const Keyframe& kf = map.keyframes[k];
+      for (const auto& p : kf.points_local)
+        ASSERT_FALSE(polytope.contains(kf.T_world_keyframe * p, -1e-9)) << "polytope " << polytope.id;
+    }
   }
 }
 
