@@ -1,0 +1,102 @@
+// Benchmark of polytope::generate on the four scenes of ../shared/bench/polytope and the six real KITTI
+// scans of ../shared/data/kitti/scans_6frames: volume, planes, points inside, repairs and the median
+// wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
+//   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR]
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "io/cloud_file.hpp"
+#include "polytope/polytope.hpp"
+
+namespace {
+
+namespace poly = topomap::polytope;
+
+struct Scene {
+  std::string name;
+  std::vector<Eigen::Vector3d> points;
+  poly::Box box;
+};
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::vector<Scene> load_scenes(const std::string& shared) {
+  std::vector<Scene> scenes;
+  for (const char* name : {"sphere", "cuboid", "cross", "room"}) {
+    Scene s{name, topomap::io::read_xyz(shared + "/bench/polytope/" + name + ".xyz").points, {}};
+    if (s.name == "room") s.box.min.z() = -1.5, s.box.max.z() = 1.5;
+    scenes.push_back(std::move(s));
+  }
+  for (int frame = 0; frame < 6; ++frame) {
+    char file[64];
+    std::snprintf(file, sizeof file, "/data/kitti/scans_6frames/velodyne/%06d.bin", frame);
+    Scene s{"kitti " + std::to_string(frame), {}, {}};
+    s.box.min.z() = -1.5, s.box.max.z() = 1.5;
+    for (const auto& p : topomap::io::read_kitti_bin(shared + file).points)  // in the box, beyond 0.5 m
+      if (p.norm() >= 0.5 && (p.array() >= s.box.min.array()).all() && (p.array() <= s.box.max.array()).all())
+        s.points.push_back(p);
+    scenes.push_back(std::move(s));
+  }
+  return scenes;
+}
+
+std::size_t points_inside(const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points) {
+  std::size_t n = 0;
+  for (const auto& x : points) n += ((p.A * x - p.b).array() < -1e-9).all() ? 1 : 0;
+  return n;
+}
+
+void run(const Scene& scene, poly::Options options, int repeat) {
+  for (poly::HullBackend backend : {poly::HullBackend::quickhull, poly::HullBackend::qhull}) {
+    options.box = scene.box;
+    options.hull = backend;
+    std::vector<double> wall, cpu;
+    poly::Polytope result;
+    for (int r = 0; r < repeat; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = thread_cpu_ms();
+      result = poly::generate(scene.points, Eigen::Vector3d::Zero(), options);
+      cpu.push_back(thread_cpu_ms() - cpu_start);
+      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::printf("| %-8s | %6zu | %-9s | %8.1f | %4zu | %4zu | %zu | %4zu | %7.3f | %7.3f |\n", scene.name.c_str(),
+                scene.points.size(), backend == poly::HullBackend::qhull ? "qhull" : "quickhull", result.volume(),
+                result.plane_count(), result.counts.star_vertices, points_inside(result, scene.points),
+                result.counts.repaired_violations, median(wall), median(cpu));
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 51;
+  std::string shared = TOPOMAP_SHARED_DIR;
+  poly::Options options;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
+    if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
+    if (!std::strcmp(argv[i], "--mode")) options.mode = std::strcmp(argv[i + 1], "large") ? poly::Mode::paper : poly::Mode::large;
+  }
+  const std::vector<Scene> scenes = load_scenes(shared);
+  std::printf("mode %s, %d runs per row, median times\n\n", options.mode == poly::Mode::large ? "large" : "paper",
+              repeat);
+  std::printf("| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | cpu ms |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Scene& s : scenes) run(s, options, repeat);
+  return 0;
+}
