@@ -3,6 +3,7 @@
 /// The vehicle's path resampled by distance, with a spatial index answering "how far is the road?".
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -32,11 +33,12 @@ class PathIndex {
   double distance_to_path(const Footprint& footprint, double limit) const;
 
  private:
-  std::int64_t key(int ix, int iy) const {
-    return (static_cast<std::int64_t>(ix) << 32) ^ (iy & 0xffffffffLL);
+  static std::uint64_t key(int ix, int iy) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+           static_cast<std::uint32_t>(iy);
   }
   double cell_;
-  std::unordered_map<std::int64_t, std::vector<Eigen::Vector2d>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> cells_;
 };
 
 }  // namespace topomap::simulate

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 
 #include "tools/simulate/path_samples.hpp"
@@ -49,22 +48,84 @@ class Placer {
   std::vector<Footprint> placed_;
 };
 
-/// Walks along one side of the path (side = +1 left, -1 right), calling `propose(sample, side, rng)` at
-/// distances drawn by `spacing(rng)`.
-void walk_side(const std::vector<PathSample>& path, double side, Rng rng,
-               const std::function<double(Rng&)>& spacing,
-               const std::function<void(const PathSample&, double, Rng&)>& propose) {
-  for (double s = rng.uniform(0.0, 10.0); s < static_cast<double>(path.size()) * kStep; s += spacing(rng)) {
-    propose(path[static_cast<std::size_t>(s / kStep)], side, rng);
-  }
-}
-
 Footprint beside(const PathSample& at, double side, double offset, double along, double across) {
   Footprint f;
   f.center = at.position.head<2>() + side * offset * at.left();
   f.half_size = Eigen::Vector2d(0.5 * along, 0.5 * across);
   f.yaw = std::atan2(at.tangent.y(), at.tangent.x());
   return f;
+}
+
+/// Everything a proposal needs: where objects may go and where they are recorded.
+struct Site {
+  Placer& placer;
+  World& world;
+  const WorldOptions& options;
+  double ground_at(const Eigen::Vector2d& xy) const { return *world.ground.height_at(xy.x(), xy.y()); }
+};
+
+/// A row of buildings set back from the road, with occasional open lots.
+double building_spacing(Rng& r) {
+  return r.chance(0.15) ? r.uniform(25.0, 45.0) : r.uniform(12.0, 28.0);
+}
+void propose_building(const PathSample& at, double side, Rng& r, Site& site) {
+  const double along = r.uniform(10.0, 26.0), across = r.uniform(8.0, 20.0);
+  const double height = r.uniform(4.0, 20.0);
+  const Footprint f = beside(at, side, r.uniform(9.0, 14.0) + 0.5 * across, along, across);
+  if (!site.placer.try_place(f, site.options.building_clearance)) return;
+  const double base = *site.placer.lowest_ground(f) - 0.5;
+  site.world.boxes.push_back({SurfaceLabel::building, f.center,
+                              Eigen::Vector3d(along, across, height + site.ground_at(f.center) - base), f.yaw,
+                              base});
+}
+
+/// Cars parked at the kerb.
+double car_spacing(Rng& r) {
+  return r.uniform(6.0, 14.0);
+}
+void propose_car(const PathSample& at, double side, Rng& r, Site& site) {
+  if (!r.chance(0.35)) return;
+  const Footprint f = beside(at, side, r.uniform(3.6, 4.2), 4.4, 1.8);
+  if (!site.placer.try_place(f, site.options.verge_clearance - 0.9)) return;
+  const double base = *site.placer.lowest_ground(f) - 0.2;
+  site.world.boxes.push_back({SurfaceLabel::car, f.center,
+                              Eigen::Vector3d(4.4, 1.8, 1.5 + site.ground_at(f.center) - base), f.yaw, base});
+}
+
+/// Street lights and sign posts on the verge.
+double pole_spacing(Rng& r) {
+  return r.uniform(18.0, 35.0);
+}
+void propose_pole(const PathSample& at, double side, Rng& r, Site& site) {
+  const double radius = r.uniform(0.08, 0.2);
+  const Footprint f = beside(at, side, r.uniform(4.5, 6.0), 2 * radius, 2 * radius);
+  if (!site.placer.try_place(f, site.options.verge_clearance)) return;
+  site.world.poles.push_back({f.center, radius, r.uniform(4.0, 9.0) + 0.3, site.ground_at(f.center) - 0.3});
+}
+
+/// Trees behind the verge, crowns clear of the road.
+double tree_spacing(Rng& r) {
+  return r.uniform(5.0, 12.0);
+}
+void propose_tree(const PathSample& at, double side, Rng& r, Site& site) {
+  if (!r.chance(0.6)) return;
+  const double crown = r.uniform(1.5, 3.0);
+  const Footprint f = beside(at, side, r.uniform(5.5, 8.0) + crown, 2 * crown, 2 * crown);
+  if (!site.placer.try_place(f, site.options.verge_clearance)) return;
+  site.world.trees.push_back({f.center, r.uniform(0.15, 0.3), crown + r.uniform(1.5, 3.5) + 0.3, crown,
+                              site.ground_at(f.center) - 0.3});
+}
+
+using Spacing = double (*)(Rng&);
+using Propose = void (*)(const PathSample&, double, Rng&, Site&);
+
+/// Walks along one side of the path (side = +1 left, -1 right), proposing an object at distances drawn by
+/// `spacing`.
+void walk_side(const std::vector<PathSample>& path, double side, Rng rng, Spacing spacing, Propose propose,
+               Site& site) {
+  for (double s = rng.uniform(0.0, 10.0); s < static_cast<double>(path.size()) * kStep; s += spacing(rng)) {
+    propose(path[static_cast<std::size_t>(s / kStep)], side, rng, site);
+  }
 }
 
 }  // namespace
@@ -79,54 +140,15 @@ World layout_world(const io::Poses& T_world_lidar, const WorldOptions& options, 
   world.ground = ground_under_trajectory(ground_points, options.ground_radius, options.ground_cell,
                                          options.ground_smoothing);
   Placer placer(world, path, options);
+  Site site{placer, world, options};
+  // Big things first, so that they get their places; each walk has its own random stream.
   std::uint64_t stream = 0;
+  for (double side : {1.0, -1.0})
+    walk_side(path, side, Rng::stream(seed, ++stream), building_spacing, propose_building, site);
   for (double side : {1.0, -1.0}) {
-    walk_side(
-        path, side, Rng::stream(seed, ++stream),
-        [](Rng& r) { return r.chance(0.15) ? r.uniform(25.0, 45.0) : r.uniform(12.0, 28.0); },
-        [&](const PathSample& at, double sd, Rng& r) {
-          const double along = r.uniform(10.0, 26.0), across = r.uniform(8.0, 20.0);
-          const double height = r.uniform(4.0, 20.0);
-          const Footprint f = beside(at, sd, r.uniform(9.0, 14.0) + 0.5 * across, along, across);
-          if (!placer.try_place(f, options.building_clearance)) return;
-          const double base = *placer.lowest_ground(f) - 0.5;
-          const double centre_ground = *world.ground.height_at(f.center.x(), f.center.y());
-          world.boxes.push_back({SurfaceLabel::building, f.center,
-                                 Eigen::Vector3d(along, across, height + centre_ground - base), f.yaw, base});
-        });
-  }
-  for (double side : {1.0, -1.0}) {
-    walk_side(
-        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(6.0, 14.0); },
-        [&](const PathSample& at, double sd, Rng& r) {
-          if (!r.chance(0.35)) return;
-          const Footprint f = beside(at, sd, r.uniform(3.6, 4.2), 4.4, 1.8);
-          if (!placer.try_place(f, options.verge_clearance - 0.9)) return;
-          const double base = *placer.lowest_ground(f) - 0.2;
-          const double centre_ground = *world.ground.height_at(f.center.x(), f.center.y());
-          world.boxes.push_back({SurfaceLabel::car, f.center,
-                                 Eigen::Vector3d(4.4, 1.8, 1.5 + centre_ground - base), f.yaw, base});
-        });
-    walk_side(
-        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(18.0, 35.0); },
-        [&](const PathSample& at, double sd, Rng& r) {
-          const double radius = r.uniform(0.08, 0.2);
-          const Footprint f = beside(at, sd, r.uniform(4.5, 6.0), 2 * radius, 2 * radius);
-          if (!placer.try_place(f, options.verge_clearance)) return;
-          const double ground = *world.ground.height_at(f.center.x(), f.center.y());
-          world.poles.push_back({f.center, radius, r.uniform(4.0, 9.0) + 0.3, ground - 0.3});
-        });
-    walk_side(
-        path, side, Rng::stream(seed, ++stream), [](Rng& r) { return r.uniform(5.0, 12.0); },
-        [&](const PathSample& at, double sd, Rng& r) {
-          if (!r.chance(0.6)) return;
-          const double crown = r.uniform(1.5, 3.0);
-          const Footprint f = beside(at, sd, r.uniform(5.5, 8.0) + crown, 2 * crown, 2 * crown);
-          if (!placer.try_place(f, options.verge_clearance)) return;
-          const double ground = *world.ground.height_at(f.center.x(), f.center.y());
-          world.trees.push_back(
-              {f.center, r.uniform(0.15, 0.3), crown + r.uniform(1.5, 3.5) + 0.3, crown, ground - 0.3});
-        });
+    walk_side(path, side, Rng::stream(seed, ++stream), car_spacing, propose_car, site);
+    walk_side(path, side, Rng::stream(seed, ++stream), pole_spacing, propose_pole, site);
+    walk_side(path, side, Rng::stream(seed, ++stream), tree_spacing, propose_tree, site);
   }
   return world;
 }
