@@ -1,5 +1,6 @@
 #include "mapping/correlative_match.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -20,8 +21,9 @@ std::vector<Eigen::Vector2d> occupied_cells(const std::vector<Eigen::Vector3d>& 
   return out;
 }
 
-/// A dense occupancy raster of the target, dilated by one cell so that a source cell that falls next to
-/// a target cell still counts (the grid discretises both clouds).
+/// A dense occupancy raster of the target: 2 on a target cell, 1 next to one, so that a source cell that
+/// falls beside a target cell (both clouds are discretised) still counts, but less than an exact hit,
+/// which keeps the best alignment unique instead of a plateau one cell wide.
 class HitGrid {
  public:
   HitGrid(const std::vector<Eigen::Vector2d>& cells, double cell, double margin) : cell_(cell) {
@@ -34,19 +36,23 @@ class HitGrid {
     for (const auto& c : cells) {
       const int ix = index_x(c.x()), iy = index_y(c.y());
       for (int dx = -1; dx <= 1; ++dx)
-        for (int dy = -1; dy <= 1; ++dy) set(ix + dx, iy + dy);
+        for (int dy = -1; dy <= 1; ++dy) set(ix + dx, iy + dy, dx == 0 && dy == 0 ? 2 : 1);
     }
   }
-  bool hit(const Eigen::Vector2d& p) const {
+  /// 0, 1 or 2 (see the class comment).
+  int hit(const Eigen::Vector2d& p) const {
     const int ix = index_x(p.x()), iy = index_y(p.y());
-    return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_ && hit_[static_cast<std::size_t>(iy) * nx_ + ix];
+    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return 0;
+    return hit_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
   }
 
  private:
   int index_x(double x) const { return static_cast<int>(std::floor((x - origin_.x()) / cell_)); }
   int index_y(double y) const { return static_cast<int>(std::floor((y - origin_.y()) / cell_)); }
-  void set(int ix, int iy) {
-    if (ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_) hit_[static_cast<std::size_t>(iy) * nx_ + ix] = 1;
+  void set(int ix, int iy, char weight) {
+    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return;
+    char& h = hit_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+    h = std::max(h, weight);
   }
   double cell_;
   Eigen::Vector2d origin_;
@@ -75,8 +81,9 @@ Pose2 search(const std::vector<Eigen::Vector2d>& source, const HitGrid& grid, co
       for (int iy = -n_xy; iy <= n_xy; ++iy) {
         const Eigen::Vector2d t(centre.x + ix * cell, centre.y + iy * cell);
         int hits = 0;
-        for (const auto& p : rotated) hits += grid.hit(p + t) ? 1 : 0;
-        const double score = static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(source.size(), 1));
+        for (const auto& p : rotated) hits += grid.hit(p + t);
+        const double score =
+            0.5 * static_cast<double>(hits) / static_cast<double>(std::max<std::size_t>(source.size(), 1));
         if (score > best.score) best = {t.x(), t.y(), yaw, score};
       }
   }

@@ -19,7 +19,7 @@ struct CorrelativeOptions {
 
 struct CorrelativeResult {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
-  double score = 0.0;         ///< fraction of the source's occupied cells that land on target cells
+  double score = 0.0;  ///< in [0, 1]: 1 when every source cell lands on a target cell, 1/2 for beside one
   std::size_t source_cells = 0;
 };
 
