@@ -15,3 +15,11 @@ target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGI
                                               ${PCL_FILTERS_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
 # GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+
+# Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).
+if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_map_query.cpp)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_map_query bench/bench_map_query.cpp)
+  target_include_directories(bench_map_query PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+endif()

@@ -17,12 +17,8 @@ std::uint64_t checksum(const char* data, std::size_t bytes);
 class ByteWriter {
  public:
   void u8(std::uint8_t v) { out_.push_back(static_cast<char>(v)); }
-  void u32(std::uint32_t v) {
-    for (int s = 0; s < 32; s += 8) u8(static_cast<std::uint8_t>(v >> s));
-  }
-  void u64(std::uint64_t v) {
-    for (int s = 0; s < 64; s += 8) u8(static_cast<std::uint8_t>(v >> s));
-  }
+  void u32(std::uint32_t v) { little_endian(v); }
+  void u64(std::uint64_t v) { little_endian(v); }
   void f64(double v) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
@@ -36,6 +32,16 @@ class ByteWriter {
   std::string& data() { return out_; }
 
  private:
+  template <typename T>
+  void little_endian(T v) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &v, sizeof(T));
+    out_.append(bytes, sizeof(T));
+#else
+    for (std::size_t k = 0; k < sizeof(T); ++k) u8(static_cast<std::uint8_t>(v >> (8 * k)));
+#endif
+  }
   std::string out_;
 };
 
@@ -49,20 +55,8 @@ class ByteReader {
     need(1);
     return static_cast<std::uint8_t>(data_[offset_++]);
   }
-  std::uint32_t u32() {
-    need(4);
-    std::uint32_t v = 0;
-    for (int s = 0; s < 32; s += 8)
-      v |= static_cast<std::uint32_t>(static_cast<std::uint8_t>(data_[offset_++])) << s;
-    return v;
-  }
-  std::uint64_t u64() {
-    need(8);
-    std::uint64_t v = 0;
-    for (int s = 0; s < 64; s += 8)
-      v |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(data_[offset_++])) << s;
-    return v;
-  }
+  std::uint32_t u32() { return little_endian<std::uint32_t>(); }
+  std::uint64_t u64() { return little_endian<std::uint64_t>(); }
   double f64() {
     const std::uint64_t bits = u64();
     double v = 0.0;
@@ -73,6 +67,19 @@ class ByteReader {
   const std::string& file() const { return file_; }
 
  private:
+  template <typename T>
+  T little_endian() {
+    need(sizeof(T));
+    T v = 0;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    std::memcpy(&v, data_.data() + offset_, sizeof(T));
+#else
+    for (std::size_t k = 0; k < sizeof(T); ++k)
+      v |= static_cast<T>(static_cast<std::uint8_t>(data_[offset_ + k])) << (8 * k);
+#endif
+    offset_ += sizeof(T);
+    return v;
+  }
   void need(std::size_t n) const {
     if (end_ - offset_ < n) {
       throw io::IoError::at_byte(file_, offset_,

@@ -41,19 +41,19 @@ ByteReader Decoder::records(Block b, std::uint64_t first, std::uint64_t count) c
   return ByteReader(bytes_, begin, begin + count * kRecordBytes[b], name_);
 }
 
-double Decoder::real(ByteReader& r, const std::string& where) const {
+double Decoder::real(ByteReader& r, const Where& where) const {
   const double v = r.f64();
   if (!std::isfinite(v)) fail(r.offset() - 8, where, "number is not finite (" + std::to_string(v) + ")");
   return v;
 }
 
-Eigen::Vector3d Decoder::vector3(ByteReader& r, const std::string& where) const {
+Eigen::Vector3d Decoder::vector3(ByteReader& r, const Where& where) const {
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) v(i) = real(r, where);
   return v;
 }
 
-Eigen::Isometry3d Decoder::pose(ByteReader& r, const std::string& where) const {
+Eigen::Isometry3d Decoder::pose(ByteReader& r, const Where& where) const {
   const std::size_t offset = r.offset();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (int row = 0; row < 3; ++row)
@@ -165,7 +165,7 @@ void Decoder::read_keyframes(TopoMap& map) {
   std::uint64_t next_point = 0;
   map.keyframes.resize(blocks_[kKeyframes].records);
   for (std::size_t k = 0; k < map.keyframes.size(); ++k) {
-    const std::string where = "keyframe " + std::to_string(k);
+    const Where where{"keyframe", k};
     Keyframe& kf = map.keyframes[k];
     const std::size_t start = r.offset();
     kf.id = r.u32();
@@ -180,12 +180,12 @@ void Decoder::read_keyframes(TopoMap& map) {
                ", block has " + std::to_string(blocks_[kPoints].records) + ")");
     }
     next_point += count;
-    kf.time = real(r, where + " time");
-    kf.T_world_keyframe_odometry = pose(r, where + " odometry pose");
-    kf.T_world_keyframe = pose(r, where + " optimised pose");
+    kf.time = real(r, where("time"));
+    kf.T_world_keyframe_odometry = pose(r, where("odometry pose"));
+    kf.T_world_keyframe = pose(r, where("optimised pose"));
     ByteReader points = records(kPoints, first, count);
     kf.points_local.resize(count);
-    for (Eigen::Vector3d& p : kf.points_local) p = vector3(points, where + " point");
+    for (Eigen::Vector3d& p : kf.points_local) p = vector3(points, where("point"));
   }
   if (next_point != blocks_[kPoints].records) {
     fail(blocks_[kPoints].begin, "block points", "holds points no keyframe owns");
@@ -196,7 +196,7 @@ void Decoder::read_edges(TopoMap& map) {
   ByteReader r = records(kEdges, 0, blocks_[kEdges].records);
   map.edges.resize(blocks_[kEdges].records);
   for (std::size_t k = 0; k < map.edges.size(); ++k) {
-    const std::string where = "edge " + std::to_string(k);
+    const Where where{"edge", k};
     OverlapEdge& e = map.edges[k];
     const std::size_t start = r.offset();
     e.i = r.u32();
@@ -206,9 +206,9 @@ void Decoder::read_edges(TopoMap& map) {
            "joins polytopes " + std::to_string(e.i) + " and " + std::to_string(e.j) + " (map has " +
                std::to_string(map.polytopes.size()) + ")");
     }
-    e.depth = real(r, where + " depth");
+    e.depth = real(r, where("depth"));
     if (!(e.depth > 0.0)) fail(start + 8, where, "depth " + std::to_string(e.depth) + " is not positive");
-    e.point_world = vector3(r, where + " point");
+    e.point_world = vector3(r, where("point"));
     const double tolerance = 1e-6 * (1.0 + e.point_world.norm());
     if (!map.polytopes[e.i].contains(e.point_world, tolerance) ||
         !map.polytopes[e.j].contains(e.point_world, tolerance)) {

@@ -12,7 +12,7 @@ const char* const kRangeNames[5] = {"box points", "source keyframes", "star vert
 }  // namespace
 
 PointRef Decoder::point_ref(ByteReader& r, const TopoMap& map, const MapPolytope& p,
-                            const std::string& where) const {
+                            const Where& where) const {
   const std::size_t start = r.offset();
   PointRef ref;
   ref.keyframe = r.u32();
@@ -39,7 +39,7 @@ void Decoder::read_polytopes(TopoMap& map) {
   ByteReader r = records(kPolytopes, 0, blocks_[kPolytopes].records);
   map.polytopes.resize(blocks_[kPolytopes].records);
   for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
-    const std::string where = "polytope " + std::to_string(k);
+    const Where where{"polytope", k};
     MapPolytope& p = map.polytopes[k];
     const std::size_t start = r.offset();
     p.id = r.u32();
@@ -50,18 +50,18 @@ void Decoder::read_polytopes(TopoMap& map) {
            "anchor keyframe " + std::to_string(p.anchor) + " out of range (" +
                std::to_string(map.keyframes.size()) + " keyframes)");
     }
-    p.margin = real(r, where + " margin");
+    p.margin = real(r, where("margin"));
     if (p.margin < 0.0) fail(start + 8, where, "negative margin");
     for (Eigen::Vector3d* v :
          {&p.query_local, &p.box_min_local, &p.box_max_local, &p.interior_world, &p.aabb_min, &p.aabb_max}) {
-      *v = vector3(r, where);
+      *v = vector3(r, where("geometry"));
     }
     if ((p.box_min_local.array() > p.box_max_local.array()).any())
       fail(start + 40, where, "box min exceeds box max");
     if ((p.aabb_min.array() > p.aabb_max.array()).any())
       fail(start + 112, where, "aabb min exceeds aabb max");
-    p.interior_depth = real(r, where + " interior depth");
-    p.volume_m3 = real(r, where + " volume");
+    p.interior_depth = real(r, where("interior depth"));
+    p.volume_m3 = real(r, where("volume"));
     if (!(p.interior_depth > 0.0) || !(p.volume_m3 > 0.0)) {
       fail(start + 160, where,
            "empty polytope (depth " + std::to_string(p.interior_depth) + " m, volume " +
@@ -94,7 +94,7 @@ void Decoder::read_polytopes(TopoMap& map) {
 }
 
 void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
-                                  const std::array<std::uint64_t, 5>& counts, const std::string& where) {
+                                  const std::array<std::uint64_t, 5>& counts, const Where& where) {
   auto take = [&](std::size_t range) {
     const Block block = kPolytopeRanges[range];
     ByteReader reader = records(block, next_record_[block], counts[range]);
@@ -103,7 +103,7 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
   };
   ByteReader box = take(0);
   p.box_points_local.resize(counts[0]);
-  for (Eigen::Vector3d& v : p.box_points_local) v = vector3(box, where + " box point");
+  for (Eigen::Vector3d& v : p.box_points_local) v = vector3(box, where("box point"));
   ByteReader sources = take(1);
   p.source_keyframes.resize(counts[1]);
   for (KeyframeId& id : p.source_keyframes) {
@@ -112,7 +112,7 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
   }
   ByteReader star = take(2);
   p.star_vertices.resize(counts[2]);
-  for (PointRef& ref : p.star_vertices) ref = point_ref(star, map, p, where + " star vertex");
+  for (PointRef& ref : p.star_vertices) ref = point_ref(star, map, p, where("star vertex"));
   const std::uint64_t first_plane = next_record_[kPlaneRefs];
   ByteReader planes = take(3);
   ByteReader halfspaces = records(kHalfspaces, first_plane, counts[3]);
@@ -120,7 +120,7 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
   p.A_world.resize(static_cast<Eigen::Index>(counts[3]), 3);
   p.b_world.resize(static_cast<Eigen::Index>(counts[3]));
   for (std::size_t k = 0; k < p.planes.size(); ++k) {
-    const std::string at = where + " plane " + std::to_string(k);
+    const Where at = where.at("plane", k);
     PlaneRef& plane = p.planes[k];
     const std::size_t start = planes.offset();
     const std::uint8_t kind = planes.u8(), face = planes.u8(), at_margin = planes.u8(),
@@ -142,22 +142,21 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
     for (std::size_t slot = 0; slot < 4; ++slot) {  // unused slots may hold anything (written as 0, 0)
       const bool used = slot < 3 ? plane.kind == PlaneRef::Kind::facet : offset_ref_used(plane);
       ByteReader at_slot(bytes_, start + 4 + 8 * slot, start + 12 + 8 * slot, name_);
-      if (used) point_ref(at_slot, map, p, at + " reference " + std::to_string(slot));
+      if (used) point_ref(at_slot, map, p, at("reference", slot));
     }
-    const Eigen::Vector3d n = vector3(halfspaces, at + " normal");
+    const Eigen::Vector3d n = vector3(halfspaces, at("normal"));
     if (std::abs(n.norm() - 1.0) > kUnitTolerance) {
       fail(halfspaces.offset() - 24, at, "normal has length " + std::to_string(n.norm()) + ", not 1");
     }
     p.A_world.row(static_cast<Eigen::Index>(k)) = n.transpose();
-    p.b_world(static_cast<Eigen::Index>(k)) = real(halfspaces, at + " offset");
+    p.b_world(static_cast<Eigen::Index>(k)) = real(halfspaces, at("offset"));
   }
   ByteReader vertices = take(4);
   p.vertices_world.resize(counts[4]);
-  for (Eigen::Vector3d& v : p.vertices_world) v = vector3(vertices, where + " vertex");
+  for (Eigen::Vector3d& v : p.vertices_world) v = vector3(vertices, where("vertex"));
 }
 
-void Decoder::check_polytope_geometry(const MapPolytope& p, std::size_t record_offset,
-                                      const std::string& where) {
+void Decoder::check_polytope_geometry(const MapPolytope& p, std::size_t record_offset, const Where& where) {
   if (p.planes.size() < 4 || p.vertices_world.size() < 4) {
     fail(record_offset + 176, where,
          "needs at least 4 planes and 4 vertices (has " + std::to_string(p.planes.size()) + " and " +

@@ -15,6 +15,42 @@
 
 namespace topomap::mapping::map_file {
 
+/// A place in the map such as "polytope 3 plane 5 offset", put into words only when a message needs it
+/// (building strings for every field would dominate the load time).
+struct Where {
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const char* owner = "";
+  std::size_t index = kNone;
+  const char* part = nullptr;
+  std::size_t part_index = kNone;
+  const char* field = nullptr;
+  std::size_t field_index = kNone;
+
+  Where at(const char* p, std::size_t i = kNone) const {
+    Where w = *this;
+    w.part = p;
+    w.part_index = i;
+    return w;
+  }
+  Where operator()(const char* f, std::size_t i = kNone) const {
+    Where w = *this;
+    w.field = f;
+    w.field_index = i;
+    return w;
+  }
+  std::string text() const {
+    std::string t = owner;
+    const auto add = [&t](const char* name, std::size_t i) {
+      if (name != nullptr) t += std::string(t.empty() ? "" : " ") + name;
+      if (i != kNone) t += " " + std::to_string(i);
+    };
+    add(nullptr, index);
+    add(part, part_index);
+    add(field, field_index);
+    return t;
+  }
+};
+
 class Decoder {
  public:
   Decoder(const std::string& bytes, const std::string& name) : bytes_(bytes), name_(name) {}
@@ -31,16 +67,19 @@ class Decoder {
   void read_keyframes(TopoMap& map);
   void read_polytopes(TopoMap& map);
   void read_polytope_parts(const TopoMap& map, MapPolytope& p, const std::array<std::uint64_t, 5>& counts,
-                           const std::string& where);
-  void check_polytope_geometry(const MapPolytope& p, std::size_t record_offset, const std::string& where);
+                           const Where& where);
+  void check_polytope_geometry(const MapPolytope& p, std::size_t record_offset, const Where& where);
   void read_edges(TopoMap& map);
 
   /// A reader over records [first, first + count) of block b.
   ByteReader records(Block b, std::uint64_t first, std::uint64_t count) const;
-  double real(ByteReader& r, const std::string& where) const;
-  Eigen::Vector3d vector3(ByteReader& r, const std::string& where) const;
-  Eigen::Isometry3d pose(ByteReader& r, const std::string& where) const;
-  PointRef point_ref(ByteReader& r, const TopoMap& map, const MapPolytope& p, const std::string& where) const;
+  double real(ByteReader& r, const Where& where) const;
+  Eigen::Vector3d vector3(ByteReader& r, const Where& where) const;
+  Eigen::Isometry3d pose(ByteReader& r, const Where& where) const;
+  PointRef point_ref(ByteReader& r, const TopoMap& map, const MapPolytope& p, const Where& where) const;
+  [[noreturn]] void fail(std::size_t offset, const Where& where, const std::string& message) const {
+    fail(offset, where.text(), message);
+  }
   [[noreturn]] void fail(std::size_t offset, const std::string& where, const std::string& message) const;
   [[noreturn]] void fail_header(const std::string& pointer, const std::string& message) const;
 

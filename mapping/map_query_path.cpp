@@ -1,5 +1,6 @@
-// Shortest free-space path: Dijkstra over the overlap points, moving between two overlaps through the
-// polytope they share (a straight segment inside it, by convexity).
+// Shortest free-space path: A* (Dijkstra guided by the straight-line distance to the goal, a consistent
+// heuristic, so the first path found is the shortest) over the overlap points, moving between two overlaps
+// through the polytope they share (a straight segment inside it, by convexity).
 #include <algorithm>
 #include <limits>
 #include <queue>
@@ -16,7 +17,7 @@ FreePath MapIndex::search(const Eigen::Vector3d& from, const std::vector<Polytop
   std::vector<double> distance(edges + 2, kInfinity);
   std::vector<std::size_t> previous(edges + 2, kNone);
   std::vector<PolytopeId> via(edges + 2, 0);
-  std::vector<char> is_goal(map_.polytopes.size(), 0);
+  std::vector<char> is_goal(map_.polytopes.size(), 0), closed(edges + 2, 0);
   for (const PolytopeId k : goal) is_goal[k] = 1;
 
   using Entry = std::pair<double, std::size_t>;
@@ -30,7 +31,7 @@ FreePath MapIndex::search(const Eigen::Vector3d& from, const std::vector<Polytop
       distance[next] = d;
       previous[next] = node;
       via[next] = through;
-      queue.push({d, next});
+      queue.push({d + (to - point_of(next)).norm(), next});
     }
   };
   // Leaving `node` through polytope k: to every overlap of k, and to the goal when k holds it.
@@ -44,9 +45,10 @@ FreePath MapIndex::search(const Eigen::Vector3d& from, const std::vector<Polytop
   distance[source] = 0.0;
   for (const PolytopeId k : start) expand(source, k);
   while (!queue.empty()) {
-    const auto [d, node] = queue.top();
+    const std::size_t node = queue.top().second;
     queue.pop();
-    if (d > distance[node]) continue;
+    if (closed[node]) continue;
+    closed[node] = 1;
     if (node == target) break;
     expand(node, map_.edges[node].i);
     expand(node, map_.edges[node].j);
