@@ -1,25 +1,11 @@
 #include "polytope/hull_prefilter.hpp"
 
+#include "polytope/direction_cells.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace topomap::polytope {
-
-namespace {
-
-/// Cell of direction x in a cube map with g x g cells per cube face.
-int cube_cell(const Eigen::Vector3d& x, int g) {
-  const Eigen::Vector3d a = x.cwiseAbs();
-  const int axis = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
-  const double inv = 1.0 / a[axis];
-  const double s = x[(axis + 1) % 3] * inv, t = x[(axis + 2) % 3] * inv;
-  const int i = std::min(g - 1, static_cast<int>((s + 1.0) * 0.5 * g));
-  const int j = std::min(g - 1, static_cast<int>((t + 1.0) * 0.5 * g));
-  const int face = 2 * axis + (x[axis] > 0.0 ? 1 : 0);
-  return (face * g + std::max(0, i)) * g + std::max(0, j);
-}
-
-}  // namespace
 
 void hull_candidates(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
                      std::vector<int>& keep) {

@@ -1,5 +1,7 @@
 #include "polytope/verify_repair.hpp"
 
+#include "polytope/direction_cells.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -22,10 +24,17 @@ void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& po
                     double tolerance, std::vector<int>& violators) {
   violators.clear();
   const int m = static_cast<int>(planes.size());
-  int cached = 0;  // consecutive points are often cut off by the same plane
+  if (m == 0) {
+    for (std::size_t j = 0; j < count; ++j) violators.push_back(static_cast<int>(j));
+    return;
+  }
+  // Points in similar directions from the query are usually cut off by the same plane: remember it per cell.
+  constexpr int kCells = 8;
+  int cached[6 * kCells * kCells] = {};
   for (std::size_t j = 0; j < count; ++j) {
     const Eigen::Vector3d& p = points_local[j];
-    if (m > 0 && planes[cached].signed_distance(p) >= -tolerance) continue;
+    const int cell = cube_cell(p, kCells);
+    if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
     int found = -1;
     for (int i = 0; i < m; ++i)
       if (planes[i].signed_distance(p) >= -tolerance) {
@@ -33,7 +42,7 @@ void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& po
         break;
       }
     if (found >= 0)
-      cached = found;
+      cached[cell] = found;
     else
       violators.push_back(static_cast<int>(j));
   }
