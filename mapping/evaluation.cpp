@@ -53,6 +53,16 @@ TopoMap placed_by_odometry(const TopoMap& map) {
   return copy;
 }
 
+TopoMap placed_by_truth(const TopoMap& map, const io::Poses& truth) {
+  TopoMap copy = map;
+  if (map.keyframes.empty()) return copy;
+  const Eigen::Isometry3d T_estimate_truth = alignment(map, truth, PoseSet::optimised).inverse();
+  io::Poses poses;
+  for (const auto& kf : map.keyframes) poses.push_back(T_estimate_truth * truth_at(truth, kf.frame_index));
+  reproject(copy, poses);
+  return copy;
+}
+
 std::size_t points_inside(const TopoMap& map, const io::Poses& truth, const std::vector<Eigen::Vector3d>& surface,
                           double depth) {
   if (map.keyframes.empty()) return 0;

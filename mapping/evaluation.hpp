@@ -18,6 +18,10 @@ double ate_rmse(const TopoMap& map, const io::Poses& T_world_lidar_truth, PoseSe
 /// map would be without loop closure.
 TopoMap placed_by_odometry(const TopoMap& map);
 
+/// The map with every keyframe at its true pose (expressed in the map's world by matching the first
+/// keyframe): what remains inside then is the method's own error, not the trajectory's.
+TopoMap placed_by_truth(const TopoMap& map, const io::Poses& T_world_lidar_truth);
+
 /// Surface samples (truth frame, metres) lying more than `depth` metres inside any polytope of `map`,
 /// after matching the map's first keyframe to its true pose. Each sample counts once.
 std::size_t points_inside(const TopoMap& map, const io::Poses& T_world_lidar_truth,

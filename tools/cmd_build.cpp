@@ -156,6 +156,8 @@ int run(const BuildOptions& opt) {
       metrics["gt_points_inside_before"] =
           mapping::points_inside(mapping::placed_by_odometry(map), gt, surface, kDepth);
       metrics["gt_points_inside_after"] = mapping::points_inside(map, gt, surface, kDepth);
+      metrics["gt_points_inside_true_poses"] =
+          mapping::points_inside(mapping::placed_by_truth(map, gt), gt, surface, kDepth);
       metrics["gt_surface_points"] = surface.size();
     }
   }
