@@ -12,7 +12,7 @@ using KeyframeId = std::uint32_t;
 
 struct Keyframe {
   KeyframeId id = 0;
-  std::size_t frame_index = 0;  ///< the sequence frame it was made from
+  std::size_t frame_index = 0;  ///< position in the sequence of the frame it was made from (0-based)
   double time = 0.0;            ///< seconds
   Eigen::Isometry3d T_world_keyframe_odometry = Eigen::Isometry3d::Identity();  ///< as the odometry saw it
   Eigen::Isometry3d T_world_keyframe = Eigen::Isometry3d::Identity();           ///< after the last solve

@@ -100,8 +100,8 @@ int run(const BuildOptions& opt) {
       continue;
     }
     const Eigen::Isometry3d T = frame.T_world_lidar ? *frame.T_world_lidar : scan_odometry.add(frame.cloud.points);
-    manager.add_frame(frame.index, frame.time, frame.cloud.points, T);
-    frames.push_back(frame.index);
+    manager.add_frame(i, frame.time, frame.cloud.points, T);
+    frames.push_back(i);
     times.push_back(frame.time);
     T_odom.push_back(T);
     const auto& map = manager.map();
