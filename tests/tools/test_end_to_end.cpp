@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/temp_dir.hpp"
@@ -94,6 +95,19 @@ TEST_F(LoopSequence, MapIsUnderOnePercentOfTheRawScans) {
   const auto raw = folder_bytes(dir_->file("seq/velodyne"));
   const auto map = fs::file_size(dir_->file("out/map.topomap"));
   EXPECT_LT(static_cast<double>(map), 0.01 * static_cast<double>(raw)) << map << " bytes vs " << raw;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST_F(LoopSequence, SameInputGivesAByteIdenticalMap) {
+  const std::string seq = dir_->file("seq");
+  ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("again") + " --quiet"), 0);
+  const std::string first = file_bytes(dir_->file("out/map.topomap"));
+  EXPECT_FALSE(first.empty());
+  EXPECT_TRUE(first == file_bytes(dir_->file("again/map.topomap")));
 }
 
 TEST(EndToEnd, BadInputFailsWithoutOutput) {
