@@ -6,7 +6,9 @@ add_library(topomap_polytope STATIC
   chebyshev.cpp
   convex_hull.cpp
   convexify.cpp
+  enlarge.cpp
   generate.cpp
+  generate_large.cpp
   hull_prefilter.cpp
   polytope.cpp
   qhull_hull.cpp

@@ -24,6 +24,9 @@ class PolytopeGenerator {
   void star_polytope(const Options& options, Polytope& out);
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
+  /// Large mode: from the paper result (and vertices_local_), separating planes around inscribed
+  /// ellipsoids; keeps the largest verified polytope (never smaller than the paper result).
+  Planes enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options, Polytope& out);
   /// Fills A, b, vertices, faces, volume and depths in the input frame.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 

@@ -34,6 +34,7 @@ struct Options {
   double verify_tolerance = 1e-9;  ///< point p is outside when some plane has a.p >= b - this
   int box_face_samples = 2;        ///< virtual points per box edge between the corners (grid on each face)
   Mode mode = Mode::paper;
+  int large_iterations = 3;        ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
 };
 
@@ -52,12 +53,14 @@ struct PlaneSource {
     facet,  ///< normal of triangle normal_refs (oriented away from the query), through offset_ref
     axis,   ///< normal along box face `box_face`'s outward axis, through offset_ref
     ray,    ///< normal along offset_ref - query, through offset_ref
+    fixed,  ///< normal `fixed_normal` (large mode: from an ellipsoid), through offset_ref
   };
   Kind kind = Kind::box;
   int box_face = 0;
   std::array<PointRef, 3> normal_refs{};
   PointRef offset_ref{};
   bool offset_at_margin = false;  ///< offset is normal.query + margin instead of through offset_ref
+  Eigen::Vector3d fixed_normal = Eigen::Vector3d::Zero();  ///< for Kind::fixed, input frame, unit
 };
 
 /// Wall-clock time of each stage, milliseconds.

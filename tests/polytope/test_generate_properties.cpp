@@ -71,6 +71,21 @@ TEST(GenerateProperties, TenThousandRandomCloudsKeepEveryGuarantee) {
   std::printf("random clouds: %zu cases, %zu violations found and repaired\n", cases, repaired);
 }
 
+TEST(GenerateProperties, LargeModeKeepsEveryGuaranteeAndNeverShrinks) {
+  for (unsigned seed = 0; seed < 2000; ++seed) {
+    testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    const std::string what = "seed " + std::to_string(seed) + " (" + c.shape + ", large)";
+    const Polytope paper = generate(c.points, c.query, c.options);
+    c.options.mode = Mode::large;
+    Polytope large;
+    ASSERT_NO_THROW(large = generate(c.points, c.query, c.options)) << what;
+    expect_guarantees(large, c, what);
+    EXPECT_GE(large.volume(), paper.volume() * (1.0 - 1e-12)) << what;
+    if (::testing::Test::HasFailure()) break;
+  }
+}
+
 TEST(GenerateProperties, SameInputGivesTheSameOutput) {
   for (unsigned seed = 0; seed < 300; ++seed) {
     const testing::RandomCase c = testing::random_case(seed);

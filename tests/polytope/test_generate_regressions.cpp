@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 
 #include "polytope/polytope.hpp"
 
@@ -138,12 +139,13 @@ std::vector<Eigen::Vector3d> read_xyz(const std::string& path) {
   return pts;
 }
 
-TEST(Scenes, BenchmarkScenesAreFreeAndAtLeastAsLargeAsTheFaithfulReimplementation) {
+TEST(Scenes, BenchmarkScenesAreFreeAndReachTheReferenceVolumes) {
   const std::string dir = std::string(TOPOMAP_SHARED_DIR) + "/bench/polytope/";
   if (!std::ifstream(dir + "sphere.xyz")) GTEST_SKIP() << "no benchmark scenes in " << dir;
-  const std::vector<std::pair<std::string, double>> scenes{
-      {"sphere", 1907.0}, {"cuboid", 645.0}, {"cross", 445.0}, {"room", 140.0}};
-  for (const auto& [name, faithful] : scenes) {
+  // Volumes of the faithful re-implementation (paper mode) and of FIRI (large mode), from the README.
+  const std::vector<std::tuple<std::string, double, double>> scenes{
+      {"sphere", 1907.0, 1940.0}, {"cuboid", 645.0, 735.0}, {"cross", 445.0, 486.0}, {"room", 140.0, 290.0}};
+  for (const auto& [name, faithful, firi] : scenes) {
     const auto pts = read_xyz(dir + name + ".xyz");
     ASSERT_FALSE(pts.empty()) << name;
     Options options;
@@ -152,7 +154,7 @@ TEST(Scenes, BenchmarkScenesAreFreeAndAtLeastAsLargeAsTheFaithfulReimplementatio
       options.mode = mode;
       const Polytope poly = generate(pts, Eigen::Vector3d::Zero(), options);
       EXPECT_EQ(strictly_inside(poly, pts), 0u) << name;
-      EXPECT_GE(poly.volume(), faithful) << name;
+      EXPECT_GE(poly.volume(), mode == Mode::paper ? faithful : firi) << name;
     }
   }
 }

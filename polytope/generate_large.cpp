@@ -1,0 +1,63 @@
+// Large mode (docs/algorithm.md, "Large mode"): FIRI-like enlargement of the paper-mode polytope.
+#include <algorithm>
+
+#include "polytope/box.hpp"
+#include "polytope/enlarge.hpp"
+#include "polytope/face_geometry.hpp"
+#include "polytope/pipeline.hpp"
+#include "polytope/verify_repair.hpp"
+
+namespace topomap::polytope {
+
+namespace {
+
+/// Volume and faces of the polytope of `planes` with vertices `vertices` (both query frame).
+double volume_and_faces(const Planes& planes, const std::vector<Eigen::Vector3d>& vertices,
+                        std::vector<std::vector<int>>& faces) {
+  Polytope p;
+  p.A.resize(static_cast<Eigen::Index>(planes.size()), 3);
+  p.b.resize(static_cast<Eigen::Index>(planes.size()));
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    p.A.row(static_cast<Eigen::Index>(i)) = planes[i].n.transpose();
+    p.b[static_cast<Eigen::Index>(i)] = planes[i].offset;
+  }
+  p.vertices = vertices;
+  compute_faces_and_volume(p, Eigen::Vector3d::Zero(), 1e-7);
+  faces = std::move(p.faces);
+  return p.volume_m3;
+}
+
+}  // namespace
+
+Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options,
+                                  Polytope& out) {
+  std::vector<std::vector<int>> faces;
+  Planes best = paper, current = paper;
+  std::vector<Eigen::Vector3d> best_vertices = vertices_local_;
+  double best_volume = volume_and_faces(paper, vertices_local_, faces);
+  // Obstacles: the star vertices that are input points (the point-free star polytope's boundary); points
+  // found inside a candidate join them, so the final polytope is checked against every point.
+  std::vector<int> obstacles;
+  for (std::size_t j = 0; j < n_real_; ++j)
+    if (star_index_[j] >= 0) obstacles.push_back(static_cast<int>(j));
+  for (int iteration = 0; iteration < options.large_iterations; ++iteration) {
+    const Ellipsoid ellipsoid = inertia_ellipsoid(current, vertices_local_, faces);
+    Planes planes;
+    for (int round = 0; round < 32; ++round) {
+      planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
+      for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
+      find_violators(planes, local_, n_real_, options.verify_tolerance, violators_);
+      if (violators_.empty()) break;
+      obstacles.insert(obstacles.end(), violators_.begin(), violators_.end());
+    }
+    current = reduce_verify_repair(planes, options, out);
+    const double volume = volume_and_faces(current, vertices_local_, faces);
+    const bool progress = volume > 1.005 * best_volume;  // a round that gains under 0.5% ends the search
+    if (volume > best_volume) best_volume = volume, best = current, best_vertices = vertices_local_;
+    if (!progress) break;
+  }
+  vertices_local_ = best_vertices;
+  return best;
+}
+
+}  // namespace topomap::polytope
