@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpcl-dev libcgal-dev libqhull-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  librsvg2-bin
 )
 
 missing=()
