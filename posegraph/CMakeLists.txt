@@ -8,6 +8,7 @@ add_library(topomap_posegraph STATIC
   g2o_error.cpp
   edge_error.cpp
   residuals.cpp
+  ceres_problem.cpp
   solver.cpp
   initialise.cpp
   g2o_line.cpp

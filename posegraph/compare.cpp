@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "posegraph/edge_error.hpp"
+
 namespace topomap::posegraph {
 
 namespace {
@@ -48,6 +50,14 @@ PoseDistance pose_distance(const PoseGraph& a, const PoseGraph& b, bool align) {
   distance.rms_translation = std::sqrt(translation_squares / static_cast<double>(distance.nodes));
   distance.rms_rotation = std::sqrt(rotation_squares / static_cast<double>(distance.nodes));
   return distance;
+}
+
+double chi2_with_poses_of(const PoseGraph& graph, const PoseGraph& poses) {
+  PoseGraph moved = graph;
+  for (const Node& node : graph.nodes()) {
+    if (poses.has_node(node.id)) moved.set_pose(node.id, poses.pose(node.id));
+  }
+  return chi2(moved);
 }
 
 }  // namespace topomap::posegraph

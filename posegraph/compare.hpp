@@ -26,4 +26,8 @@ struct PoseDistance {
 /// Throws std::invalid_argument when the graphs share no node (or fewer than 3 when aligning).
 PoseDistance pose_distance(const PoseGraph& a, const PoseGraph& b, bool align = false);
 
+/// g2o chi2 of `graph`'s edges evaluated at the poses `poses` holds for the same node ids (nodes it
+/// lacks keep graph's poses): how well another solution explains this graph's measurements.
+double chi2_with_poses_of(const PoseGraph& graph, const PoseGraph& poses);
+
 }  // namespace topomap::posegraph

@@ -1,95 +1,19 @@
 #include "posegraph/solver.hpp"
 
-#include <ceres/manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <stdexcept>
 #include <vector>
 
+#include "posegraph/ceres_problem.hpp"
 #include "posegraph/edge_error.hpp"
-#include "posegraph/residuals.hpp"
-#include "posegraph/se2.hpp"
 
 namespace topomap::posegraph {
 
 namespace {
-
-/// The parameters of one node: SE(3) uses position (3) and quaternion (4, x y z w);
-/// SE(2) uses (x, y, yaw) in `position` and leaves the quaternion unused.
-struct NodeState {
-  double position[3];
-  double quaternion[4];
-};
-
-/// A Ceres problem mirroring a pose graph; poses go in on construction and out with write_back().
-class CeresProblem {
- public:
-  explicit CeresProblem(const PoseGraph& graph) : graph_(graph), states_(graph.nodes().size()) {
-    ceres::Problem::Options problem_options;
-    problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    problem_ = std::make_unique<ceres::Problem>(problem_options);
-    for (std::size_t i = 0; i < states_.size(); ++i) load(i);
-    for (const Edge& edge : graph.edges()) add_residual(edge);
-    for (std::size_t i = 0; i < states_.size(); ++i) {
-      if (graph.is_held(i)) hold(i);
-    }
-  }
-
-  ceres::Problem& problem() { return *problem_; }
-
-  void write_back(PoseGraph& graph) const {
-    for (std::size_t i = 0; i < states_.size(); ++i) {
-      const NodeState& s = states_[i];
-      Eigen::Isometry3d pose;
-      if (graph.dimension() == Dimension::kSE2) {
-        pose = planar_pose(s.position[0], s.position[1], s.position[2]);
-      } else {
-        pose = Eigen::Isometry3d::Identity();
-        pose.linear() = Eigen::Quaterniond(s.quaternion).normalized().toRotationMatrix();
-        pose.translation() = Eigen::Vector3d(s.position);
-      }
-      graph.set_pose(graph.nodes()[i].id, pose);
-    }
-  }
-
- private:
-  void load(std::size_t i) {
-    const Eigen::Isometry3d& pose = graph_.nodes()[i].T_world_node;
-    NodeState& s = states_[i];
-    Eigen::Map<Eigen::Vector3d>(s.position) = pose.translation();
-    if (graph_.dimension() == Dimension::kSE2) s.position[2] = yaw_of(pose);
-    Eigen::Map<Eigen::Quaterniond>(s.quaternion) = Eigen::Quaterniond(pose.linear()).normalized();
-  }
-
-  void add_residual(const Edge& edge) {
-    NodeState& from = states_[graph_.index_of(edge.from)];
-    NodeState& to = states_[graph_.index_of(edge.to)];
-    ceres::LossFunction* loss = internal::make_loss(edge.loss);
-    if (graph_.dimension() == Dimension::kSE2) {
-      problem_->AddResidualBlock(internal::make_se2_cost(edge), loss, from.position, to.position);
-      return;
-    }
-    problem_->AddResidualBlock(internal::make_se3_cost(edge), loss, from.position, from.quaternion,
-                               to.position, to.quaternion);
-    problem_->SetManifold(from.quaternion, &quaternion_manifold_);
-    problem_->SetManifold(to.quaternion, &quaternion_manifold_);
-  }
-
-  void hold(std::size_t i) {
-    NodeState& s = states_[i];
-    if (problem_->HasParameterBlock(s.position)) problem_->SetParameterBlockConstant(s.position);
-    if (problem_->HasParameterBlock(s.quaternion)) problem_->SetParameterBlockConstant(s.quaternion);
-  }
-
-  const PoseGraph& graph_;
-  std::vector<NodeState> states_;  // never resized: Ceres holds pointers into it
-  ceres::EigenQuaternionManifold quaternion_manifold_;
-  std::unique_ptr<ceres::Problem> problem_;
-};
 
 ceres::Solver::Options ceres_options(const SolverOptions& options) {
   if (options.max_iterations < 0 || options.num_threads < 1 || !(options.max_seconds > 0.0) ||
@@ -114,38 +38,65 @@ ceres::Solver::Options ceres_options(const SolverOptions& options) {
   return ceres;
 }
 
+/// Solves over the edges `use_edge` selects, writes the poses back and adds to the summary's counts.
+void solve_once(PoseGraph& graph, const std::vector<bool>& use_edge, bool with_losses,
+                const ceres::Solver::Options& options, SolveSummary& summary) {
+  internal::CeresProblem problem(graph, use_edge, with_losses);
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(options, &problem.problem(), &ceres_summary);
+  problem.write_back(graph);
+  if (options.minimizer_progress_to_stdout) std::cout << ceres_summary.FullReport() << "\n";
+  // Ceres lists the evaluation at the start as iteration 0.
+  summary.iterations += static_cast<int>(ceres_summary.iterations.size()) - 1;
+  summary.seconds += ceres_summary.total_time_in_seconds;
+  summary.usable = ceres_summary.IsSolutionUsable();
+  summary.message = ceres_summary.message;
+}
+
+/// Marks as unused the loop edges whose chi2 exceeds the threshold; returns their indices.
+std::vector<std::size_t> reject_loops(const PoseGraph& graph, double threshold, std::vector<bool>& use_edge) {
+  std::vector<std::size_t> rejected;
+  for (std::size_t k = 0; k < graph.edges().size(); ++k) {
+    const Edge& edge = graph.edges()[k];
+    if (edge.kind == EdgeKind::kLoop && edge_chi2(graph, edge) > threshold) {
+      use_edge[k] = false;
+      rejected.push_back(k);
+    }
+  }
+  return rejected;
+}
+
 }  // namespace
 
 SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
   const ceres::Solver::Options solver_options = ceres_options(options);
+  if (options.reject_loop_chi2 < 0.0) throw std::invalid_argument("solver options: reject_loop_chi2 < 0");
   SolveSummary summary;
   summary.chi2_initial = chi2(graph);
   summary.objective_initial = robust_objective(graph);
-  if (graph.edges().empty()) {
-    summary.chi2_final = summary.chi2_initial;
-    summary.objective_final = summary.objective_initial;
-    summary.usable = true;
-    summary.message = "no edges: nothing to optimise";
-    return summary;
+  summary.usable = true;
+  summary.message = "no edges: nothing to optimise";
+  std::vector<bool> use_edge(graph.edges().size(), true);
+  if (!graph.edges().empty()) {
+    solve_once(graph, use_edge, true, solver_options, summary);
+    if (options.reject_loop_chi2 > 0.0 && summary.usable) {
+      summary.rejected_edges = reject_loops(graph, options.reject_loop_chi2, use_edge);
+      // The kept loops passed the chi2 gate: they are inliers, weighted fully by least squares.
+      if (!summary.rejected_edges.empty()) solve_once(graph, use_edge, false, solver_options, summary);
+    }
   }
-  CeresProblem problem(graph);
-  ceres::Solver::Summary ceres_summary;
-  ceres::Solve(solver_options, &problem.problem(), &ceres_summary);
-  problem.write_back(graph);
-  if (options.verbose) std::cout << ceres_summary.FullReport() << "\n";
   summary.chi2_final = chi2(graph);
   summary.objective_final = robust_objective(graph);
-  // Ceres lists the evaluation at the start as iteration 0.
-  summary.iterations = static_cast<int>(ceres_summary.iterations.size()) - 1;
-  summary.seconds = ceres_summary.total_time_in_seconds;
-  summary.usable = ceres_summary.IsSolutionUsable() && std::isfinite(summary.chi2_final);
-  summary.message = ceres_summary.message;
+  for (std::size_t k = 0; k < graph.edges().size(); ++k) {
+    if (use_edge[k]) summary.chi2_final_kept += edge_chi2(graph, graph.edges()[k]);
+  }
+  summary.usable = summary.usable && std::isfinite(summary.chi2_final);
   return summary;
 }
 
 double evaluate_objective(const PoseGraph& graph) {
   if (graph.edges().empty()) return 0.0;
-  CeresProblem problem(graph);
+  internal::CeresProblem problem(graph);
   double cost = 0.0;
   problem.problem().Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
   return 2.0 * cost;

@@ -5,6 +5,7 @@
 /// graph's held nodes (PoseGraph::is_held).
 
 #include <string>
+#include <vector>
 
 #include "posegraph/pose_graph.hpp"
 
@@ -18,6 +19,10 @@ struct SolverOptions {
   /// Levenberg-Marquardt's first trust-region radius (1 / damping). Large starts near Gauss-Newton,
   /// which suits the benchmark graphs (docs/benchmarks.md); a rejected step shrinks it.
   double initial_trust_region_radius = 1e12;
+  /// When > 0: after the solve, loop edges whose chi2 (e^T Omega e) exceeds this are rejected and the
+  /// graph is solved again without them, from the first solution, by plain least squares (the kept
+  /// loops passed the gate). 0 keeps every edge and the robust solution.
+  double reject_loop_chi2 = 0.0;
   bool verbose = false;  ///< print Ceres' iterations and full report to stdout
 };
 
@@ -26,13 +31,17 @@ struct SolveSummary {
   double chi2_final = 0.0;         ///< and after
   double objective_initial = 0.0;  ///< sum of rho(chi2) over edges before: what is minimised
   double objective_final = 0.0;    ///< and after
-  int iterations = 0;              ///< Levenberg-Marquardt steps tried (successful or not)
-  double seconds = 0.0;            ///< wall-clock time of the solve, seconds
-  bool usable = false;             ///< Ceres returned a usable solution and the cost is finite
-  std::string message;             ///< Ceres' termination reason
+  int iterations = 0;              ///< Levenberg-Marquardt steps tried, both solves together
+  double seconds = 0.0;            ///< wall-clock time of the solve(s), seconds
+  /// Indices into graph.edges() of the loop edges rejected (SolverOptions::reject_loop_chi2).
+  std::vector<std::size_t> rejected_edges;
+  double chi2_final_kept = 0.0;  ///< chi2 after, over the edges not rejected
+  bool usable = false;           ///< Ceres returned a usable solution and the cost is finite
+  std::string message;           ///< Ceres' termination reason
 };
 
 /// Optimises the poses of `graph` in place and reports. A graph without edges is left as it is.
+/// The graph's edges are never changed: rejected loops are only reported.
 /// Throws std::invalid_argument for invalid options.
 SolveSummary solve(PoseGraph& graph, const SolverOptions& options = {});
 

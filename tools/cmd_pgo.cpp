@@ -1,6 +1,7 @@
 // `topomap pgo IN.g2o --out OUT.g2o [--json]`: optimises a g2o pose graph and reports g2o's chi2.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -9,8 +10,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "posegraph/compare.hpp"
+#include "posegraph/edge_error.hpp"
 #include "posegraph/false_loops.hpp"
 #include "posegraph/g2o_reader.hpp"
 #include "posegraph/g2o_writer.hpp"
@@ -49,6 +52,11 @@ std::size_t count_loops(const pg::PoseGraph& graph) {
   return loops;
 }
 
+std::size_t count_at_or_after(const std::vector<std::size_t>& indices, std::size_t first) {
+  return static_cast<std::size_t>(
+      std::count_if(indices.begin(), indices.end(), [first](std::size_t k) { return k >= first; }));
+}
+
 nlohmann::json distance_json(const pg::PoseDistance& d) {
   return {{"nodes", d.nodes},
           {"rms_translation_m", d.rms_translation},
@@ -62,7 +70,9 @@ void print_text(const nlohmann::json& r) {
             << " nodes, " << r["edges"] << " edges (" << r["loop_edges"] << " loops, "
             << r["false_loops_added"] << " false loops added)\n"
             << "chi2 initial " << r["chi2_initial"].get<double>() << "  final "
-            << r["chi2_final"].get<double>() << "\n"
+            << r["chi2_final"].get<double>() << "  (rejected loops " << r["rejected_loops"]
+            << ", of them false " << r["rejected_false_loops"] << ", chi2 over the kept edges "
+            << r["chi2_final_kept"].get<double>() << ")\n"
             << "iterations " << r["iterations"] << "  seconds " << r["seconds"].get<double>() << "  usable "
             << (r["usable"].get<bool>() ? "yes" : "no") << " (" << r["message"].get<std::string>() << ")\n";
   for (const char* key : {"distance", "distance_aligned"}) {
@@ -74,6 +84,11 @@ void print_text(const nlohmann::json& r) {
               << d["rms_rotation_rad"].get<double>() << " rad, max " << d["max_rotation_rad"].get<double>()
               << " rad\n";
   }
+  if (r.contains("compare_chi2")) {
+    std::cout << "chi2 of " << r["compare"].get<std::string>() << "'s edges: at its vertices "
+              << r["compare_chi2"].get<double>() << ", at the result "
+              << r["compare_chi2_at_result"].get<double>() << "\n";
+  }
 }
 
 int run(const Options& options) {
@@ -82,6 +97,7 @@ int run(const Options& options) {
   read_options.loop_loss = parse_loss(options.loss, options.loss_scale);
   pg::PoseGraph graph = pg::read_g2o(options.input, read_options);
   std::size_t false_loops = 0;
+  const std::size_t true_edges = graph.edges().size();  // false loops are appended after these
   if (options.false_loops > 0.0) {
     pg::FalseLoopOptions corrupt;
     corrupt.fraction = options.false_loops;
@@ -104,6 +120,9 @@ int run(const Options& options) {
                            {"objective_initial", summary.objective_initial},
                            {"objective_final", summary.objective_final},
                            {"iterations", summary.iterations},
+                           {"rejected_loops", summary.rejected_edges.size()},
+                           {"rejected_false_loops", count_at_or_after(summary.rejected_edges, true_edges)},
+                           {"chi2_final_kept", summary.chi2_final_kept},
                            {"seconds", summary.seconds},
                            {"usable", summary.usable},
                            {"message", summary.message}};
@@ -112,6 +131,8 @@ int run(const Options& options) {
     const pg::PoseGraph reference = pg::read_g2o(options.compare);
     report["distance"] = distance_json(pg::pose_distance(reference, graph));
     report["distance_aligned"] = distance_json(pg::pose_distance(reference, graph, true));
+    report["compare_chi2_at_result"] = pg::chi2_with_poses_of(reference, graph);
+    report["compare_chi2"] = pg::chi2(reference);
   }
   report["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
@@ -143,6 +164,8 @@ const bool registered = topomap::tools::register_command(
            ->capture_default_str();
        sub.add_option("--loss-scale", opt->loss_scale, "loss scale, whitened error units")
            ->capture_default_str();
+       sub.add_option("--reject-chi2", opt->solver.reject_loop_chi2,
+                      "after solving, drop loop edges with chi2 above this and solve again (0: never)");
        sub.add_option("--false-loops", opt->false_loops,
                       "experiment: first add this fraction (of the edge count) of random false loop edges");
        sub.add_option("--seed", opt->seed, "seed for --false-loops")->capture_default_str();

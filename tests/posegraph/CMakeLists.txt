@@ -7,4 +7,5 @@ topomap_add_test(test_posegraph_initialise SOURCES test_initialise.cpp LIBS topo
 topomap_add_test(test_posegraph_g2o_reader SOURCES test_g2o_reader.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_g2o_writer SOURCES test_g2o_writer.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_false_loops SOURCES test_false_loops.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_compare SOURCES test_compare.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_real_graphs SOURCES test_real_graphs.cpp LIBS topomap_posegraph)

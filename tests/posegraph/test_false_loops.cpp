@@ -2,10 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
-
-#include "posegraph/compare.hpp"
 
 namespace topomap::posegraph {
 namespace {
@@ -57,20 +56,6 @@ TEST(FalseLoops, RejectsTinyGraphsAndBadFractions) {
   FalseLoopOptions options;
   options.fraction = 1.5;
   EXPECT_THROW(add_false_loops(graph, options), std::invalid_argument);
-}
-
-TEST(PoseDistance, MeasuresSharedNodes) {
-  PoseGraph a = chain(5), b = chain(5);
-  Eigen::Isometry3d moved = b.pose(4);
-  moved.translation().y() += 2.0;
-  moved.rotate(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()));
-  b.set_pose(4, moved);
-  const PoseDistance d = pose_distance(a, b);
-  EXPECT_EQ(d.nodes, 5u);
-  EXPECT_NEAR(d.max_translation, 2.0, 1e-12);
-  EXPECT_NEAR(d.rms_translation, std::sqrt(4.0 / 5.0), 1e-12);
-  EXPECT_NEAR(d.max_rotation, 0.1, 1e-12);
-  EXPECT_THROW(pose_distance(a, PoseGraph()), std::invalid_argument);
 }
 
 }  // namespace

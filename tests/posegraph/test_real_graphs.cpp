@@ -8,7 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "posegraph/compare.hpp"
 #include "posegraph/edge_error.hpp"
+#include "posegraph/false_loops.hpp"
 #include "posegraph/g2o_reader.hpp"
 #include "posegraph/g2o_writer.hpp"
 #include "posegraph/solver.hpp"
@@ -73,6 +75,30 @@ TEST(RealGraphs, WritingAndReadingBackKeepsChi2) {
   write_g2o(text, graph);
   const PoseGraph back = parse_g2o(text, "intel (written)");
   EXPECT_NEAR(chi2(back), chi2(graph), 1e-9 * chi2(graph));
+}
+
+TEST(RealGraphs, IntelWithTenPercentFalseLoopsRecoversTheCleanSolution) {
+  const std::string path = graph_path("intel");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph clean = read_g2o(path);
+  solve(clean);
+  G2oReadOptions read_options;
+  read_options.loop_loss = RobustLoss::cauchy(1.0);
+  PoseGraph corrupted = read_g2o(path, read_options);
+  const std::size_t true_edges = corrupted.edges().size();
+  FalseLoopOptions false_loops;
+  false_loops.fraction = 0.1;
+  EXPECT_EQ(add_false_loops(corrupted, false_loops), 251u);
+  SolverOptions options;
+  options.reject_loop_chi2 = 100.0;
+  const SolveSummary summary = solve(corrupted, options);
+  ASSERT_TRUE(summary.usable) << summary.message;
+  EXPECT_EQ(summary.rejected_edges.size(), 251u);
+  for (const std::size_t k : summary.rejected_edges) EXPECT_GE(k, true_edges) << "a true loop was rejected";
+  EXPECT_NEAR(summary.chi2_final_kept, chi2(clean), 1e-6 * chi2(clean));
+  const PoseDistance distance = pose_distance(clean, corrupted);
+  EXPECT_LT(distance.max_translation, 0.01);
+  EXPECT_LT(distance.max_rotation, 0.001);
 }
 
 TEST(RealGraphs, Torus3DReachesAtLeastThePublishedLocalMinimum) {

@@ -170,6 +170,22 @@ TEST(Solver, CauchyLossRejectsAGrossFalseLoop) {
       << "robust " << robust_worst << " m, least squares " << plain_worst;
 }
 
+TEST(Solver, RejectingLoopsAboveAChi2DropsTheFalseLoopAndSolvesAgain) {
+  std::mt19937 random(6);
+  const auto truth = helix(40);
+  PoseGraph graph = noisy_helix_graph(40, random, 100.0);
+  graph.add_loop_edge(5, 30, pose(3, -2, 1, 0.5, 0.3, 2.0), 100.0 * correlated_information(),
+                      RobustLoss::cauchy(1.0));
+  SolverOptions options;
+  options.reject_loop_chi2 = 100.0;
+  const SolveSummary summary = solve(graph, options);
+  ASSERT_EQ(summary.rejected_edges.size(), 1u);
+  EXPECT_EQ(summary.rejected_edges[0], graph.edges().size() - 1);
+  EXPECT_LT(summary.chi2_final_kept, 1e-12);
+  EXPECT_GT(summary.chi2_final, 100.0);  // the rejected edge still counts in the graph's chi2
+  for (int i = 0; i < 40; ++i) EXPECT_TRUE(graph.pose(i).isApprox(truth[i], 1e-6)) << "node " << i;
+}
+
 TEST(Solver, Se2GraphConvergesToTruth) {
   PoseGraph graph(Dimension::kSE2);
   std::mt19937 random(7);
