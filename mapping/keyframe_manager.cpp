@@ -130,11 +130,33 @@ bool KeyframeManager::close_loops(KeyframeId current) {
   return any;
 }
 
+namespace {
+/// The graph with every loop's robust loss widened `factor` times: nearly least squares.
+posegraph::PoseGraph with_widened_losses(const posegraph::PoseGraph& graph, double factor) {
+  posegraph::PoseGraph wide(graph.dimension());
+  for (const auto& node : graph.nodes()) wide.add_node(node.id, node.T_world_node, node.fixed);
+  for (posegraph::Edge edge : graph.edges()) {
+    edge.loss.scale *= factor;
+    wide.add_edge(edge);
+  }
+  return wide;
+}
+}  // namespace
+
 void KeyframeManager::solve_and_deform() {
   const auto start = Clock::now();
   posegraph::SolverOptions options;
   options.max_iterations = config_.solver_max_iterations;
   options.num_threads = config_.solver_threads;
+  // A robust loss alone would treat the first loop, metres away from the drifted odometry, as an
+  // outlier. So first solve with the losses widened (the loops pull the graph in), then with the
+  // configured ones from there (a loop that disagrees with the others is then down-weighted).
+  constexpr double kWidening = 100.0;
+  posegraph::PoseGraph wide = with_widened_losses(*graph_, kWidening);
+  const posegraph::SolveSummary first = posegraph::solve(wide, options);
+  if (first.usable) {
+    for (const auto& node : wide.nodes()) graph_->set_pose(node.id, node.T_world_node);
+  }
   const posegraph::SolveSummary summary = posegraph::solve(*graph_, options);
   ++stats_.solves;
   if (!summary.usable) {
