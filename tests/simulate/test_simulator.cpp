@@ -168,6 +168,19 @@ TEST(Simulator, SameSeedGivesIdenticalFilesOnAnyNumberOfThreads) {
   for (const auto& dir : {a, b, c}) fs::remove_all(dir);
 }
 
+TEST(Simulator, Hdl64ScansAreAsDenseAsKittis) {
+  const std::string dir = fresh_dir("hdl64");
+  SimulationOptions options = loop_options(dir);
+  options.frames = 2;
+  options.lidar = "hdl64";
+  simulate_sequence(options);
+  const io::KittiSequence sequence(dir);
+  ASSERT_EQ(sequence.size(), 2u);
+  // A real KITTI HDL-64 scan has ~120 000 points; a street of buildings returns most of the 128 000 rays.
+  EXPECT_GT(sequence.read(1).cloud.points.size(), 60000u);
+  fs::remove_all(dir);
+}
+
 TEST(Simulator, ReplacesTheScansOfAnEarlierLongerRun) {
   const std::string dir = fresh_dir("rerun");
   fs::create_directories(fs::path(dir) / "velodyne");
