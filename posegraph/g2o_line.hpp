@@ -17,6 +17,9 @@ class G2oLine {
  public:
   /// Splits `text` at whitespace; a line that is blank or starts with '#' is empty().
   G2oLine(const std::string& text, const std::string& file, std::size_t number);
+  // The fields are views into this object's copy of the text.
+  G2oLine(const G2oLine&) = delete;
+  G2oLine& operator=(const G2oLine&) = delete;
 
   bool empty() const { return fields_.empty(); }
   std::size_t size() const { return fields_.size(); }  ///< fields, the tag included
