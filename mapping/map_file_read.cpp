@@ -1,7 +1,6 @@
-// Decoding a map file: preamble, JSON header, block table, keyframes and edges (polytopes: next file).
+// Decoding a map file: keyframes and edges, and the checks shared by all blocks (header:
+// map_file_read_header.cpp, polytopes: map_file_read_polytopes.cpp).
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 
 #include "io/error.hpp"
 #include "mapping/map_file.hpp"
@@ -14,17 +13,6 @@ namespace map_file {
 namespace {
 
 constexpr double kRotationTolerance = 1e-6;
-
-/// object[key] of the given type; otherwise throws runtime_error "POINTER/KEY: problem".
-const nlohmann::json& member(const nlohmann::json& object, const std::string& pointer, const char* key,
-                             nlohmann::json::value_t type) {
-  const auto found = object.find(key);
-  if (found == object.end()) throw std::runtime_error(pointer + "/" + key + ": missing");
-  const bool matches = found->type() == type ||
-                       (type == nlohmann::json::value_t::number_unsigned && found->is_number_unsigned());
-  if (!matches) throw std::runtime_error(pointer + "/" + key + ": has type " + found->type_name());
-  return *found;
-}
 
 }  // namespace
 
@@ -64,100 +52,6 @@ Eigen::Isometry3d Decoder::pose(ByteReader& r, const Where& where) const {
     fail(offset, where, "pose is not a rotation (|R^T R - I| = " + std::to_string(error) + ")");
   }
   return T;
-}
-
-void Decoder::read_header(TopoMap& map) {
-  if (bytes_.size() < kPreambleBytes) {
-    fail(bytes_.size(), "",
-         "file ends inside the preamble (" + std::to_string(kPreambleBytes) + " bytes needed)");
-  }
-  if (std::memcmp(bytes_.data(), kMagic, sizeof kMagic) != 0)
-    fail(0, "", "not a topomap map file (bad magic)");
-  ByteReader preamble(bytes_, 8, kPreambleBytes, name_);
-  const std::uint32_t version = preamble.u32();
-  if (version != kMapFileVersion) {
-    fail(8, "",
-         "format version " + std::to_string(version) + ", this build reads version " +
-             std::to_string(kMapFileVersion));
-  }
-  const std::uint32_t header_bytes = preamble.u32();
-  if (header_bytes > bytes_.size() - kPreambleBytes) {
-    fail(12, "",
-         "header length " + std::to_string(header_bytes) + " runs past the end of the file (" +
-             std::to_string(bytes_.size()) + " bytes)");
-  }
-  nlohmann::json header;
-  try {
-    header = nlohmann::json::parse(bytes_.begin() + kPreambleBytes,
-                                   bytes_.begin() + kPreambleBytes + header_bytes);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(kPreambleBytes + (e.byte > 0 ? e.byte - 1 : 0), "header",
-         std::string("not valid JSON: ") + e.what());
-  }
-  data_begin_ = (kPreambleBytes + header_bytes + kAlignment - 1) / kAlignment * kAlignment;
-  using T = nlohmann::json::value_t;
-  try {
-    if (!header.is_object()) throw std::runtime_error(": is not an object");
-    if (member(header, "", "format", T::string).get<std::string>() != "topomap-map") {
-      throw std::runtime_error("/format: is not \"topomap-map\"");
-    }
-    if (member(header, "", "version", T::number_unsigned).get<std::uint64_t>() != version) {
-      throw std::runtime_error("/version: differs from the preamble's version " + std::to_string(version));
-    }
-    map.source = member(header, "", "source", T::string).get<std::string>();
-    map.configuration_yaml = member(header, "", "configuration_yaml", T::string).get<std::string>();
-    read_block_table(member(header, "", "blocks", T::array));
-  } catch (const std::runtime_error& e) {
-    if (dynamic_cast<const io::IoError*>(&e) != nullptr) throw;
-    const std::string text = e.what();
-    const std::size_t colon = text.find(": ");
-    fail_header(text.substr(0, colon).empty() ? "/" : text.substr(0, colon), text.substr(colon + 2));
-  }
-}
-
-void Decoder::read_block_table(const nlohmann::json& blocks) {
-  using T = nlohmann::json::value_t;
-  if (blocks.size() != kBlockCount) {
-    throw std::runtime_error("/blocks: has " + std::to_string(blocks.size()) + " entries, expected " +
-                             std::to_string(kBlockCount));
-  }
-  std::size_t end_of_previous = data_begin_;
-  for (int b = 0; b < kBlockCount; ++b) {
-    const std::string at = "/blocks/" + std::to_string(b);
-    const nlohmann::json& entry = blocks[static_cast<std::size_t>(b)];
-    if (!entry.is_object()) throw std::runtime_error(at + ": is not an object");
-    if (member(entry, at, "name", T::string).get<std::string>() != kBlockNames[b]) {
-      throw std::runtime_error(at + "/name: expected \"" + std::string(kBlockNames[b]) + "\"");
-    }
-    const auto offset = member(entry, at, "offset", T::number_unsigned).get<std::uint64_t>();
-    const auto size = member(entry, at, "bytes", T::number_unsigned).get<std::uint64_t>();
-    const auto count = member(entry, at, "records", T::number_unsigned).get<std::uint64_t>();
-    if (member(entry, at, "record_bytes", T::number_unsigned).get<std::uint64_t>() != kRecordBytes[b]) {
-      throw std::runtime_error(at + "/record_bytes: expected " + std::to_string(kRecordBytes[b]));
-    }
-    if (size % kRecordBytes[b] != 0 || size / kRecordBytes[b] != count) {
-      throw std::runtime_error(at + "/bytes: is not records x record_bytes");
-    }
-    const std::uint64_t available = bytes_.size() > data_begin_ ? bytes_.size() - data_begin_ : 0;
-    if (offset % kAlignment != 0 || offset > available || size > available - offset ||
-        data_begin_ + offset < end_of_previous) {
-      throw std::runtime_error(
-          at + "/offset: block lies outside the file or overlaps the previous one (file has " +
-          std::to_string(bytes_.size()) + " bytes: truncated?)");
-    }
-    const std::string stored = member(entry, at, "checksum", T::string).get<std::string>();
-    blocks_[b].begin = data_begin_ + offset;
-    blocks_[b].records = count;
-    end_of_previous = blocks_[b].begin + size;
-    char computed[17];
-    std::snprintf(computed, sizeof computed, "%016llx",
-                  static_cast<unsigned long long>(checksum(bytes_.data() + blocks_[b].begin, size)));
-    if (stored != computed) {
-      fail(blocks_[b].begin, std::string("block ") + kBlockNames[b],
-           "checksum " + std::string(computed) + " differs from the header's " + stored +
-               ": the file is corrupt");
-    }
-  }
 }
 
 void Decoder::read_keyframes(TopoMap& map) {
