@@ -5,10 +5,12 @@ add_library(topomap_polytope STATIC
   box.cpp
   chebyshev.cpp
   convex_hull.cpp
+  convex_hull_mesh.cpp
   convexify.cpp
   enlarge.cpp
   generate.cpp
   generate_large.cpp
+  generate_star.cpp
   hull_prefilter.cpp
   polytope.cpp
   qhull_hull.cpp

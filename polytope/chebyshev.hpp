@@ -12,7 +12,7 @@ namespace topomap::polytope {
 struct ChebyshevBall {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< same frame as the planes
   double radius = 0.0;                               ///< metres; <= 0 when the polytope has no interior
-  bool solved = false;                               ///< false: unbounded or iteration limit (should not happen)
+  bool solved = false;  ///< false: unbounded or iteration limit (should not happen)
 };
 
 /// max r s.t. n_i.c + r <= offset_i, solved as its dual (min offset.y, sum n_i y_i = 0, sum y = 1, y >= 0)

@@ -14,7 +14,8 @@ namespace topomap::polytope {
 
 class PolytopeGenerator {
  public:
-  Polytope run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query, const Options& options);
+  Polytope run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
+               const Options& options);
 
  private:
   /// Drops non-finite points, crops to the box, moves to the query frame, appends box virtual points.
@@ -30,11 +31,11 @@ class PolytopeGenerator {
   /// Fills A, b, vertices, faces, volume and depths in the input frame.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 
-  std::vector<Eigen::Vector3d> local_;    ///< cropped points then box points, query frame
-  std::vector<PointRef> refs_;            ///< what each entry of local_ is
-  std::size_t n_real_ = 0;                ///< local_[0, n_real_) are input points
+  std::vector<Eigen::Vector3d> local_;  ///< cropped points then box points, query frame
+  std::vector<PointRef> refs_;          ///< what each entry of local_ is
+  std::size_t n_real_ = 0;              ///< local_[0, n_real_) are input points
   std::vector<Eigen::Vector3d> flipped_;
-  std::vector<int> candidates_;                   ///< flipped points that may be hull vertices
+  std::vector<int> candidates_;  ///< flipped points that may be hull vertices
   std::vector<Eigen::Vector3d> candidate_points_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;

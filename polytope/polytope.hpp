@@ -34,7 +34,7 @@ struct Options {
   double verify_tolerance = 1e-9;  ///< point p is outside when some plane has a.p >= b - this
   int box_face_samples = 2;        ///< virtual points per box edge between the corners (grid on each face)
   Mode mode = Mode::paper;
-  int large_iterations = 3;        ///< large mode: ellipsoid-and-planes rounds
+  int large_iterations = 3;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
 };
 
@@ -71,9 +71,9 @@ struct Timings {
 
 struct Counts {
   std::size_t input_points = 0;
-  std::size_t dropped_nonfinite = 0;   ///< NaN or Inf coordinate, ignored
-  std::size_t outside_box = 0;         ///< cropped away (they cannot be inside: the box bounds the result)
-  std::size_t flipped_points = 0;      ///< points in the box plus box virtual points
+  std::size_t dropped_nonfinite = 0;  ///< NaN or Inf coordinate, ignored
+  std::size_t outside_box = 0;        ///< cropped away (they cannot be inside: the box bounds the result)
+  std::size_t flipped_points = 0;     ///< points in the box plus box virtual points
   std::size_t star_vertices = 0;
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair
@@ -88,16 +88,16 @@ struct Polytope {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::vector<int>> faces;  ///< per row of A: vertex indices, counter-clockwise seen from outside
 
-  std::vector<PointRef> star_vertices;               ///< the point-free star-convex polytope's vertices
-  std::vector<std::array<int, 3>> star_triangles;    ///< indices into star_vertices, outward
-  std::vector<Eigen::Vector3d> box_points;           ///< the box virtual points, input frame
+  std::vector<PointRef> star_vertices;             ///< the point-free star-convex polytope's vertices
+  std::vector<std::array<int, 3>> star_triangles;  ///< indices into star_vertices, outward
+  std::vector<Eigen::Vector3d> box_points;         ///< the box virtual points, input frame
 
   Eigen::Vector3d query = Eigen::Vector3d::Zero();
   Eigen::Vector3d interior_point = Eigen::Vector3d::Zero();  ///< Chebyshev centre
   double interior_depth = 0.0;  ///< radius of the largest ball centred at interior_point, metres
   double query_depth = 0.0;     ///< distance from the query to the nearest plane, metres
   double volume_m3 = 0.0;
-  double radius = 0.0;          ///< sphere-flip radius used, metres
+  double radius = 0.0;  ///< sphere-flip radius used, metres
 
   Timings timings;
   Counts counts;

@@ -18,8 +18,8 @@ bool qhull_triangles(const std::vector<Eigen::Vector3d>& points, std::vector<std
   qhT* qh = &qh_storage;
   qh_zero(qh, stderr);
   char options[] = "qhull Qt Q12";
-  const int status = qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options,
-                                  nullptr, nullptr);
+  const int status =
+      qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, options, nullptr, nullptr);
   if (status == 0) {
     facetT* facet;
     FORALLfacets {

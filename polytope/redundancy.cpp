@@ -54,8 +54,8 @@ Planes without_duplicates(const Planes& planes, double tolerance) {
 
 }  // namespace
 
-bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
-                      std::vector<Eigen::Vector3d>& vertices) {
+bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, ConvexHull3& hull,
+                      Planes& kept, std::vector<Eigen::Vector3d>& vertices) {
   const Planes planes = without_duplicates(all_planes, 1e-9);
   kept.clear();
   vertices.clear();

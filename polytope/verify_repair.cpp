@@ -48,8 +48,9 @@ void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& po
   }
 }
 
-int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local, const std::vector<PointRef>& refs,
-           const std::vector<int>& violators, double margin, double tolerance) {
+int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local,
+           const std::vector<PointRef>& refs, const std::vector<int>& violators, double margin,
+           double tolerance) {
   std::vector<std::pair<double, int>> order;
   for (int j : violators) order.emplace_back(-outermost(planes, points_local[j]).first, j);
   std::sort(order.begin(), order.end());

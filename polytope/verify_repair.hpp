@@ -17,7 +17,8 @@ void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& po
 /// Adds, for each violator not yet cut off, a plane through it: the nearest plane shifted onto the point
 /// when that keeps the query at least `margin` inside, else the plane normal to the ray from the query.
 /// Shallowest violators first, so that one new plane cuts off several. Returns the number of planes added.
-int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local, const std::vector<PointRef>& refs,
-           const std::vector<int>& violators, double margin, double tolerance);
+int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local,
+           const std::vector<PointRef>& refs, const std::vector<int>& violators, double margin,
+           double tolerance);
 
 }  // namespace topomap::polytope

@@ -51,8 +51,8 @@ void write_ply(const std::string& path, const poly::Polytope& p) {
   std::size_t faces = 0;
   for (const auto& f : p.faces) faces += f.size() >= 3 ? 1 : 0;
   out << "ply\nformat ascii 1.0\ncomment topomap polytope, volume " << p.volume() << " m^3\nelement vertex "
-      << p.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << faces
-      << "\nproperty list uchar int vertex_indices\nend_header\n";
+      << p.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
+      << faces << "\nproperty list uchar int vertex_indices\nend_header\n";
   out.precision(17);
   for (const auto& v : p.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
   for (const auto& f : p.faces) {
@@ -73,7 +73,8 @@ poly::Options polytope_options(const Options& o) {
   options.box_face_samples = o.box_samples;
   if (o.mode != "paper" && o.mode != "large") throw std::invalid_argument("--mode must be paper or large");
   options.mode = o.mode == "large" ? poly::Mode::large : poly::Mode::paper;
-  if (o.hull != "quickhull" && o.hull != "qhull") throw std::invalid_argument("--hull must be quickhull or qhull");
+  if (o.hull != "quickhull" && o.hull != "qhull")
+    throw std::invalid_argument("--hull must be quickhull or qhull");
   options.hull = o.hull == "qhull" ? poly::HullBackend::qhull : poly::HullBackend::quickhull;
   return options;
 }
@@ -104,8 +105,13 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"repeat", o.repeat},
           {"median_ms", median_ms},
           {"stage_ms",
-           {{"crop", t.crop_ms}, {"flip", t.flip_ms}, {"hull", t.hull_ms}, {"convexify", t.convexify_ms},
-            {"verify_repair", t.verify_ms}, {"finish", t.redundancy_ms}, {"total", t.total_ms}}}};
+           {{"crop", t.crop_ms},
+            {"flip", t.flip_ms},
+            {"hull", t.hull_ms},
+            {"convexify", t.convexify_ms},
+            {"verify_repair", t.verify_ms},
+            {"finish", t.redundancy_ms},
+            {"total", t.total_ms}}}};
 }
 
 int run(const Options& o) {
@@ -135,19 +141,20 @@ int run(const Options& o) {
   if (o.json) {
     std::cout << r.dump() << "\n";
   } else {
-    std::cout << o.cloud << ": " << r["points"] << " points (" << r["points_outside_box"] << " outside the box, "
-              << r["dropped_nonfinite"] << " non-finite)\n"
+    std::cout << o.cloud << ": " << r["points"] << " points (" << r["points_outside_box"]
+              << " outside the box, " << r["dropped_nonfinite"] << " non-finite)\n"
               << "volume " << result.volume() << " m^3, " << r["planes"] << " planes, " << r["vertices"]
               << " vertices\npoints inside " << r["points_inside"] << ", query inside "
-              << (r["query_inside"].get<bool>() ? "yes" : "no") << " (depth " << r["query_depth"].get<double>()
-              << " m), repaired " << r["repaired_violations"] << "\nmedian " << r["median_ms"].get<double>()
-              << " ms over " << o.repeat << " run(s)\n";
+              << (r["query_inside"].get<bool>() ? "yes" : "no") << " (depth "
+              << r["query_depth"].get<double>() << " m), repaired " << r["repaired_violations"] << "\nmedian "
+              << r["median_ms"].get<double>() << " ms over " << o.repeat << " run(s)\n";
   }
   return r["points_inside"].get<std::size_t>() == 0 ? 0 : 3;
 }
 
 const bool registered = topomap::tools::register_command(
-    {"polytope", "largest point-free convex polytope around a query point in one cloud", 40, [](CLI::App& sub) {
+    {"polytope", "largest point-free convex polytope around a query point in one cloud", 40,
+     [](CLI::App& sub) {
        auto opt = std::make_shared<Options>();
        sub.add_option("--cloud", opt->cloud, "point cloud: .xyz, KITTI .bin, .pcd or .ply")->required();
        sub.add_option("--query", opt->query, "query point X Y Z, cloud frame (m)")->expected(3);

@@ -72,10 +72,12 @@ void run(const Scene& scene, poly::Options options, int repeat) {
       const double cpu_start = thread_cpu_ms();
       result = poly::generate(scene.points, Eigen::Vector3d::Zero(), options);
       cpu.push_back(thread_cpu_ms() - cpu_start);
-      wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      wall.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
-    std::printf("| %-8s | %6zu | %-9s | %8.1f | %4zu | %4zu | %zu | %4zu | %7.3f | %7.3f |\n", scene.name.c_str(),
-                scene.points.size(), backend == poly::HullBackend::qhull ? "qhull" : "quickhull", result.volume(),
+    std::printf("| %-8s | %6zu | %-9s | %8.1f | %4zu | %4zu | %zu | %4zu | %7.3f | %7.3f |\n",
+                scene.name.c_str(), scene.points.size(),
+                backend == poly::HullBackend::qhull ? "qhull" : "quickhull", result.volume(),
                 result.plane_count(), result.counts.star_vertices, points_inside(result, scene.points),
                 result.counts.repaired_violations, median(wall), median(cpu));
   }
@@ -90,12 +92,15 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
-    if (!std::strcmp(argv[i], "--mode")) options.mode = std::strcmp(argv[i + 1], "large") ? poly::Mode::paper : poly::Mode::large;
+    if (!std::strcmp(argv[i], "--mode"))
+      options.mode = std::strcmp(argv[i + 1], "large") ? poly::Mode::paper : poly::Mode::large;
   }
   const std::vector<Scene> scenes = load_scenes(shared);
-  std::printf("mode %s, %d runs per row, median times\n\n", options.mode == poly::Mode::large ? "large" : "paper",
-              repeat);
-  std::printf("| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | cpu ms |\n");
+  std::printf("mode %s, %d runs per row, median times\n\n",
+              options.mode == poly::Mode::large ? "large" : "paper", repeat);
+  std::printf(
+      "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
+      "cpu ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Scene& s : scenes) run(s, options, repeat);
   return 0;

@@ -71,7 +71,8 @@ void add_shape(int shape, int n, const Box& box, Rng& rng, std::vector<Eigen::Ve
     default: {  // clusters
       for (int k = 0; k < 4; ++k) {
         const Eigen::Vector3d c = uniform_in(box, rng);
-        for (int i = 0; i < n / 4; ++i) pts.push_back(c + 0.05 * size * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+        for (int i = 0; i < n / 4; ++i)
+          pts.push_back(c + 0.05 * size * Eigen::Vector3d(u(rng), u(rng), u(rng)));
       }
     }
   }
@@ -84,13 +85,14 @@ RandomCase random_case(unsigned seed) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   RandomCase c;
   const Eigen::Vector3d half(0.5 + 10.0 * u(rng), 0.5 + 10.0 * u(rng), 0.5 + 5.0 * u(rng));
-  const Eigen::Vector3d centre = (u(rng) < 0.3) ? Eigen::Vector3d::Zero() : Eigen::Vector3d(
-      200.0 * (u(rng) - 0.5), 200.0 * (u(rng) - 0.5), 20.0 * (u(rng) - 0.5));
+  const Eigen::Vector3d centre =
+      (u(rng) < 0.3) ? Eigen::Vector3d::Zero()
+                     : Eigen::Vector3d(200.0 * (u(rng) - 0.5), 200.0 * (u(rng) - 0.5), 20.0 * (u(rng) - 0.5));
   c.options.box.min = centre - half;
   c.options.box.max = centre + half;
   const int shape = static_cast<int>(seed % 9);
-  static const std::array<const char*, 9> names{"uniform", "shell", "planes", "line", "duplicates",
-                                                "grid", "halfspace", "clusters", "empty"};
+  static const std::array<const char*, 9> names{"uniform", "shell",     "planes",   "line", "duplicates",
+                                                "grid",    "halfspace", "clusters", "empty"};
   c.shape = names[shape];
   const int n = shape == 8 ? 0 : 1 + static_cast<int>(u(rng) * (u(rng) < 0.9 ? 200 : 3000));
   if (shape != 8) add_shape(shape, n, c.options.box, rng, c.points);

@@ -2,9 +2,9 @@
 // (the only file of the project that includes CGAL for the polytope module).
 #include <gtest/gtest.h>
 
+#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
-#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
 #include <CGAL/convex_hull_3.h>
 
 #include <random>

@@ -24,8 +24,8 @@ TEST(Chebyshev, BoxCentreAndHalfTheShortestSide) {
 TEST(Chebyshev, RegularTetrahedronInradius) {
   // Faces at distance 1 from the origin along the four tetrahedron directions: the inradius is 1.
   Planes planes;
-  for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(-1, 1, -1),
-                                   Eigen::Vector3d(-1, -1, 1)}) {
+  for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(1, -1, -1),
+                                   Eigen::Vector3d(-1, 1, -1), Eigen::Vector3d(-1, -1, 1)}) {
     Plane p;
     p.n = d.normalized();
     p.offset = 1.0 + p.n.dot(Eigen::Vector3d(0.3, -0.2, 0.1));

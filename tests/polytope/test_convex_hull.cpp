@@ -76,7 +76,8 @@ TEST(ConvexHull, DuplicatesAreOneVertex) {
 
 TEST(ConvexHull, FlatOrTooFewPointsHaveNoHull) {
   ConvexHull3 hull;
-  EXPECT_FALSE(hull.compute({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}, 1e-9));
+  EXPECT_FALSE(
+      hull.compute({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}, 1e-9));
   std::vector<Eigen::Vector3d> plane;
   for (int i = 0; i < 50; ++i) plane.emplace_back(i % 7, i / 7, 1e-12 * (i % 3));
   EXPECT_FALSE(hull.compute(plane, 1e-9));

@@ -58,8 +58,8 @@ TEST(GenerateProperties, TenThousandRandomCloudsKeepEveryGuarantee) {
   for (unsigned seed = 0; seed < 10000; ++seed) {
     const testing::RandomCase c = testing::random_case(seed);
     if (!c.query_clear) continue;
-    const std::string what = "seed " + std::to_string(seed) + " (" + c.shape + ", " +
-                             std::to_string(c.points.size()) + " points)";
+    const std::string what =
+        "seed " + std::to_string(seed) + " (" + c.shape + ", " + std::to_string(c.points.size()) + " points)";
     Polytope poly;
     ASSERT_NO_THROW(poly = generate(c.points, c.query, c.options)) << what;
     expect_guarantees(poly, c, what);
@@ -114,7 +114,8 @@ TEST(GenerateProperties, StarPolytopeIsPointFree) {
       const Eigen::Matrix3d inv = m.inverse();
       for (const auto& p : c.points) {
         if (!p.allFinite()) continue;
-        const Eigen::Vector3d w = inv * (p - c.query);  // barycentric in the cone, inside when all > 0 and sum < 1
+        const Eigen::Vector3d w =
+            inv * (p - c.query);  // barycentric in the cone, inside when all > 0 and sum < 1
         ASSERT_FALSE(w.minCoeff() > 1e-6 && w.sum() < 1.0 - 1e-6) << "seed " << seed;
       }
     }

@@ -43,7 +43,8 @@ TEST(Regressions, ObstacleAtTheQueryIsAClearError) {
     generate(pts, Eigen::Vector3d::Zero());
     FAIL() << "no error for a point at the query";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("input point 100 is 0 m from the query"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("input point 100 is 0 m from the query"), std::string::npos)
+        << e.what();
   }
   Options options;
   options.margin = 0.5;
@@ -73,7 +74,7 @@ TEST(Regressions, ObstacleWithExactZeroCoordinatesIsRespected) {
   const Polytope poly = generate(pts, Eigen::Vector3d::Zero());
   EXPECT_EQ(strictly_inside(poly, pts), 0u);
   EXPECT_LE(poly.volume(), 8.0 * 0.5 * 0.5 * 0.5 + 1e-9);  // inside the octahedron's bounding cube
-  EXPECT_GE(poly.volume(), 4.0 / 3.0 * 0.125 - 1e-9);     // at least the octahedron itself
+  EXPECT_GE(poly.volume(), 4.0 / 3.0 * 0.125 - 1e-9);      // at least the octahedron itself
 }
 
 TEST(Regressions, EmptyHalfSpaceThatIsNotAxisAlignedIsNotASliver) {
