@@ -64,6 +64,9 @@ void Decoder::read_header(TopoMap& map) {
     }
     map.source = member(header, "", "source", T::string).get<std::string>();
     map.configuration_yaml = member(header, "", "configuration_yaml", T::string).get<std::string>();
+    const std::string stored = member(header, "", "points_stored", T::string).get<std::string>();
+    if (stored != "referenced" && stored != "all")
+      throw std::runtime_error("/points_stored: is not \"referenced\" or \"all\"");
     read_block_table(member(header, "", "blocks", T::array));
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const io::IoError*>(&e) != nullptr) throw;

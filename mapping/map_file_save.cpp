@@ -64,14 +64,14 @@ void save_map(const std::string& path, const TopoMap& map, const MapSaveOptions&
 }
 
 TopoMap load_map(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) throw io::IoError(path, "is not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (error) throw io::IoError(path, "cannot determine its size: " + error.message());
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io::IoError(path, "cannot open for reading");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw io::IoError(path, "cannot determine its size");
-  in.seekg(0, std::ios::beg);
   std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in.read(bytes.data(), size)) throw io::IoError(path, "cannot read");
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) throw io::IoError(path, "cannot read");
   return decode_map(bytes, path);
 }
 

@@ -148,6 +148,7 @@ TEST(MapFile, FailedSaveLeavesNothingAndNamesTheFile) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_map(dir.file("nothing.topomap")), io::IoError);
+  EXPECT_THROW(load_map(dir.path().string()), io::IoError);  // a folder
 }
 
 TEST(MapFile, EncodeRefusesAnInconsistentMap) {
@@ -190,6 +191,10 @@ TEST(MapFile, HeaderProblemsNameTheirJsonPointer) {
   wrong = header;
   wrong.erase("source");
   expect_rejected(with_header(bytes, wrong), "header /source: missing");
+  wrong = header;
+  wrong["points_stored"] = "some";
+  expect_rejected(with_header(bytes, wrong), "header /points_stored: is not");
+  expect_rejected(with_header(bytes, nlohmann::json::array()), "header /: is not an object");
 }
 
 TEST(MapFile, CorruptBytesFailTheChecksum) {
