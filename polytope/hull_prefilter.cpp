@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace topomap::polytope {
 
@@ -20,19 +21,28 @@ void hull_candidates(const std::vector<Eigen::Vector3d>& points, double toleranc
   std::vector<int> farthest(static_cast<std::size_t>(6 * g * g), -1);
   std::vector<double> radius(farthest.size(), -1.0);
   std::vector<int> cell(static_cast<std::size_t>(n));
+  std::vector<double> squared_norm(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double r = points[i].squaredNorm();
     if (!(r > 0.0)) return keep_all();
-    cell[i] = cube_cell(points[i], g);
-    if (r > radius[cell[i]]) radius[cell[i]] = r, farthest[cell[i]] = i;
+    squared_norm[i] = r;
+    const int c = cube_cell(points[i], g);
+    cell[i] = c;
+    const bool farther = r > radius[c];  // selects, not branches: the comparison is unpredictable
+    radius[c] = farther ? r : radius[c];
+    farthest[c] = farther ? i : farthest[c];
   }
   std::vector<Eigen::Vector3d> sample;
   std::vector<char> in_sample(static_cast<std::size_t>(n), 0);
   for (int i : farthest)
     if (i >= 0) sample.push_back(points[i]), in_sample[i] = 1;
   if (!scratch.compute(sample, tolerance)) return keep_all();
-  for (double d : scratch.offsets())
+  double inradius = std::numeric_limits<double>::infinity();  // of the sample hull about the origin
+  for (double d : scratch.offsets()) {
     if (!(d > tolerance)) return keep_all();
+    inradius = std::min(inradius, d);
+  }
+  const double ball = (inradius - 2.0 * tolerance) * (inradius - 2.0 * tolerance);
   // Start each walk at the facet hit by the ray through its cell's centre: a step or two from the answer.
   std::vector<int> start(farthest.size(), 0);
   int facet = 0;
@@ -48,6 +58,7 @@ void hull_candidates(const std::vector<Eigen::Vector3d>& points, double toleranc
       }
   for (int i = 0; i < n; ++i) {
     if (!in_sample[i]) {
+      if (squared_norm[i] < ball) continue;  // inside the sample hull's inscribed ball
       facet = scratch.locate(points[i], start[cell[i]]);
       if (scratch.normals()[facet].dot(points[i]) - scratch.offsets()[facet] < -tolerance) continue;
     }

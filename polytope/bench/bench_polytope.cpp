@@ -1,7 +1,8 @@
 // Benchmark of polytope::generate on the four scenes of ../shared/bench/polytope and the six real KITTI
 // scans of ../shared/data/kitti/scans_6frames: volume, planes, points inside, repairs and the median
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
-//   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR]
+//   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
+// --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 #include <time.h>
 
 #include <algorithm>
@@ -35,7 +36,7 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-std::vector<Scene> load_scenes(const std::string& shared) {
+std::vector<Scene> load_scenes(const std::string& shared, bool ground) {
   std::vector<Scene> scenes;
   for (const char* name : {"sphere", "cuboid", "cross", "room"}) {
     Scene s{name, topomap::io::read_xyz(shared + "/bench/polytope/" + name + ".xyz").points, {}};
@@ -46,7 +47,7 @@ std::vector<Scene> load_scenes(const std::string& shared) {
     char file[64];
     std::snprintf(file, sizeof file, "/data/kitti/scans_6frames/velodyne/%06d.bin", frame);
     Scene s{"kitti " + std::to_string(frame), {}, {}};
-    s.box.min.z() = -1.5, s.box.max.z() = 1.5;
+    s.box.min.z() = ground ? -2.0 : -1.5, s.box.max.z() = ground ? 1.0 : 1.5;
     for (const auto& p : topomap::io::read_kitti_bin(shared + file).points)  // in the box, beyond 0.5 m
       if (p.norm() >= 0.5 && (p.array() >= s.box.min.array()).all() && (p.array() <= s.box.max.array()).all())
         s.points.push_back(p);
@@ -89,15 +90,20 @@ int main(int argc, char** argv) {
   int repeat = 51;
   std::string shared = TOPOMAP_SHARED_DIR;
   poly::Options options;
-  for (int i = 1; i + 1 < argc; i += 2) {
+  bool ground = false;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--ground")) ground = true;
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
     if (!std::strcmp(argv[i], "--mode"))
       options.mode = std::strcmp(argv[i + 1], "large") ? poly::Mode::paper : poly::Mode::large;
   }
-  const std::vector<Scene> scenes = load_scenes(shared);
-  std::printf("mode %s, %d runs per row, median times\n\n",
-              options.mode == poly::Mode::large ? "large" : "paper", repeat);
+  const std::vector<Scene> scenes = load_scenes(shared, ground);
+  std::printf("mode %s, radius factor %.2f, KITTI z in [%.1f, %.1f], %d runs per row, median times\n\n",
+              options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor,
+              ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
   std::printf(
       "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
       "cpu ms |\n");
