@@ -6,3 +6,5 @@ topomap_add_test(test_chebyshev SOURCES test_chebyshev.cpp LIBS topomap_polytope
 topomap_add_test(test_generate_properties SOURCES test_generate_properties.cpp random_clouds.cpp LIBS topomap_polytope)
 topomap_add_test(test_generate_regressions SOURCES test_generate_regressions.cpp LIBS topomap_polytope)
 topomap_add_test(test_cgal_crosscheck SOURCES test_cgal_crosscheck.cpp random_clouds.cpp LIBS topomap_polytope CGAL::CGAL)
+topomap_add_test(test_plane_sources SOURCES test_plane_sources.cpp random_clouds.cpp LIBS topomap_polytope)
+topomap_add_test(test_polytope_command SOURCES test_polytope_command.cpp LIBS nlohmann_json::nlohmann_json)

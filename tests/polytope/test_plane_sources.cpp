@@ -1,0 +1,73 @@
+// Every plane can be rebuilt from its PlaneSource, the input points, the box points and the query: what the
+// mapping module does after the keyframe poses change.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "polytope/polytope.hpp"
+#include "random_clouds.hpp"
+
+namespace topomap::polytope {
+namespace {
+
+/// (normal, offset) of plane `source` rebuilt from points alone, input frame.
+std::pair<Eigen::Vector3d, double> rebuild(const PlaneSource& source, const Polytope& poly,
+                                           const std::vector<Eigen::Vector3d>& input,
+                                           const Options& options) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  if (source.kind == PlaneSource::Kind::box) {  // no points: the box face itself
+    const int axis = source.box_face / 2;
+    const bool upper = source.box_face % 2 == 1;
+    n[axis] = upper ? 1.0 : -1.0;
+    return {n, upper ? options.box.max[axis] : -options.box.min[axis]};
+  }
+  const Eigen::Vector3d through = poly.position(source.offset_ref, input);
+  switch (source.kind) {
+    case PlaneSource::Kind::box:
+      break;
+    case PlaneSource::Kind::facet: {
+      const Eigen::Vector3d a = poly.position(source.normal_refs[0], input);
+      const Eigen::Vector3d b = poly.position(source.normal_refs[1], input);
+      const Eigen::Vector3d c = poly.position(source.normal_refs[2], input);
+      n = (b - a).cross(c - a).normalized();
+      break;
+    }
+    case PlaneSource::Kind::axis:
+      n[source.box_face / 2] = source.box_face % 2 ? 1.0 : -1.0;
+      break;
+    case PlaneSource::Kind::ray:
+      n = (through - poly.query).normalized();
+      break;
+    case PlaneSource::Kind::fixed:
+      n = source.fixed_normal;
+      break;
+  }
+  const double offset = source.offset_at_margin ? n.dot(poly.query) + options.margin : n.dot(through);
+  return {n, offset};
+}
+
+TEST(PlaneSources, EveryPlaneIsRebuiltFromItsPoints) {
+  int planes = 0;
+  for (unsigned seed = 0; seed < 600; ++seed) {
+    testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    if (seed % 2) c.options.mode = Mode::large;
+    const Polytope poly = generate(c.points, c.query, c.options);
+    ASSERT_EQ(poly.plane_sources.size(), static_cast<std::size_t>(poly.b.size()));
+    for (Eigen::Index i = 0; i < poly.b.size(); ++i) {
+      const auto [n, offset] =
+          rebuild(poly.plane_sources[static_cast<std::size_t>(i)], poly, c.points, c.options);
+      EXPECT_LT((n - poly.A.row(i).transpose()).norm(), 1e-6) << "seed " << seed << " plane " << i;
+      EXPECT_NEAR(offset, poly.b[i], 1e-6 * (1.0 + std::abs(poly.b[i]))) << "seed " << seed << " plane " << i;
+      ++planes;
+    }
+    // Star vertices refer to input points or box points that exist.
+    for (const PointRef& r : poly.star_vertices)
+      ASSERT_LT(r.index, r.kind == PointRef::Kind::input ? c.points.size() : poly.box_points.size());
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(planes, 1000);
+}
+
+}  // namespace
+}  // namespace topomap::polytope
