@@ -4,6 +4,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "posegraph/g2o_error.hpp"
 #include "posegraph/information.hpp"
@@ -113,6 +114,31 @@ TEST(G2oReader, BadLinesNameTheLine) {
   EXPECT_NE(error_of(v0 + "VERTEX_SE2 1 0 0 0\n", 2).find("mixed"), std::string::npos);
   EXPECT_NE(error_of(v0 + "FIX 3\n", 2).find("does not exist"), std::string::npos);
   EXPECT_NE(error_of(v0 + "FIX\n", 2).find("at least one"), std::string::npos);
+}
+
+TEST(G2oReader, EveryTruncationOrCorruptedFieldIsAG2oErrorNotACrash) {
+  const std::string v0 = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n";
+  const std::vector<std::string> lines = {"VERTEX_SE3:QUAT 1 1 2 3 0 0 0 1",
+                                          "EDGE_SE3:QUAT 0 1 1 2 3 0 0 0 1" + kIdentity21};
+  for (const std::string& line : lines) {
+    std::istringstream fields(line);
+    std::vector<std::string> tokens;
+    for (std::string t; fields >> t;) tokens.push_back(t);
+    const std::string vertex1 = line.rfind("EDGE", 0) == 0 ? "VERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n" : "";
+    for (std::size_t keep = 1; keep < tokens.size(); ++keep) {
+      std::string truncated;
+      for (std::size_t k = 0; k < keep; ++k) truncated += tokens[k] + " ";
+      EXPECT_THROW(parse(v0 + vertex1 + truncated + "\n"), G2oError) << truncated;
+    }
+    for (std::size_t bad = 1; bad < tokens.size(); ++bad) {
+      for (const char* junk : {"x", "1e999", "inf", "--1", ""}) {
+        std::string corrupted;
+        for (std::size_t k = 0; k < tokens.size(); ++k)
+          corrupted += (k == bad ? junk : tokens[k]) + std::string(" ");
+        EXPECT_THROW(parse(v0 + vertex1 + corrupted + "\n"), G2oError) << corrupted;
+      }
+    }
+  }
 }
 
 TEST(G2oReader, DisconnectedEdgeOnlyFileAndMissingFileAreErrors) {

@@ -147,6 +147,23 @@ TEST(Solver, ZeroIterationsLeaveThePosesAndBadOptionsThrow) {
   EXPECT_THROW(solve(graph, options), std::invalid_argument);
 }
 
+TEST(Solver, TimeLimitStopsEarlyAndThreadsGiveTheSameSolution) {
+  std::mt19937 random(8);
+  PoseGraph limited = noisy_helix_graph(40, random);
+  PoseGraph one_thread = limited, two_threads = limited;
+  SolverOptions options;
+  options.max_seconds = 1e-9;
+  const SolveSummary stopped = solve(limited, options);
+  EXPECT_LE(stopped.iterations, 1);
+  EXPECT_NE(stopped.message.find("time"), std::string::npos) << stopped.message;
+  options = SolverOptions();
+  const SolveSummary single = solve(one_thread, options);
+  options.num_threads = 2;
+  const SolveSummary dual = solve(two_threads, options);
+  EXPECT_NEAR(single.chi2_final, dual.chi2_final, 1e-12);
+  EXPECT_LT(single.chi2_final, stopped.chi2_final);
+}
+
 TEST(Solver, CauchyLossRejectsAGrossFalseLoop) {
   std::mt19937 random(6);
   const auto truth = helix(40);
