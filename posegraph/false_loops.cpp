@@ -61,6 +61,9 @@ std::size_t add_false_loops(PoseGraph& graph, const FalseLoopOptions& options) {
   const std::size_t edge_count = graph.edges().size();
   const auto wanted =
       static_cast<std::size_t>(std::lround(options.fraction * static_cast<double>(edge_count)));
+  if (wanted > node_count * (node_count - 1) / 2 - joined.size()) {
+    throw std::invalid_argument("not enough unjoined node pairs for the false loops asked for");
+  }
   std::mt19937_64 random(options.seed);
   std::uniform_int_distribution<std::size_t> pick_node(0, node_count - 1), pick_edge(0, edge_count - 1);
   std::size_t added = 0;

@@ -21,7 +21,8 @@ struct FalseLoopOptions {
 /// existing edge joins. The measurement is random: translation as in FalseLoopOptions, rotation uniform
 /// over SO(3) (uniform yaw for SE(2)). The information is copied from a randomly chosen existing edge,
 /// so a false loop is as confident as a true one. Returns the number added.
-/// Throws std::invalid_argument for a graph with fewer than 3 nodes or no edges, or a bad fraction.
+/// Throws std::invalid_argument for a graph with fewer than 3 nodes or no edges, a bad fraction, or
+/// fewer unjoined node pairs than loops to add.
 std::size_t add_false_loops(PoseGraph& graph, const FalseLoopOptions& options);
 
 }  // namespace topomap::posegraph

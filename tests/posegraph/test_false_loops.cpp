@@ -56,6 +56,9 @@ TEST(FalseLoops, RejectsTinyGraphsAndBadFractions) {
   FalseLoopOptions options;
   options.fraction = 1.5;
   EXPECT_THROW(add_false_loops(graph, options), std::invalid_argument);
+  PoseGraph triangle = chain(3);  // 2 edges, 1 unjoined pair: asking for 2 loops must fail, not hang
+  options.fraction = 1.0;
+  EXPECT_THROW(add_false_loops(triangle, options), std::invalid_argument);
 }
 
 }  // namespace
