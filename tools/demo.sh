@@ -24,11 +24,11 @@ build/bin/topomap build "$sequence" --poses "$sequence/poses_odometry.txt" --out
 
 echo "== the map"
 build/bin/topomap query "$out/map.topomap" info
-build/bin/topomap export "$out/map.topomap" --ply "$out/map.ply" --svg "$out/map.svg"
+build/bin/topomap export "$out/map.topomap" --ply "$out/map.ply" --svg "$out/map.svg" --png "$out/map.png"
 
 echo
 echo "Results in $out:"
 echo "  map.topomap                 the topological map (topomap query / export)"
 echo "  metrics.json             frames, keyframes, polytopes, loops, time, ATE and ground-truth checks"
 echo "  trajectory_*_{kitti,tum}.txt  trajectory before and after optimisation"
-echo "  map.ply, map.svg         the polytopes as a mesh, and a top view before/after deformation"
+echo "  map.ply, map.svg, map.png  the polytopes as a mesh, and a top view before/after deformation"

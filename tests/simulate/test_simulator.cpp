@@ -13,6 +13,8 @@
 #include "tools/simulate/simulator.hpp"
 #include "tools/simulate/trajectory.hpp"
 
+#include <unistd.h>
+
 namespace topomap::simulate {
 namespace {
 
@@ -20,8 +22,10 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kFrames = 12;
 
+/// A folder of this process's own: ctest runs the tests of one suite in parallel processes.
 std::string fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("topomap_test_simulator_" + name);
+  const fs::path dir =
+      fs::temp_directory_path() / ("topomap_test_simulator_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir.string();
 }
