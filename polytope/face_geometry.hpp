@@ -8,8 +8,9 @@
 
 namespace topomap::polytope {
 
-/// Fills polytope.faces (vertices within `tolerance` of each plane, counter-clockwise seen from outside)
-/// and polytope.volume_m3 (pyramids from `inside`, a point strictly inside), from A, b and vertices.
-void compute_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside, double tolerance);
+/// Orders each face of polytope.faces (one list of vertex indices per row of A, as found by the redundancy
+/// removal) counter-clockwise seen from outside, and sets polytope.volume_m3 (pyramids from `inside`, a point
+/// strictly inside).
+void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside);
 
 }  // namespace topomap::polytope

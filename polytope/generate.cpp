@@ -55,16 +55,17 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
     if (min_depth < 1e-3) centre = chebyshev_ball(planes).centre;
-    if (!remove_redundant(planes, centre, aux_hull_, kept, vertices_local_))
+    if (!remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_))
       throw std::logic_error("polytope: redundancy removal found no bounded polytope");
+    Planes box_faces;
+    for (const Plane& q : planes)
+      if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);
     for (Plane& p : kept) {
       if (p.source.kind == PlaneSource::Kind::box) continue;
-      for (const Plane& q : planes)  // a plane that coincides with a box face is that face
-        if (q.source.kind == PlaneSource::Kind::box && (q.n - p.n).norm() < 1e-9 &&
-            std::abs(q.offset - p.offset) < 1e-9)
-          p = q;
+      for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
+        if ((q.n - p.n).norm() < 1e-9 && std::abs(q.offset - p.offset) < 1e-9) p = q;
     }
-    find_violators(kept, local_, n_real_, options.verify_tolerance, violators_);
+    find_violators(kept, &faces_local_, local_, n_real_, options.verify_tolerance, violators_);
     if (violators_.empty()) return kept;
     out.counts.repaired_violations += violators_.size();
     out.counts.repair_planes += static_cast<std::size_t>(
@@ -92,7 +93,8 @@ void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& quer
   const ChebyshevBall ball = chebyshev_ball(planes);
   out.interior_point = ball.centre + query;
   out.interior_depth = ball.radius;
-  compute_faces_and_volume(out, query, 1e-7);
+  out.faces = faces_local_;
+  order_faces_and_volume(out, query);
 }
 
 Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,

@@ -11,7 +11,7 @@ namespace topomap::polytope {
 
 namespace {
 
-/// Volume and faces of the polytope of `planes` with vertices `vertices` (both query frame).
+/// Volume of the polytope of `planes` with `vertices` and `faces` (query frame); orders `faces`.
 double volume_and_faces(const Planes& planes, const std::vector<Eigen::Vector3d>& vertices,
                         std::vector<std::vector<int>>& faces) {
   Polytope p;
@@ -22,7 +22,8 @@ double volume_and_faces(const Planes& planes, const std::vector<Eigen::Vector3d>
     p.b[static_cast<Eigen::Index>(i)] = planes[i].offset;
   }
   p.vertices = vertices;
-  compute_faces_and_volume(p, Eigen::Vector3d::Zero(), 1e-7);
+  p.faces = faces;
+  order_faces_and_volume(p, Eigen::Vector3d::Zero());
   faces = std::move(p.faces);
   return p.volume_m3;
 }
@@ -31,7 +32,7 @@ double volume_and_faces(const Planes& planes, const std::vector<Eigen::Vector3d>
 
 Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options,
                                   Polytope& out) {
-  std::vector<std::vector<int>> faces;
+  std::vector<std::vector<int>> faces = faces_local_, best_faces = faces_local_;
   Planes best = paper, current = paper;
   std::vector<Eigen::Vector3d> best_vertices = vertices_local_;
   double best_volume = volume_and_faces(paper, vertices_local_, faces);
@@ -46,17 +47,20 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
     for (int round = 0; round < 32; ++round) {
       planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
       for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
-      find_violators(planes, local_, n_real_, options.verify_tolerance, violators_);
+      find_violators(planes, nullptr, local_, n_real_, options.verify_tolerance, violators_);
       if (violators_.empty()) break;
       obstacles.insert(obstacles.end(), violators_.begin(), violators_.end());
     }
     current = reduce_verify_repair(planes, options, out);
+    faces = faces_local_;
     const double volume = volume_and_faces(current, vertices_local_, faces);
     const bool progress = volume > 1.005 * best_volume;  // a round that gains under 0.5% ends the search
-    if (volume > best_volume) best_volume = volume, best = current, best_vertices = vertices_local_;
+    if (volume > best_volume)
+      best_volume = volume, best = current, best_vertices = vertices_local_, best_faces = faces_local_;
     if (!progress) break;
   }
   vertices_local_ = best_vertices;
+  faces_local_ = best_faces;
   return best;
 }
 

@@ -40,7 +40,8 @@ class PolytopeGenerator {
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;
   std::vector<Eigen::Vector3d> star_local_;
-  std::vector<Eigen::Vector3d> vertices_local_;
+  std::vector<Eigen::Vector3d> vertices_local_;  ///< of the last redundancy removal
+  std::vector<std::vector<int>> faces_local_;    ///< per kept plane, its vertices (unordered)
   std::vector<int> violators_;
   ConvexHull3 hull_;
   ConvexHull3 aux_hull_;

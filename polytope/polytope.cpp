@@ -15,19 +15,15 @@ Eigen::Vector3d Polytope::position(const PointRef& ref, const std::vector<Eigen:
   return ref.kind == PointRef::Kind::box ? box_points.at(ref.index) : input.at(ref.index);
 }
 
-void compute_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside, double tolerance) {
+void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside) {
   const auto& vertices = polytope.vertices;
-  polytope.faces.assign(static_cast<std::size_t>(polytope.b.size()), {});
+  polytope.faces.resize(static_cast<std::size_t>(polytope.b.size()));
   polytope.volume_m3 = 0.0;
   for (Eigen::Index i = 0; i < polytope.b.size(); ++i) {
     const Eigen::Vector3d n = polytope.A.row(i).transpose();
     std::vector<int>& face = polytope.faces[static_cast<std::size_t>(i)];
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (std::size_t v = 0; v < vertices.size(); ++v)
-      if (std::abs(n.dot(vertices[v]) - polytope.b[i]) <= tolerance) {
-        face.push_back(static_cast<int>(v));
-        centroid += vertices[v];
-      }
+    for (int v : face) centroid += vertices[v];
     if (face.size() < 3) continue;
     centroid /= static_cast<double>(face.size());
     const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);

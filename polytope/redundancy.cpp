@@ -6,22 +6,31 @@
 namespace topomap::polytope {
 
 namespace {
-/// Vertices of a polytope meeting more than three planes appear once per dual facet: merge them.
-void merge_close(std::vector<Eigen::Vector3d>& points, double tolerance) {
-  std::sort(points.begin(), points.end(),
-            [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
+/// Vertices of a polytope meeting more than three planes appear once per dual facet: merges them and returns,
+/// for each input point, the index of its merged point.
+std::vector<int> merge_close(std::vector<Eigen::Vector3d>& points, double tolerance) {
+  std::vector<int> order(points.size()), id(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return points[a].x() < points[b].x(); });
   std::vector<Eigen::Vector3d> merged;
-  for (const Eigen::Vector3d& p : points) {
-    bool duplicate = false;
-    for (auto it = merged.rbegin(); it != merged.rend() && p.x() - it->x() <= tolerance; ++it)
-      if ((p - *it).lpNorm<Eigen::Infinity>() <= tolerance) {
-        duplicate = true;
+  for (int i : order) {
+    const Eigen::Vector3d& p = points[i];
+    int found = -1;
+    for (int m = static_cast<int>(merged.size()) - 1; m >= 0 && p.x() - merged[m].x() <= tolerance; --m)
+      if ((p - merged[m]).lpNorm<Eigen::Infinity>() <= tolerance) {
+        found = m;
         break;
       }
-    if (!duplicate) merged.push_back(p);
+    if (found < 0) {
+      found = static_cast<int>(merged.size());
+      merged.push_back(p);
+    }
+    id[i] = found;
   }
   points.swap(merged);
+  return id;
 }
+
 /// Coplanar hull facets give (nearly) identical planes; their dual points would be too close for a
 /// well-conditioned dual hull. Keeps the tightest of each group.
 Planes without_duplicates(const Planes& planes, double tolerance) {
@@ -55,7 +64,8 @@ Planes without_duplicates(const Planes& planes, double tolerance) {
 }  // namespace
 
 bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, ConvexHull3& hull,
-                      Planes& kept, std::vector<Eigen::Vector3d>& vertices) {
+                      Planes& kept, std::vector<Eigen::Vector3d>& vertices,
+                      std::vector<std::vector<int>>& faces) {
   const Planes planes = without_duplicates(all_planes, 1e-9);
   kept.clear();
   vertices.clear();
@@ -68,7 +78,6 @@ bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, C
     scale = std::max(scale, 1.0 / depth);
   }
   if (!hull.compute(dual, 1e-11 * scale)) return false;
-  for (int i : hull.vertices()) kept.push_back(planes[i]);
   for (std::size_t f = 0; f < hull.triangles().size(); ++f) {
     const double h = hull.offsets()[f];
     if (!(h > 1e-12 * scale)) return false;  // the origin is not inside the dual hull: unbounded
@@ -82,16 +91,24 @@ bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, C
     else
       vertices.push_back(centre + hull.normals()[f] / h);
   }
-  merge_close(vertices, 1e-9);
-  // A dual vertex on a dual facet's plane is a plane touching the polytope in an edge or a vertex only:
-  // redundant too. The caller verifies the points again after this.
-  Planes faces;
-  for (const Plane& p : kept) {
-    int on_plane = 0;
-    for (const auto& v : vertices) on_plane += std::abs(p.signed_distance(v)) <= 1e-7 ? 1 : 0;
-    if (on_plane >= 3) faces.push_back(p);
+  const std::vector<int> vertex_of_facet = merge_close(vertices, 1e-9);
+  // Each plane's face: the (merged) vertices of the dual facets around its dual point. Fewer than three means
+  // it touches the polytope in an edge or a vertex only: redundant too (the caller verifies the points
+  // again).
+  std::vector<std::vector<int>> around(planes.size());
+  for (std::size_t f = 0; f < hull.triangles().size(); ++f)
+    for (int i : hull.triangles()[f]) around[i].push_back(vertex_of_facet[f]);
+  Planes with_faces;
+  faces.clear();
+  for (int i : hull.vertices()) {
+    std::vector<int>& face = around[i];
+    std::sort(face.begin(), face.end());
+    face.erase(std::unique(face.begin(), face.end()), face.end());
+    if (face.size() < 3) continue;
+    with_faces.push_back(planes[i]);
+    faces.push_back(std::move(face));
   }
-  kept.swap(faces);
+  kept.swap(with_faces);
   return kept.size() >= 4;
 }
 

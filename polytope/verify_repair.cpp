@@ -20,14 +20,58 @@ std::pair<double, int> outermost(const Planes& planes, const Eigen::Vector3d& p)
 }
 }  // namespace
 
-void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& points_local, std::size_t count,
-                    double tolerance, std::vector<int>& violators) {
+namespace {
+
+/// Planes sharing a vertex, from the faces: the edges of the dual hull's graph and some more.
+std::vector<std::vector<int>> plane_neighbours(const std::vector<std::vector<int>>& faces) {
+  int n_vertices = 0;
+  for (const auto& f : faces)
+    for (int v : f) n_vertices = std::max(n_vertices, v + 1);
+  std::vector<std::vector<int>> planes_at(static_cast<std::size_t>(n_vertices));
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (int v : faces[i]) planes_at[v].push_back(static_cast<int>(i));
+  std::vector<std::vector<int>> neighbours(faces.size());
+  for (const auto& at : planes_at)
+    for (int i : at)
+      for (int j : at)
+        if (i != j) neighbours[i].push_back(j);
+  for (auto& n : neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  return neighbours;
+}
+
+/// The plane maximising n_i.p / offset_i (the one p's ray from the query leaves through): a linear function
+/// of the dual points n_i / offset_i, so greedy ascent over the dual hull's graph ends at the maximum.
+int exit_plane(const Planes& planes, const std::vector<std::vector<int>>& neighbours,
+               const Eigen::Vector3d& p, int start) {
+  int best = start;
+  double best_ratio = planes[best].n.dot(p) / planes[best].offset;
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int j : neighbours[best]) {
+      const double ratio = planes[j].n.dot(p) / planes[j].offset;
+      if (ratio > best_ratio) best_ratio = ratio, best = j, moved = true;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void find_violators(const Planes& planes, const std::vector<std::vector<int>>* faces,
+                    const std::vector<Eigen::Vector3d>& points_local, std::size_t count, double tolerance,
+                    std::vector<int>& violators) {
   violators.clear();
   const int m = static_cast<int>(planes.size());
   if (m == 0) {
     for (std::size_t j = 0; j < count; ++j) violators.push_back(static_cast<int>(j));
     return;
   }
+  const bool walk = faces != nullptr && faces->size() == planes.size() && m > 512;
+  const std::vector<std::vector<int>> neighbours =
+      walk ? plane_neighbours(*faces) : std::vector<std::vector<int>>{};
   // Points in similar directions from the query are usually cut off by the same plane: remember it per cell.
   constexpr int kCells = 8;
   int cached[6 * kCells * kCells] = {};
@@ -35,6 +79,13 @@ void find_violators(const Planes& planes, const std::vector<Eigen::Vector3d>& po
     const Eigen::Vector3d& p = points_local[j];
     const int cell = cube_cell(p, kCells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
+    if (walk) {
+      const int exit = exit_plane(planes, neighbours, p, cached[cell]);
+      if (planes[exit].signed_distance(p) >= -tolerance) {
+        cached[cell] = exit;
+        continue;
+      }
+    }
     int found = -1;
     for (int i = 0; i < m; ++i)
       if (planes[i].signed_distance(p) >= -tolerance) {

@@ -100,7 +100,10 @@ TEST(CgalCrossCheck, RedundancyRemovalKeepsExactlyTheFacetsOfTheIntersection) {
     std::shuffle(planes.begin(), planes.end(), rng);
     Planes kept;
     std::vector<Eigen::Vector3d> vertices;
-    ASSERT_TRUE(remove_redundant(planes, Eigen::Vector3d::Zero(), hull, kept, vertices)) << "trial " << trial;
+    std::vector<std::vector<int>> faces;
+    ASSERT_TRUE(remove_redundant(planes, Eigen::Vector3d::Zero(), hull, kept, vertices, faces))
+        << "trial " << trial;
+    ASSERT_EQ(faces.size(), kept.size());
     const ExactResult exact = exact_intersection(planes, Eigen::Vector3d::Zero());
     EXPECT_EQ(kept.size(), exact.facets) << "trial " << trial;
     EXPECT_EQ(kept.size(), facets) << "trial " << trial;
