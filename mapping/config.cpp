@@ -57,6 +57,7 @@ const std::map<std::string, Field>& fields() {
       {"loop_max_correspondence", scalar(&MappingConfig::loop_max_correspondence)},
       {"loop_loss", scalar(&MappingConfig::loop_loss)},
       {"loop_loss_scale", scalar(&MappingConfig::loop_loss_scale)},
+      {"loop_reject_chi2", scalar(&MappingConfig::loop_reject_chi2)},
       {"odometry_sigma_translation", scalar(&MappingConfig::odometry_sigma_translation)},
       {"odometry_sigma_rotation", scalar(&MappingConfig::odometry_sigma_rotation)},
       {"loop_sigma_translation", scalar(&MappingConfig::loop_sigma_translation)},
@@ -96,6 +97,7 @@ void MappingConfig::validate() const {
   require(loop_loss == "cauchy" || loop_loss == "huber" || loop_loss == "none", "loop_loss",
           "must be cauchy, huber or none");
   require(loop_loss_scale > 0.0, "loop_loss_scale", "must be > 0");
+  require(loop_reject_chi2 >= 0.0, "loop_reject_chi2", "must be >= 0");
   require(odometry_sigma_translation > 0.0 && odometry_sigma_rotation > 0.0, "odometry_sigma_*", "must be > 0");
   require(loop_sigma_translation > 0.0 && loop_sigma_rotation > 0.0, "loop_sigma_*", "must be > 0");
   require(solver_max_iterations >= 1, "solver_max_iterations", "must be >= 1");

@@ -35,6 +35,8 @@ struct MappingConfig {
   double loop_max_correspondence = 2.0;  ///< registration correspondence distance, m
   std::string loop_loss = "cauchy";    ///< cauchy | huber | none
   double loop_loss_scale = 1.0;        ///< in whitened error units
+  double loop_reject_chi2 = 100.0;     ///< after the robust solve, loops with chi2 above this (10 sigma)
+                                       ///< are left out and the graph re-solved; 0 keeps every loop
 
   // Edge uncertainties (standard deviations) that set the information matrices
   double odometry_sigma_translation = 0.05;  ///< m

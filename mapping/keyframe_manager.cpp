@@ -150,15 +150,18 @@ void KeyframeManager::solve_and_deform() {
   options.num_threads = config_.solver_threads;
   // A robust loss alone would treat the first loop, metres away from the drifted odometry, as an
   // outlier. So first solve with the losses widened (the loops pull the graph in), then with the
-  // configured ones from there (a loop that disagrees with the others is then down-weighted).
+  // configured ones from there (a loop that disagrees with the others is then down-weighted, and left
+  // out when its chi2 stays above loop_reject_chi2).
   constexpr double kWidening = 100.0;
   posegraph::PoseGraph wide = with_widened_losses(*graph_, kWidening);
   const posegraph::SolveSummary first = posegraph::solve(wide, options);
   if (first.usable) {
     for (const auto& node : wide.nodes()) graph_->set_pose(node.id, node.T_world_node);
   }
+  options.reject_loop_chi2 = config_.loop_reject_chi2;
   const posegraph::SolveSummary summary = posegraph::solve(*graph_, options);
   ++stats_.solves;
+  stats_.loops_rejected_by_solve = summary.rejected_edges.size();
   if (!summary.usable) {
     ++stats_.skipped["pose-graph solve unusable: " + summary.message];
     return;

@@ -23,6 +23,7 @@ struct MappingStats {
   std::size_t frames = 0;
   std::size_t loops_accepted = 0, loops_rejected = 0;
   std::size_t solves = 0;
+  std::size_t loops_rejected_by_solve = 0;  ///< accepted loops the last solve left out as outliers
   double solve_seconds = 0.0, polytope_seconds = 0.0, registration_seconds = 0.0;
   std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
   std::size_t deformation_points_inside = 0;   ///< see ReprojectStats, before repair

@@ -130,6 +130,7 @@ int run(const BuildOptions& opt) {
   metrics["polytopes"] = map.polytopes.size();
   metrics["loops"] = stats.loops_accepted;
   metrics["loops_rejected"] = stats.loops_rejected;
+  metrics["loops_rejected_by_solve"] = stats.loops_rejected_by_solve;
   metrics["edges"] = map.edges.size();
   metrics["seconds"] = seconds;
   metrics["unreadable_frames"] = unreadable;
