@@ -28,7 +28,7 @@ build/bin/topomap export "$out/map.topomap" --ply "$out/map.ply" --svg "$out/map
 
 echo
 echo "Results in $out:"
-echo "  map.topomap                 the topological map (topomap query / export)"
-echo "  metrics.json             frames, keyframes, polytopes, loops, time, ATE and ground-truth checks"
-echo "  trajectory_*_{kitti,tum}.txt  trajectory before and after optimisation"
-echo "  map.ply, map.svg, map.png  the polytopes as a mesh, and a top view before/after deformation"
+echo "  map.topomap                    the topological map (topomap query / export)"
+echo "  metrics.json                   frames, keyframes, polytopes, loops, time, ATE, ground-truth checks"
+echo "  trajectory_*_{kitti,tum}.txt   the trajectory before and after optimisation"
+echo "  map.ply, map.svg, map.png      the polytopes as a mesh; a top view before/after deformation"
