@@ -4,7 +4,7 @@ Markdown table: final chi2 and the medians of the solver's wall time (Ceres' own
 wall time (read + solve + write) and the process's CPU time (user + system; less sensitive than wall
 time to other processes sharing the machine).
 
-  posegraph/benchmark_pgo.py [--build DIR] [--runs N] [GRAPH ...]
+  data_scripts/benchmark_pgo.py [--build DIR] [--runs N] [GRAPH ...]
 """
 import argparse
 import json

@@ -3,7 +3,7 @@
 added to sphere2500 and parking-garage, solved from the files' own vertices with and without robust
 losses, compared with the clean least-squares solution. Prints a Markdown table.
 
-  posegraph/benchmark_robustness.py [--build DIR] [--seed N]
+  data_scripts/benchmark_robustness.py [--build DIR] [--seed N]
 """
 import argparse
 import json
