@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +109,47 @@ TEST_F(LoopSequence, SameInputGivesAByteIdenticalMap) {
   const std::string first = file_bytes(dir_->file("out/map.topomap"));
   EXPECT_FALSE(first.empty());
   EXPECT_TRUE(first == file_bytes(dir_->file("again/map.topomap")));
+}
+
+/// Runs the program and parses its standard output as one JSON object.
+nlohmann::json run_json(const std::string& args) {
+  FILE* pipe = popen((kTopomap + " " + args + " 2>/dev/null").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (pipe && std::fgets(buf, sizeof(buf), pipe)) out += buf;
+  if (pipe) pclose(pipe);
+  return nlohmann::json::parse(out, nullptr, false);
+}
+
+TEST_F(LoopSequence, QueriesAnswerOnTheBuiltMap) {
+  const std::string map = dir_->file("out/map.topomap");
+  const nlohmann::json info = run_json("query " + map + " info --json");
+  ASSERT_FALSE(info.is_discarded());
+  ASSERT_EQ(info["polytope_list"].size(), metrics()["polytopes"].get<std::size_t>());
+  EXPECT_EQ(info["connected_components"], 1);
+  // The first and the last polytope: a path through free space along the whole lap.
+  const auto& first = info["polytope_list"].front()["interior"];
+  const auto& last = info["polytope_list"].back()["interior"];
+  const nlohmann::json inside = run_json("query " + map + " contains " + first[0].dump() + " " + first[1].dump() +
+                                         " " + first[2].dump() + " --json");
+  EXPECT_TRUE(inside["inside"].get<bool>());
+  std::string ends;
+  for (const auto* p : {&first, &last})
+    for (int k = 0; k < 3; ++k) ends += " " + (*p)[k].dump();
+  const nlohmann::json path = run_json("query " + map + " path" + ends + " --json");
+  ASSERT_TRUE(path["found"].get<bool>()) << path.dump();
+  EXPECT_EQ(path["waypoints"].size(), path["polytopes"].size() + 1);
+  EXPECT_GT(path["length_m"].get<double>(), 10.0);
+  const nlohmann::json outside = run_json("query " + map + " contains 1e5 1e5 0 --json");
+  EXPECT_FALSE(outside["inside"].get<bool>());
+}
+
+TEST_F(LoopSequence, ExportWritesAMeshAndATopView) {
+  const std::string map = dir_->file("out/map.topomap");
+  ASSERT_EQ(run("export " + map + " --ply " + dir_->file("out/map.ply") + " --svg " + dir_->file("out/map.svg")), 0);
+  const std::string ply = file_bytes(dir_->file("out/map.ply"));
+  EXPECT_EQ(ply.rfind("ply", 0), 0u);
+  EXPECT_NE(file_bytes(dir_->file("out/map.svg")).find("<svg"), std::string::npos);
 }
 
 TEST(EndToEnd, BadInputFailsWithoutOutput) {
