@@ -45,6 +45,7 @@ const std::map<std::string, Field>& fields() {
       {"max_point_range", scalar(&MappingConfig::max_point_range)},
       {"neighbour_keyframes", scalar(&MappingConfig::neighbour_keyframes)},
       {"polytope_mode", scalar(&MappingConfig::polytope_mode)},
+      {"polytope_radius_factor", scalar(&MappingConfig::polytope_radius_factor)},
       {"registration", scalar(&MappingConfig::registration)},
       {"odometry_voxel_size", scalar(&MappingConfig::odometry_voxel_size)},
       {"loop_closure", scalar(&MappingConfig::loop_closure)},
@@ -85,6 +86,7 @@ void MappingConfig::validate() const {
           "must exceed min_point_range >= 0");
   require(neighbour_keyframes >= 0, "neighbour_keyframes", "must be >= 0");
   require(polytope_mode == "paper" || polytope_mode == "large", "polytope_mode", "must be paper or large");
+  require(polytope_radius_factor > 0.5, "polytope_radius_factor", "must exceed 0.5");
   require(registration == "gicp" || registration == "icp", "registration", "must be gicp or icp");
   require(odometry_voxel_size > 0.0, "odometry_voxel_size", "must be > 0 m");
   require(loop_search_radius > 0.0, "loop_search_radius", "must be > 0 m");

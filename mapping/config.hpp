@@ -18,6 +18,9 @@ struct MappingConfig {
   double max_point_range = 80.0;   ///< points farther than this are not kept in keyframes, m
   int neighbour_keyframes = 0;     ///< points of this many previous keyframes join a polytope's input
   std::string polytope_mode = "paper";  ///< paper | large
+  /// Sphere-flip radius over the largest point distance. 3.5 measured best on lidar scans (KITTI: 425
+  /// against 304 m^3 at 1.5, docs/benchmarks.md); polytope/'s own default of 1.5 suits the synthetic scenes.
+  double polytope_radius_factor = 3.5;
 
   // Odometry from registration when the sequence has no poses
   std::string registration = "gicp";  ///< gicp | icp

@@ -39,7 +39,8 @@ constexpr std::array<std::size_t, kBlockCount> kRecordBytes = {
     24,   // box point: f64[3] (anchor frame)
     4,    // source keyframe: u32
     8,    // star vertex: u32 keyframe, u32 index
-    36,   // plane ref: u8 kind, u8 box face, u8 offset_at_margin, u8 0, 4 x (u32 keyframe, u32 index)
+    60,   // plane ref: u8 kind, u8 box face, u8 offset_at_margin, u8 0, 4 x (u32 keyframe, u32 index),
+          // f64[3] fixed normal (anchor frame; zero unless kind is fixed)
     32,   // halfspace: f64 nx, ny, nz, b (world)
     24,   // vertex: f64[3] (world)
     40};  // edge: u32 i, u32 j, f64 depth, f64[3] point (world)

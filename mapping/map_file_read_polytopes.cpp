@@ -125,7 +125,7 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
     const std::size_t start = planes.offset();
     const std::uint8_t kind = planes.u8(), face = planes.u8(), at_margin = planes.u8(),
                        reserved = planes.u8();
-    if (kind > 3) fail(start, at, "plane kind " + std::to_string(kind) + " is not 0..3");
+    if (kind > 4) fail(start, at, "plane kind " + std::to_string(kind) + " is not 0..4");
     plane.kind = static_cast<PlaneRef::Kind>(kind);
     const bool uses_face = plane.kind == PlaneRef::Kind::box || plane.kind == PlaneRef::Kind::axis;
     if (uses_face && face > 5) fail(start + 1, at, "box face " + std::to_string(face) + " is not 0..5");
@@ -139,6 +139,10 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
     }
     plane.normal_refs = {refs[0], refs[1], refs[2]};
     plane.offset_ref = refs[3];
+    plane.fixed_normal_local = vector3(planes, at("fixed normal"));
+    if (plane.kind == PlaneRef::Kind::fixed && std::abs(plane.fixed_normal_local.norm() - 1.0) > kUnitTolerance) {
+      fail(planes.offset() - 24, at, "fixed normal has length " + std::to_string(plane.fixed_normal_local.norm()));
+    }
     for (std::size_t slot = 0; slot < 4; ++slot) {  // unused slots may hold anything (written as 0, 0)
       const bool used = slot < 3 ? plane.kind == PlaneRef::Kind::facet : offset_ref_used(plane);
       ByteReader at_slot(bytes_, start + 4 + 8 * slot, start + 12 + 8 * slot, name_);

@@ -147,6 +147,7 @@ void put_polytope(const MapPolytope& p, const PointSelection& selection, Blocks&
     for_each_used_ref(
         plane, [&](const PointRef& ref) { refs[plane.kind == PlaneRef::Kind::facet ? slot++ : 3] = ref; });
     for (const PointRef& ref : refs) put_ref(pw, ref, selection);
+    put_vector(pw, plane.fixed_normal_local);
     ByteWriter& hw = blocks.add(kHalfspaces);
     put_vector(hw, p.A_world.row(static_cast<Eigen::Index>(k)).transpose());
     hw.f64(p.b_world(static_cast<Eigen::Index>(k)));

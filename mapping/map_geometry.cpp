@@ -86,6 +86,11 @@ WorldPlane plane_world(const TopoMap& map, const MapPolytope& polytope, const Pl
       through = point_world(map, polytope, plane.offset_ref, poses);
       out.offset = out.normal.dot(through);
       break;
+    case PlaneRef::Kind::fixed:
+      out.normal = T_world_anchor.linear() * plane.fixed_normal_local;
+      through = point_world(map, polytope, plane.offset_ref, poses);
+      out.offset = out.normal.dot(through);
+      break;
     case PlaneRef::Kind::ray: {
       through = point_world(map, polytope, plane.offset_ref, poses);
       const Eigen::Vector3d ray = through - query_world;

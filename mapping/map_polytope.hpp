@@ -29,12 +29,14 @@ struct PlaneRef {
     facet,  ///< normal of the triangle normal_refs, oriented away from the query, through offset_ref
     axis,   ///< normal along box face `box_face`'s outward axis (anchor frame), through offset_ref
     ray,    ///< normal along offset_ref - query, through offset_ref
+    fixed,  ///< normal fixed_normal_local (anchor frame; large mode), through offset_ref
   };
   Kind kind = Kind::box;
   int box_face = 0;
   std::array<PointRef, 3> normal_refs{};
   PointRef offset_ref{};
   bool offset_at_margin = false;  ///< offset is n.query + margin instead of through offset_ref
+  Eigen::Vector3d fixed_normal_local = Eigen::Vector3d::Zero();  ///< for Kind::fixed: unit, anchor frame
 };
 
 using PolytopeId = std::uint32_t;

@@ -67,11 +67,24 @@ class RefTranslator {
   std::unordered_map<std::uint32_t, std::uint32_t> raw_to_local_;
 };
 
+PlaneRef::Kind translate(polytope::PlaneSource::Kind kind) {
+  using K = polytope::PlaneSource::Kind;
+  switch (kind) {
+    case K::box: return PlaneRef::Kind::box;
+    case K::facet: return PlaneRef::Kind::facet;
+    case K::axis: return PlaneRef::Kind::axis;
+    case K::ray: return PlaneRef::Kind::ray;
+    case K::fixed: return PlaneRef::Kind::fixed;
+  }
+  throw std::logic_error("polytope: unknown plane kind");
+}
+
 PlaneRef translate(const polytope::PlaneSource& source, RefTranslator& tr) {
   PlaneRef plane;
-  plane.kind = static_cast<PlaneRef::Kind>(source.kind);
+  plane.kind = translate(source.kind);
   plane.box_face = source.box_face;
   plane.offset_at_margin = source.offset_at_margin;
+  plane.fixed_normal_local = source.fixed_normal;  // the generator's input frame is the anchor frame
   if (source.kind == polytope::PlaneSource::Kind::facet) {
     for (int k = 0; k < 3; ++k) plane.normal_refs[static_cast<std::size_t>(k)] = tr(source.normal_refs[static_cast<std::size_t>(k)]);
   }
@@ -92,6 +105,7 @@ bool generate_into(TopoMap& map, KeyframeId anchor, const GeneratorInput& in, co
   options.box.max = config.box_max;
   options.margin = config.robot_radius;
   options.mode = config.polytope_mode == "large" ? polytope::Mode::large : polytope::Mode::paper;
+  options.radius_factor = config.polytope_radius_factor;
   polytope::Polytope result;
   try {
     result = polytope::generate(in.points, Eigen::Vector3d::Zero(), options);

@@ -4,15 +4,26 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/temp_dir.hpp"
+
+#include "mapping/connectivity.hpp"
+#include "mapping/map_file.hpp"
 #include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
 
 namespace topomap::mapping {
 namespace {
 
-/// Walls of a corridor 8 m wide along x (y = +-4), closed at x = -10 and x = 110, sampled every 0.2 m.
-std::vector<Eigen::Vector3d> corridor_world() {
+/// Walls of a corridor 8 m wide along x (y = +-4), closed at x = -10 and x = 110, sampled every 0.2 m;
+/// with `pillars`, round pillars (0.3 m radius) stand along it off the centre line.
+std::vector<Eigen::Vector3d> corridor_world(bool pillars = false) {
   std::vector<Eigen::Vector3d> points;
+  for (int k = 0; pillars && k < 12; ++k) {
+    const Eigen::Vector2d c(3.0 + 9.0 * k, (k % 2 ? 2.2 : -2.5));
+    for (double z = -1.7; z <= 2.5; z += 0.2)
+      for (int a = 0; a < 24; ++a)
+        points.emplace_back(c.x() + 0.3 * std::cos(a * M_PI / 12), c.y() + 0.3 * std::sin(a * M_PI / 12), z);
+  }
   for (double z = -1.7; z <= 2.5; z += 0.2) {
     for (double x = -10.0; x <= 110.0; x += 0.2) {
       points.emplace_back(x, -4.0, z);
@@ -27,13 +38,15 @@ std::vector<Eigen::Vector3d> corridor_world() {
 }
 
 struct CorridorRun {
-  std::vector<Eigen::Vector3d> world = corridor_world();
+  std::vector<Eigen::Vector3d> world;
   MappingConfig config;
   std::unique_ptr<KeyframeManager> manager;
 
-  explicit CorridorRun(int neighbour_keyframes = 0) {
+  explicit CorridorRun(int neighbour_keyframes = 0, const std::string& mode = "paper", bool pillars = false)
+      : world(corridor_world(pillars)) {
     config.loop_closure = false;
     config.neighbour_keyframes = neighbour_keyframes;
+    config.polytope_mode = mode;
     manager = std::make_unique<KeyframeManager>(config);
     for (int i = 0; i <= 100; ++i) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -100,6 +113,43 @@ TEST(KeyframeManager, DeformationMovesPolytopesWithTheirKeyframes) {
     // Free of the wall points as its keyframe saw them, moved with it.
     const Keyframe& kf = map.keyframes[a.anchor];
     for (const auto& p : kf.points_local) ASSERT_FALSE(b.contains(kf.T_world_keyframe * p, -1e-6));
+  }
+}
+
+TEST(KeyframeManager, LargeModePlanesFollowTheirKeyframeAndSurviveTheMapFile) {
+  CorridorRun large(0, "large", true);
+  const TopoMap& map = large.manager->map();
+  std::size_t fixed_planes = 0;
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
+    for (const auto& plane : map.polytopes[k].planes) fixed_planes += plane.kind == PlaneRef::Kind::fixed ? 1 : 0;
+    for (const auto& p : large.world) ASSERT_FALSE(map.polytopes[k].contains(p, -1e-6));
+  }
+  EXPECT_GT(fixed_planes, 0u) << "large mode should add planes of stored normals";
+  // A rotated keyframe rotates its stored normals too.
+  TopoMap moved = map;
+  io::Poses poses;
+  for (const auto& kf : moved.keyframes) {
+    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+    M.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+    poses.push_back(M * kf.T_world_keyframe);
+  }
+  reproject(moved, poses);
+  update_connectivity(moved, large.config.connectivity_min_depth);
+  for (std::size_t k = 0; k < moved.polytopes.size(); ++k) {
+    EXPECT_NEAR(moved.polytopes[k].volume_m3, map.polytopes[k].volume_m3, 1e-6 * map.polytopes[k].volume_m3);
+    const Keyframe& kf = moved.keyframes[moved.polytopes[k].anchor];
+    for (const auto& p : kf.points_local) ASSERT_FALSE(moved.polytopes[k].contains(kf.T_world_keyframe * p, -1e-6));
+  }
+  testing::TempDir dir;
+  save_map(dir.file("m.topomap"), moved);
+  const TopoMap back = load_map(dir.file("m.topomap"));
+  ASSERT_EQ(back.polytopes.size(), moved.polytopes.size());
+  for (std::size_t k = 0; k < back.polytopes.size(); ++k) {
+    ASSERT_EQ(back.polytopes[k].planes.size(), moved.polytopes[k].planes.size());
+    for (std::size_t i = 0; i < back.polytopes[k].planes.size(); ++i) {
+      EXPECT_EQ(back.polytopes[k].planes[i].kind, moved.polytopes[k].planes[i].kind);
+      EXPECT_EQ(back.polytopes[k].planes[i].fixed_normal_local, moved.polytopes[k].planes[i].fixed_normal_local);
+    }
   }
 }
 

@@ -216,7 +216,7 @@ TEST(MapFile, IndexOutOfRangeIsReportedAtItsByte) {
   expect_rejected(patched(bytes, edge + 4, std::uint32_t{6}),
                   "byte " + std::to_string(edge) + ": edge 1: joins polytopes");
   const std::size_t kind = record_offset(bytes, "plane_refs", 7);
-  expect_rejected(patched(bytes, kind, std::uint8_t{9}), "plane kind 9 is not 0..3");
+  expect_rejected(patched(bytes, kind, std::uint8_t{9}), "plane kind 9 is not 0..4");
   const std::size_t range = record_offset(bytes, "polytopes", 1) + 176;
   expect_rejected(patched(bytes, range, std::uint64_t{1}), "box points [1, +8) are not the next records");
 }
