@@ -11,6 +11,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "io/cloud_file.hpp"
 #include "io/error.hpp"
@@ -24,6 +25,22 @@ bool has_field(const pcl::PCLPointCloud2& blob, const std::string& name) {
   }
   return false;
 }
+/// Converts the blob to PCL points of type P and keeps the finite ones (with intensity when P has it).
+template <typename P>
+void append_points(const pcl::PCLPointCloud2& blob, PointCloud& cloud) {
+  pcl::PointCloud<P> points;
+  pcl::fromPCLPointCloud2(blob, points);
+  for (const auto& p : points) {
+    const Eigen::Vector3d q(p.x, p.y, p.z);
+    if (!q.allFinite()) {
+      ++cloud.dropped_nonfinite;
+      continue;
+    }
+    cloud.points.push_back(q);
+    if constexpr (std::is_same_v<P, pcl::PointXYZI>) cloud.intensity.push_back(p.intensity);
+  }
+}
+
 /// PCL's readers trust their input and can crash on garbage, so the header is checked here first:
 /// a PCD needs FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, POINTS and DATA before its data; a PLY needs
 /// "ply", a format line, a vertex element and end_header. Throws IoError naming the line.
@@ -76,31 +93,11 @@ PointCloud read_pcl_file(const std::string& path) {
   for (const char* axis : {"x", "y", "z"}) {
     if (!has_field(blob, axis)) throw IoError(path, std::string("no '") + axis + "' field");
   }
-  const bool with_intensity = has_field(blob, "intensity");
   PointCloud cloud;
-  if (with_intensity) {
-    pcl::PointCloud<pcl::PointXYZI> points;
-    pcl::fromPCLPointCloud2(blob, points);
-    for (const auto& p : points) {
-      const Eigen::Vector3d q(p.x, p.y, p.z);
-      if (!q.allFinite()) {
-        ++cloud.dropped_nonfinite;
-        continue;
-      }
-      cloud.points.push_back(q);
-      cloud.intensity.push_back(p.intensity);
-    }
+  if (has_field(blob, "intensity")) {
+    append_points<pcl::PointXYZI>(blob, cloud);
   } else {
-    pcl::PointCloud<pcl::PointXYZ> points;
-    pcl::fromPCLPointCloud2(blob, points);
-    for (const auto& p : points) {
-      const Eigen::Vector3d q(p.x, p.y, p.z);
-      if (!q.allFinite()) {
-        ++cloud.dropped_nonfinite;
-        continue;
-      }
-      cloud.points.push_back(q);
-    }
+    append_points<pcl::PointXYZ>(blob, cloud);
   }
   return cloud;
 }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "io/error.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::io {
@@ -15,14 +16,7 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
 
 TEST(KittiBin, RoundTripKeepsPointsAndIntensity) {
   TempDir dir;

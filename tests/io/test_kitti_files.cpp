@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "io/error.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::io {
@@ -14,14 +15,7 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
 
 constexpr const char* kIdentityLine = "1 0 0 0 0 1 0 0 0 0 1 0\n";
 

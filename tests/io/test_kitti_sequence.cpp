@@ -8,6 +8,7 @@
 
 #include "io/cloud_file.hpp"
 #include "io/error.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::io {
@@ -15,14 +16,7 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
 
 /// A sequence of `scans` frames, each a cloud of i + 1 points, moving 1 m along camera z per frame.
 void make_sequence(const TempDir& dir, std::size_t scans, std::size_t poses, bool with_calib, bool with_times) {
