@@ -31,9 +31,10 @@ PointCloud read_kitti_bin(const std::string& path) {
   const auto size = static_cast<std::uint64_t>(in.tellg());
   in.seekg(0, std::ios::beg);
   if (size % kKittiRecordBytes != 0) {
-    throw IoError::at_byte(path, size - size % kKittiRecordBytes,
-                           "file size " + std::to_string(size) +
-                               " is not a multiple of 16 (float32 x, y, z, reflectance): incomplete last point");
+    throw IoError::at_byte(
+        path, size - size % kKittiRecordBytes,
+        "file size " + std::to_string(size) +
+            " is not a multiple of 16 (float32 x, y, z, reflectance): incomplete last point");
   }
   const std::size_t n = size / kKittiRecordBytes;
   std::vector<float> raw(n * 4);
@@ -62,7 +63,8 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud) {
   }
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError(path, "cannot open for writing");
-  out.write(reinterpret_cast<const char*>(raw.data()), static_cast<std::streamsize>(raw.size() * sizeof(float)));
+  out.write(reinterpret_cast<const char*>(raw.data()),
+            static_cast<std::streamsize>(raw.size() * sizeof(float)));
   if (!out) throw IoError(path, "write failed (disk full?)");
 }
 
@@ -75,9 +77,11 @@ PointCloud read_xyz(const std::string& path) {
     if (detail::is_blank_or_comment(text)) continue;
     detail::parse_numbers_or_throw(path, line, text, numbers);
     if (numbers.size() < 3) {
-      throw IoError(path, line, "expected at least 3 numbers (x y z), found " + std::to_string(numbers.size()));
+      throw IoError(path, line,
+                    "expected at least 3 numbers (x y z), found " + std::to_string(numbers.size()));
     }
-    const bool has_intensity = numbers.size() >= 4 && (cloud.points.empty() ? true : !cloud.intensity.empty());
+    const bool has_intensity =
+        numbers.size() >= 4 && (cloud.points.empty() ? true : !cloud.intensity.empty());
     append_if_finite(cloud, Eigen::Vector3d(numbers[0], numbers[1], numbers[2]),
                      has_intensity ? static_cast<float>(numbers[3]) : 0.0f, has_intensity);
   }
@@ -91,7 +95,8 @@ PointCloud read_cloud(const std::string& path) {
   if (ext == ".bin") return read_kitti_bin(path);
   if (ext == ".xyz" || ext == ".txt") return read_xyz(path);
   if (ext == ".pcd" || ext == ".ply") return read_pcl_file(path);
-  throw IoError(path, "unknown point cloud extension '" + ext + "' (expected .bin, .xyz, .txt, .pcd or .ply)");
+  throw IoError(path,
+                "unknown point cloud extension '" + ext + "' (expected .bin, .xyz, .txt, .pcd or .ply)");
 }
 
 }  // namespace topomap::io

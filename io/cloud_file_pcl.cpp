@@ -72,13 +72,15 @@ void check_header(const std::string& path, bool is_ply) {
     return;
   }
   throw IoError(path, std::string("no '") + (is_ply ? "end_header" : "DATA") + "' line within the first " +
-                          std::to_string(kMaxHeaderLines) + " lines: not a " + (is_ply ? "PLY" : "PCD") + " file");
+                          std::to_string(kMaxHeaderLines) + " lines: not a " + (is_ply ? "PLY" : "PCD") +
+                          " file");
 }
 
 }  // namespace
 
 PointCloud read_pcl_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw IoError(path, "cannot open for reading (missing or not a file)");
+  if (!std::filesystem::is_regular_file(path))
+    throw IoError(path, "cannot open for reading (missing or not a file)");
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   const bool is_ply = std::filesystem::path(path).extension() == ".ply";
   check_header(path, is_ply);

@@ -21,12 +21,14 @@ Eigen::Matrix<double, 3, 4> to_3x4(const std::vector<double>& v, std::size_t fir
 
 /// A 3x4 [R | t] as an isometry; R is re-orthonormalised only if it is within 1e-4 of a rotation,
 /// which KITTI's printed 6-digit matrices are, and rejected otherwise.
-Eigen::Isometry3d to_isometry(const Eigen::Matrix<double, 3, 4>& m, const std::string& path, std::size_t line) {
+Eigen::Isometry3d to_isometry(const Eigen::Matrix<double, 3, 4>& m, const std::string& path,
+                              std::size_t line) {
   const Eigen::Matrix3d R = m.leftCols<3>();
   const double orthogonality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
   if (orthogonality_error > 1e-4 || R.determinant() < 0.0) {
-    throw IoError(path, line, "the 3x3 block is not a rotation (|R^T R - I| = " +
-                                  std::to_string(orthogonality_error) + ")");
+    throw IoError(
+        path, line,
+        "the 3x3 block is not a rotation (|R^T R - I| = " + std::to_string(orthogonality_error) + ")");
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
@@ -123,8 +125,9 @@ std::vector<double> read_kitti_times(const std::string& path) {
     detail::parse_numbers_or_throw(path, line, text, numbers);
     detail::require_finite_count(path, line, numbers, 1, "timestamp");
     if (!times.empty() && numbers[0] < times.back()) {
-      throw IoError(path, line, "timestamp decreases (" + std::to_string(numbers[0]) + " after " +
-                                    std::to_string(times.back()) + ")");
+      throw IoError(path, line,
+                    "timestamp decreases (" + std::to_string(numbers[0]) + " after " +
+                        std::to_string(times.back()) + ")");
     }
     times.push_back(numbers[0]);
   }

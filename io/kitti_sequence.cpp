@@ -21,7 +21,8 @@ bool all_digits(const std::string& s) {
 }
 
 /// Lists velodyne/NNNNNN.bin sorted by number; other files are ignored.
-void list_scans(const std::string& velodyne, std::vector<std::string>& paths, std::vector<std::size_t>& numbers) {
+void list_scans(const std::string& velodyne, std::vector<std::string>& paths,
+                std::vector<std::size_t>& numbers) {
   std::vector<std::pair<std::size_t, std::string>> found;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(velodyne, ec)) {
@@ -39,16 +40,19 @@ void list_scans(const std::string& velodyne, std::vector<std::string>& paths, st
 
 void require_count(const std::string& file, std::size_t count, std::size_t scans, const char* what) {
   if (count == scans) return;
-  throw IoError(file, "has " + std::to_string(count) + " " + what + " but velodyne/ has " + std::to_string(scans) +
-                          " scans: " + (count > scans ? "more " : "fewer ") + what + " than scans");
+  throw IoError(file, "has " + std::to_string(count) + " " + what + " but velodyne/ has " +
+                          std::to_string(scans) + " scans: " + (count > scans ? "more " : "fewer ") + what +
+                          " than scans");
 }
 
 }  // namespace
 
-KittiSequence::KittiSequence(const std::string& directory, const SequenceOptions& options) : directory_(directory) {
+KittiSequence::KittiSequence(const std::string& directory, const SequenceOptions& options)
+    : directory_(directory) {
   if (!fs::is_directory(directory)) throw IoError(directory, "sequence folder does not exist");
   const std::string velodyne = (fs::path(directory) / "velodyne").string();
-  if (!fs::is_directory(velodyne)) throw IoError(velodyne, "missing: a KITTI sequence keeps its scans in velodyne/");
+  if (!fs::is_directory(velodyne))
+    throw IoError(velodyne, "missing: a KITTI sequence keeps its scans in velodyne/");
   list_scans(velodyne, scan_paths_, scan_numbers_);
   if (scan_paths_.empty()) throw IoError(velodyne, "no NNNNNN.bin scans found");
 
@@ -78,7 +82,8 @@ KittiSequence::KittiSequence(const std::string& directory, const SequenceOptions
     require_count(times_path, times_.size(), scan_paths_.size(), "timestamps");
   } else {
     notes_.push_back("no times.txt in " + directory + ": 10 Hz assumed");
-    for (std::size_t i = 0; i < scan_paths_.size(); ++i) times_.push_back(static_cast<double>(i) / kDefaultRateHz);
+    for (std::size_t i = 0; i < scan_paths_.size(); ++i)
+      times_.push_back(static_cast<double>(i) / kDefaultRateHz);
   }
 }
 

@@ -14,15 +14,17 @@ namespace topomap::io {
 
 /// One frame of a sequence.
 struct Frame {
-  std::size_t index = 0;            ///< frame number (the NNNNNN of velodyne/NNNNNN.bin)
-  double time = 0.0;                ///< seconds, from times.txt (or index / 10 Hz)
-  std::optional<Eigen::Isometry3d> T_world_lidar;  ///< pose of the lidar; world = lidar frame of frame 0's pose
-  PointCloud cloud;                 ///< points in the lidar frame, metres
+  std::size_t index = 0;  ///< frame number (the NNNNNN of velodyne/NNNNNN.bin)
+  double time = 0.0;      ///< seconds, from times.txt (or index / 10 Hz)
+  std::optional<Eigen::Isometry3d>
+      T_world_lidar;  ///< pose of the lidar; world = lidar frame of frame 0's pose
+  PointCloud cloud;   ///< points in the lidar frame, metres
 };
 
 /// Options for opening a sequence.
 struct SequenceOptions {
-  std::string poses_path;  ///< empty: `DIR/poses.txt` when it exists; otherwise this file (KITTI format, cam0)
+  std::string
+      poses_path;  ///< empty: `DIR/poses.txt` when it exists; otherwise this file (KITTI format, cam0)
   bool poses_in_lidar_frame = false;  ///< the poses file is already T_world_lidar (no calib conversion)
 };
 

@@ -1,7 +1,7 @@
 #include "io/text_parsing.hpp"
 
-#include <charconv>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "io/error.hpp"
@@ -15,7 +15,9 @@ std::ifstream open_for_reading(const std::string& path, bool binary) {
 }
 
 namespace {
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ',';
+}
 }  // namespace
 
 long parse_numbers(std::string_view line, std::vector<double>& numbers) {

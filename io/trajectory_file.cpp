@@ -19,8 +19,8 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d t = poses[i].translation();
     const Eigen::Quaterniond q(poses[i].rotation());
-    std::snprintf(buf, sizeof(buf), "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", times[i], t.x(), t.y(), t.z(),
-                  q.x(), q.y(), q.z(), q.w());
+    std::snprintf(buf, sizeof(buf), "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", times[i], t.x(), t.y(),
+                  t.z(), q.x(), q.y(), q.z(), q.w());
     out << buf;
   }
   out.flush();

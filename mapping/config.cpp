@@ -90,8 +90,10 @@ void MappingConfig::validate() const {
   require(registration == "gicp" || registration == "icp", "registration", "must be gicp or icp");
   require(odometry_voxel_size > 0.0, "odometry_voxel_size", "must be > 0 m");
   require(loop_search_radius > 0.0, "loop_search_radius", "must be > 0 m");
-  require(loop_drift_fraction >= 0.0 && loop_drift_fraction < 1.0, "loop_drift_fraction", "must be in [0, 1)");
-  require(loop_min_match_score > 0.0 && loop_min_match_score <= 1.0, "loop_min_match_score", "must be in (0, 1]");
+  require(loop_drift_fraction >= 0.0 && loop_drift_fraction < 1.0, "loop_drift_fraction",
+          "must be in [0, 1)");
+  require(loop_min_match_score > 0.0 && loop_min_match_score <= 1.0, "loop_min_match_score",
+          "must be in (0, 1]");
   require(loop_min_keyframe_gap >= 1, "loop_min_keyframe_gap", "must be >= 1");
   require(loop_max_candidates >= 1, "loop_max_candidates", "must be >= 1");
   require(loop_max_fitness > 0.0, "loop_max_fitness", "must be > 0 m^2");
@@ -100,7 +102,8 @@ void MappingConfig::validate() const {
           "must be cauchy, huber or none");
   require(loop_loss_scale > 0.0, "loop_loss_scale", "must be > 0");
   require(loop_reject_chi2 >= 0.0, "loop_reject_chi2", "must be >= 0");
-  require(odometry_sigma_translation > 0.0 && odometry_sigma_rotation > 0.0, "odometry_sigma_*", "must be > 0");
+  require(odometry_sigma_translation > 0.0 && odometry_sigma_rotation > 0.0, "odometry_sigma_*",
+          "must be > 0");
   require(loop_sigma_translation > 0.0 && loop_sigma_rotation > 0.0, "loop_sigma_*", "must be > 0");
   require(solver_max_iterations >= 1, "solver_max_iterations", "must be >= 1");
   require(solver_threads >= 1, "solver_threads", "must be >= 1");

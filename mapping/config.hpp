@@ -9,14 +9,15 @@ namespace topomap::mapping {
 
 struct MappingConfig {
   // Keyframes and polytopes
-  double voxel_size = 0.3;  ///< keyframe cloud resolution, metres
+  double voxel_size = 0.3;                      ///< keyframe cloud resolution, metres
   Eigen::Vector3d box_min{-10.0, -10.0, -1.5};  ///< polytope bounding box around the sensor, lidar frame, m
   Eigen::Vector3d box_max{10.0, 10.0, 1.5};     ///< (the paper's 20 x 20 x 3 m)
-  double exit_margin = 1.0;  ///< a keyframe when the sensor leaves the polytope shrunk by this (at most half its depth), m
-  double robot_radius = 0.0;       ///< polytope safety margin around the query, m
-  double min_point_range = 0.5;    ///< points nearer the sensor than this are ignored (vehicle returns), m
-  double max_point_range = 80.0;   ///< points farther than this are not kept in keyframes, m
-  int neighbour_keyframes = 0;     ///< points of this many previous keyframes join a polytope's input
+  double exit_margin =
+      1.0;  ///< a keyframe when the sensor leaves the polytope shrunk by this (at most half its depth), m
+  double robot_radius = 0.0;      ///< polytope safety margin around the query, m
+  double min_point_range = 0.5;   ///< points nearer the sensor than this are ignored (vehicle returns), m
+  double max_point_range = 80.0;  ///< points farther than this are not kept in keyframes, m
+  int neighbour_keyframes = 0;    ///< points of this many previous keyframes join a polytope's input
   std::string polytope_mode = "paper";  ///< paper | large
   /// Sphere-flip radius over the largest point distance. 3.5 measured best on lidar scans (KITTI: 425
   /// against 304 m^3 at 1.5, docs/benchmarks.md); polytope/'s own default of 1.5 suits the synthetic scenes.
@@ -28,18 +29,19 @@ struct MappingConfig {
 
   // Loop closure
   bool loop_closure = true;
-  double loop_search_radius = 10.0;    ///< keyframe positions within this distance are candidates, m,
-  double loop_drift_fraction = 0.02;   ///< plus this fraction of the path driven between the two keyframes
-                                       ///< (odometry drift grows with distance); also widens the matching search
-  double loop_min_match_score = 0.5;   ///< fraction of grid cells the correlative match must overlap
-  int loop_min_keyframe_gap = 30;      ///< skip the most recent keyframes
-  int loop_max_candidates = 3;         ///< nearest candidates verified per keyframe
-  double loop_max_fitness = 0.3;       ///< mean squared correspondence distance accepted, m^2
+  double loop_search_radius = 10.0;  ///< keyframe positions within this distance are candidates, m,
+  double loop_drift_fraction =
+      0.02;  ///< plus this fraction of the path driven between the two keyframes
+             ///< (odometry drift grows with distance); also widens the matching search
+  double loop_min_match_score = 0.5;     ///< fraction of grid cells the correlative match must overlap
+  int loop_min_keyframe_gap = 30;        ///< skip the most recent keyframes
+  int loop_max_candidates = 3;           ///< nearest candidates verified per keyframe
+  double loop_max_fitness = 0.3;         ///< mean squared correspondence distance accepted, m^2
   double loop_max_correspondence = 2.0;  ///< registration correspondence distance, m
-  std::string loop_loss = "cauchy";    ///< cauchy | huber | none
-  double loop_loss_scale = 1.0;        ///< in whitened error units
-  double loop_reject_chi2 = 100.0;     ///< after the robust solve, loops with chi2 above this (10 sigma)
-                                       ///< are left out and the graph re-solved; 0 keeps every loop
+  std::string loop_loss = "cauchy";      ///< cauchy | huber | none
+  double loop_loss_scale = 1.0;          ///< in whitened error units
+  double loop_reject_chi2 = 100.0;       ///< after the robust solve, loops with chi2 above this (10 sigma)
+                                         ///< are left out and the graph re-solved; 0 keeps every loop
 
   // Edge uncertainties (standard deviations) that set the information matrices
   double odometry_sigma_translation = 0.05;  ///< m

@@ -15,7 +15,8 @@ std::vector<Eigen::Vector2d> occupied_cells(const std::vector<Eigen::Vector3d>& 
   std::vector<Eigen::Vector2d> out;
   for (const auto& p : points) {
     if (p.z() < o.min_height || p.z() > o.max_height) continue;
-    const int ix = static_cast<int>(std::floor(p.x() / cell)), iy = static_cast<int>(std::floor(p.y() / cell));
+    const int ix = static_cast<int>(std::floor(p.x() / cell)),
+              iy = static_cast<int>(std::floor(p.y() / cell));
     if (seen.emplace(ix, iy).second) out.emplace_back((ix + 0.5) * cell, (iy + 0.5) * cell);
   }
   return out;
@@ -51,7 +52,8 @@ class HitGrid {
   int index_y(double y) const { return static_cast<int>(std::floor((y - origin_.y()) / cell_)); }
   void set(int ix, int iy, char weight) {
     if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return;
-    char& h = hit_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
+    char& h =
+        hit_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix)];
     h = std::max(h, weight);
   }
   double cell_;
@@ -66,8 +68,8 @@ struct Pose2 {
 };
 
 /// Exhaustive search on a lattice: yaw steps of about one cell at 20 m range, translation steps of a cell.
-Pose2 search(const std::vector<Eigen::Vector2d>& source, const HitGrid& grid, const Pose2& centre, double half_xy,
-             double half_yaw, double cell) {
+Pose2 search(const std::vector<Eigen::Vector2d>& source, const HitGrid& grid, const Pose2& centre,
+             double half_xy, double half_yaw, double cell) {
   Pose2 best;
   const double yaw_step = std::max(cell / 20.0, 1e-3);
   const int n_yaw = static_cast<int>(std::ceil(half_yaw / yaw_step));
@@ -93,8 +95,8 @@ Pose2 search(const std::vector<Eigen::Vector2d>& source, const HitGrid& grid, co
 }  // namespace
 
 CorrelativeResult correlative_match(const std::vector<Eigen::Vector3d>& source,
-                                    const std::vector<Eigen::Vector3d>& target, const Eigen::Isometry3d& guess,
-                                    const CorrelativeOptions& options) {
+                                    const std::vector<Eigen::Vector3d>& target,
+                                    const Eigen::Isometry3d& guess, const CorrelativeOptions& options) {
   CorrelativeResult result;
   result.T_target_source = guess;
   // Heading of the guess, and the tilt that remains once it is taken out (R = Rz(yaw) * tilt).
@@ -115,7 +117,8 @@ CorrelativeResult correlative_match(const std::vector<Eigen::Vector3d>& source,
   }
   result.score = best.score;
   // Replace yaw and x, y of the guess; keep its tilt and z.
-  result.T_target_source.linear() = Eigen::AngleAxisd(best.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
+  result.T_target_source.linear() =
+      Eigen::AngleAxisd(best.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
   result.T_target_source.translation() = Eigen::Vector3d(best.x, best.y, guess.translation().z());
   return result;
 }

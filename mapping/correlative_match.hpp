@@ -10,11 +10,11 @@
 namespace topomap::mapping {
 
 struct CorrelativeOptions {
-  double search_xy = 20.0;      ///< half-width of the translation search, metres
-  double search_yaw = 0.1;      ///< half-width of the yaw search, radians
-  double resolution = 0.5;      ///< fine grid cell, metres (the coarse pass uses 4x this)
-  double min_height = -1.2;     ///< points with z in [min_height, max_height] (sensor frame) are used:
-  double max_height = 3.0;      ///< above the ground, so that the ground does not match everywhere
+  double search_xy = 20.0;   ///< half-width of the translation search, metres
+  double search_yaw = 0.1;   ///< half-width of the yaw search, radians
+  double resolution = 0.5;   ///< fine grid cell, metres (the coarse pass uses 4x this)
+  double min_height = -1.2;  ///< points with z in [min_height, max_height] (sensor frame) are used:
+  double max_height = 3.0;   ///< above the ground, so that the ground does not match everywhere
 };
 
 struct CorrelativeResult {
@@ -25,7 +25,7 @@ struct CorrelativeResult {
 
 /// Searches x, y, yaw around `guess` (roll, pitch and z are kept from the guess).
 CorrelativeResult correlative_match(const std::vector<Eigen::Vector3d>& source,
-                                    const std::vector<Eigen::Vector3d>& target, const Eigen::Isometry3d& guess,
-                                    const CorrelativeOptions& options);
+                                    const std::vector<Eigen::Vector3d>& target,
+                                    const Eigen::Isometry3d& guess, const CorrelativeOptions& options);
 
 }  // namespace topomap::mapping

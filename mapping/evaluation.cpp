@@ -12,8 +12,8 @@ namespace {
 
 const Eigen::Isometry3d& truth_at(const io::Poses& truth, std::size_t frame) {
   if (frame >= truth.size()) {
-    throw std::out_of_range("evaluation: keyframe at frame " + std::to_string(frame) + " but the ground truth has " +
-                            std::to_string(truth.size()) + " poses");
+    throw std::out_of_range("evaluation: keyframe at frame " + std::to_string(frame) +
+                            " but the ground truth has " + std::to_string(truth.size()) + " poses");
   }
   return truth[frame];
 }
@@ -38,8 +38,8 @@ double ate_rmse(const TopoMap& map, const io::Poses& truth, PoseSet which) {
   const Eigen::Isometry3d T_truth_estimate = alignment(map, truth, which);
   double sum = 0.0;
   for (const auto& kf : map.keyframes) {
-    const Eigen::Vector3d error =
-        (T_truth_estimate * keyframe_pose(kf, which)).translation() - truth_at(truth, kf.frame_index).translation();
+    const Eigen::Vector3d error = (T_truth_estimate * keyframe_pose(kf, which)).translation() -
+                                  truth_at(truth, kf.frame_index).translation();
     sum += error.squaredNorm();
   }
   return std::sqrt(sum / static_cast<double>(map.keyframes.size()));
@@ -63,8 +63,8 @@ TopoMap placed_by_truth(const TopoMap& map, const io::Poses& truth) {
   return copy;
 }
 
-std::size_t points_inside(const TopoMap& map, const io::Poses& truth, const std::vector<Eigen::Vector3d>& surface,
-                          double depth) {
+std::size_t points_inside(const TopoMap& map, const io::Poses& truth,
+                          const std::vector<Eigen::Vector3d>& surface, double depth) {
   if (map.keyframes.empty()) return 0;
   // The map's world is the estimate's; bring the surface into it once.
   const Eigen::Isometry3d T_estimate_truth = alignment(map, truth, PoseSet::optimised).inverse();

@@ -42,7 +42,8 @@ KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void
 
 KeyframeManager::~KeyframeManager() = default;
 
-bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world, const Eigen::Vector3d& velocity) const {
+bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world,
+                                     const Eigen::Vector3d& velocity) const {
   if (!has_current_polytope_) return true;
   const MapPolytope& p = map_.polytopes[current_polytope_];
   // The margin is capped at half the polytope's depth at its own sensor position: a 3 m tall box leaves
@@ -55,26 +56,31 @@ bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world, cons
   return !p.contains(position_world, -margin) || !p.contains(position_world + velocity);
 }
 
-void KeyframeManager::add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
+void KeyframeManager::add_frame(std::size_t frame_index, double time,
+                                const std::vector<Eigen::Vector3d>& scan_local,
                                 const Eigen::Isometry3d& T_odom_lidar) {
   ++stats_.frames;
   const Eigen::Isometry3d T_world_lidar = T_world_odom_ * T_odom_lidar;
   const Eigen::Vector3d position = T_world_lidar.translation();
-  const Eigen::Vector3d velocity = stats_.frames > 1 ? Eigen::Vector3d(position - last_position_) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d velocity =
+      stats_.frames > 1 ? Eigen::Vector3d(position - last_position_) : Eigen::Vector3d::Zero();
   last_position_ = position;
-  if (needs_keyframe(position, velocity)) make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
+  if (needs_keyframe(position, velocity))
+    make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
 }
 
 void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
                                     const std::vector<Eigen::Vector3d>& scan_local,
-                                    const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar) {
+                                    const Eigen::Isometry3d& T_odom_lidar,
+                                    const Eigen::Isometry3d& T_world_lidar) {
   Keyframe kf;
   kf.id = static_cast<KeyframeId>(map_.keyframes.size());
   kf.frame_index = frame_index;
   kf.time = time;
   kf.T_world_keyframe_odometry = T_odom_lidar;
   kf.T_world_keyframe = T_world_lidar;
-  kf.points_local = voxel_downsample(scan_local, config_.voxel_size, config_.min_point_range, config_.max_point_range);
+  kf.points_local =
+      voxel_downsample(scan_local, config_.voxel_size, config_.min_point_range, config_.max_point_range);
   map_.keyframes.push_back(std::move(kf));
 
   const auto start = Clock::now();
@@ -87,15 +93,17 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
     map_.keyframes.pop_back();
     ++stats_.polytope_failures;
     ++stats_.skipped["polytope generation failed"];
-    if (log_ && stats_.polytope_failures <= 5) log_("frame " + std::to_string(frame_index) + ": " + failure.reason);
+    if (log_ && stats_.polytope_failures <= 5)
+      log_("frame " + std::to_string(frame_index) + ": " + failure.reason);
     return;
   }
   const Keyframe& added = map_.keyframes.back();
   graph_->add_node(added.id, added.T_world_keyframe);
   if (added.id > 0) {
     const Keyframe& prev = map_.keyframes[added.id - 1];
-    graph_->add_odometry_edge(prev.id, added.id, prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry,
-                              information(config_.odometry_sigma_translation, config_.odometry_sigma_rotation));
+    graph_->add_odometry_edge(
+        prev.id, added.id, prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry,
+        information(config_.odometry_sigma_translation, config_.odometry_sigma_rotation));
   }
   current_polytope_ = polytope.id;
   has_current_polytope_ = true;
@@ -115,14 +123,16 @@ bool KeyframeManager::close_loops(KeyframeId current) {
       continue;
     }
     graph_->add_loop_edge(old, current, loop->T_old_new,
-                          information(config_.loop_sigma_translation, config_.loop_sigma_rotation), loop_loss(config_));
+                          information(config_.loop_sigma_translation, config_.loop_sigma_rotation),
+                          loop_loss(config_));
     loops_.emplace_back(old, current);
     ++stats_.loops_accepted;
     any = true;
     if (log_) {
       std::ostringstream msg;
-      msg << "loop: keyframe " << current << " -> " << old << " (frames " << map_.keyframes[current].frame_index
-          << " -> " << map_.keyframes[old].frame_index << "), fitness " << fitness << " m^2";
+      msg << "loop: keyframe " << current << " -> " << old << " (frames "
+          << map_.keyframes[current].frame_index << " -> " << map_.keyframes[old].frame_index << "), fitness "
+          << fitness << " m^2";
       log_(msg.str());
     }
     break;  // one verified loop per keyframe is enough to pull the graph in
@@ -185,6 +195,8 @@ void KeyframeManager::solve_and_deform() {
   stats_.solve_seconds += seconds_since(start);
 }
 
-void KeyframeManager::finish() { update_connectivity(map_, config_.connectivity_min_depth); }
+void KeyframeManager::finish() {
+  update_connectivity(map_, config_.connectivity_min_depth);
+}
 
 }  // namespace topomap::mapping

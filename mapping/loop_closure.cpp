@@ -20,7 +20,8 @@ double path_between(const TopoMap& map, KeyframeId from, KeyframeId to) {
 }
 
 /// How far apart two keyframes' estimates may be from the truth: drift grows with the path between them.
-double uncertainty(const TopoMap& map, KeyframeId old_keyframe, KeyframeId current, const MappingConfig& config) {
+double uncertainty(const TopoMap& map, KeyframeId old_keyframe, KeyframeId current,
+                   const MappingConfig& config) {
   return config.loop_drift_fraction * path_between(map, old_keyframe, current);
 }
 }  // namespace

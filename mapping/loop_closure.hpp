@@ -13,7 +13,7 @@ namespace topomap::mapping {
 struct LoopClosure {
   KeyframeId old_keyframe = 0, new_keyframe = 0;
   Eigen::Isometry3d T_old_new = Eigen::Isometry3d::Identity();  ///< measured relative pose
-  double fitness = 0.0;                                           ///< m^2
+  double fitness = 0.0;                                         ///< m^2
 };
 
 /// Earlier keyframes (at least loop_min_keyframe_gap ids back) whose estimated position lies within the

@@ -140,8 +140,10 @@ void Decoder::read_polytope_parts(const TopoMap& map, MapPolytope& p,
     plane.normal_refs = {refs[0], refs[1], refs[2]};
     plane.offset_ref = refs[3];
     plane.fixed_normal_local = vector3(planes, at("fixed normal"));
-    if (plane.kind == PlaneRef::Kind::fixed && std::abs(plane.fixed_normal_local.norm() - 1.0) > kUnitTolerance) {
-      fail(planes.offset() - 24, at, "fixed normal has length " + std::to_string(plane.fixed_normal_local.norm()));
+    if (plane.kind == PlaneRef::Kind::fixed &&
+        std::abs(plane.fixed_normal_local.norm() - 1.0) > kUnitTolerance) {
+      fail(planes.offset() - 24, at,
+           "fixed normal has length " + std::to_string(plane.fixed_normal_local.norm()));
     }
     for (std::size_t slot = 0; slot < 4; ++slot) {  // unused slots may hold anything (written as 0, 0)
       const bool used = slot < 3 ? plane.kind == PlaneRef::Kind::facet : offset_ref_used(plane);

@@ -46,7 +46,7 @@ struct MapPolytope {
   KeyframeId anchor = 0;  ///< the keyframe whose frame the polytope was generated in
   Eigen::Vector3d query_local = Eigen::Vector3d::Zero();  ///< sensor position, anchor frame
   Eigen::Vector3d box_min_local = Eigen::Vector3d::Zero(), box_max_local = Eigen::Vector3d::Zero();
-  double margin = 0.0;  ///< metres
+  double margin = 0.0;                            ///< metres
   std::vector<Eigen::Vector3d> box_points_local;  ///< the box virtual points, anchor frame
   std::vector<KeyframeId> source_keyframes;       ///< keyframes whose points went into generation
   std::vector<PointRef> star_vertices;            ///< the point-free star-convex polytope's vertices
@@ -59,7 +59,8 @@ struct MapPolytope {
   Eigen::Vector3d interior_world = Eigen::Vector3d::Zero();  ///< a deepest interior point
   double interior_depth = 0.0;                               ///< metres
   double volume_m3 = 0.0;
-  Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();  ///< of the vertices
+  Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(),
+                  aabb_max = Eigen::Vector3d::Zero();  ///< of the vertices
 
   /// a.x <= b + tolerance for every plane (world frame).
   bool contains(const Eigen::Vector3d& x_world, double tolerance = 0.0) const {

@@ -56,7 +56,8 @@ class RefTranslator {
   PointRef operator()(const polytope::PointRef& ref) {
     if (ref.kind == polytope::PointRef::Kind::box) return {PointRef::kBoxPoint, ref.index};
     if (ref.index >= in_.n_raw || in_.raw_is_points_local) return in_.origin.at(ref.index);
-    auto [it, inserted] = raw_to_local_.try_emplace(ref.index, static_cast<std::uint32_t>(anchor_.points_local.size()));
+    auto [it, inserted] =
+        raw_to_local_.try_emplace(ref.index, static_cast<std::uint32_t>(anchor_.points_local.size()));
     if (inserted) anchor_.points_local.push_back(in_.points[ref.index]);
     return {anchor_.id, it->second};
   }
@@ -70,11 +71,16 @@ class RefTranslator {
 PlaneRef::Kind translate(polytope::PlaneSource::Kind kind) {
   using K = polytope::PlaneSource::Kind;
   switch (kind) {
-    case K::box: return PlaneRef::Kind::box;
-    case K::facet: return PlaneRef::Kind::facet;
-    case K::axis: return PlaneRef::Kind::axis;
-    case K::ray: return PlaneRef::Kind::ray;
-    case K::fixed: return PlaneRef::Kind::fixed;
+    case K::box:
+      return PlaneRef::Kind::box;
+    case K::facet:
+      return PlaneRef::Kind::facet;
+    case K::axis:
+      return PlaneRef::Kind::axis;
+    case K::ray:
+      return PlaneRef::Kind::ray;
+    case K::fixed:
+      return PlaneRef::Kind::fixed;
   }
   throw std::logic_error("polytope: unknown plane kind");
 }
@@ -86,7 +92,8 @@ PlaneRef translate(const polytope::PlaneSource& source, RefTranslator& tr) {
   plane.offset_at_margin = source.offset_at_margin;
   plane.fixed_normal_local = source.fixed_normal;  // the generator's input frame is the anchor frame
   if (source.kind == polytope::PlaneSource::Kind::facet) {
-    for (int k = 0; k < 3; ++k) plane.normal_refs[static_cast<std::size_t>(k)] = tr(source.normal_refs[static_cast<std::size_t>(k)]);
+    for (int k = 0; k < 3; ++k)
+      plane.normal_refs[static_cast<std::size_t>(k)] = tr(source.normal_refs[static_cast<std::size_t>(k)]);
   }
   if (source.kind != polytope::PlaneSource::Kind::box && !source.offset_at_margin) {
     plane.offset_ref = tr(source.offset_ref);
@@ -123,7 +130,8 @@ bool generate_into(TopoMap& map, KeyframeId anchor, const GeneratorInput& in, co
   out.margin = config.robot_radius;
   out.box_points_local = result.box_points;
   out.source_keyframes.push_back(anchor);
-  for (int k = std::max(0, static_cast<int>(anchor) - config.neighbour_keyframes); k < static_cast<int>(anchor); ++k)
+  for (int k = std::max(0, static_cast<int>(anchor) - config.neighbour_keyframes);
+       k < static_cast<int>(anchor); ++k)
     out.source_keyframes.push_back(static_cast<KeyframeId>(k));
   for (const auto& ref : result.star_vertices) out.star_vertices.push_back(translate_ref(ref));
   for (const auto& source : result.plane_sources) out.planes.push_back(translate(source, translate_ref));

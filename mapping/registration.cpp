@@ -14,7 +14,8 @@ namespace {
 pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const std::vector<Eigen::Vector3d>& points, double voxel) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   for (const auto& p : voxel_downsample(points, voxel)) {
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    cloud->push_back(
+        pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
   }
   return cloud;
 }
@@ -50,7 +51,8 @@ RegistrationResult register_clouds(const std::vector<Eigen::Vector3d>& source,
   Eigen::Matrix4d T = reg->getFinalTransformation().cast<double>();
   result.T_target_source.matrix() = T;
   // Re-orthonormalise: float accumulation leaves the rotation slightly off SO(3).
-  result.T_target_source.linear() = Eigen::Quaterniond(T.topLeftCorner<3, 3>()).normalized().toRotationMatrix();
+  result.T_target_source.linear() =
+      Eigen::Quaterniond(T.topLeftCorner<3, 3>()).normalized().toRotationMatrix();
   result.fitness = reg->getFitnessScore(options.max_correspondence);
   return result;
 }

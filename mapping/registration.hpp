@@ -10,10 +10,10 @@
 namespace topomap::mapping {
 
 struct RegistrationOptions {
-  std::string method = "gicp";         ///< gicp | icp
-  double max_correspondence = 2.0;     ///< metres
+  std::string method = "gicp";      ///< gicp | icp
+  double max_correspondence = 2.0;  ///< metres
   int max_iterations = 50;
-  double voxel_size = 0.5;             ///< both clouds are downsampled to this first, metres
+  double voxel_size = 0.5;  ///< both clouds are downsampled to this first, metres
 };
 
 struct RegistrationResult {

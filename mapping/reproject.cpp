@@ -27,7 +27,8 @@ ReprojectStats reproject(TopoMap& map, const io::Poses& T_world_keyframe) {
     throw std::invalid_argument("reproject: " + std::to_string(T_world_keyframe.size()) + " poses for " +
                                 std::to_string(map.keyframes.size()) + " keyframes");
   }
-  for (std::size_t k = 0; k < map.keyframes.size(); ++k) map.keyframes[k].T_world_keyframe = T_world_keyframe[k];
+  for (std::size_t k = 0; k < map.keyframes.size(); ++k)
+    map.keyframes[k].T_world_keyframe = T_world_keyframe[k];
   ReprojectStats stats;
   for (auto& polytope : map.polytopes) {
     rebuild_polytope(map, polytope, PoseSet::optimised);

@@ -6,8 +6,8 @@
 namespace topomap::mapping {
 
 Eigen::Isometry3d ScanOdometry::add(const std::vector<Eigen::Vector3d>& scan_local) {
-  const std::vector<Eigen::Vector3d> scan =
-      voxel_downsample(scan_local, config_.odometry_voxel_size, config_.min_point_range, config_.max_point_range);
+  const std::vector<Eigen::Vector3d> scan = voxel_downsample(
+      scan_local, config_.odometry_voxel_size, config_.min_point_range, config_.max_point_range);
   Eigen::Isometry3d T_world_current = T_world_last_ * velocity_;
   if (scans_ > 0) {
     std::vector<Eigen::Vector3d> target;

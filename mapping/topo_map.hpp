@@ -20,11 +20,11 @@ struct OverlapEdge {
 
 class TopoMap {
  public:
-  std::vector<Keyframe> keyframes;    ///< indexed by KeyframeId (id == position)
-  std::vector<MapPolytope> polytopes; ///< indexed by PolytopeId (id == position)
+  std::vector<Keyframe> keyframes;     ///< indexed by KeyframeId (id == position)
+  std::vector<MapPolytope> polytopes;  ///< indexed by PolytopeId (id == position)
   std::vector<OverlapEdge> edges;
-  std::string source;                 ///< the sequence it was built from
-  std::string configuration_yaml;     ///< the configuration used, as YAML text
+  std::string source;              ///< the sequence it was built from
+  std::string configuration_yaml;  ///< the configuration used, as YAML text
 
   /// World position of a reference under the current keyframe poses.
   Eigen::Vector3d position(const MapPolytope& polytope, const PointRef& ref) const;

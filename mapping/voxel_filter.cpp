@@ -30,7 +30,8 @@ std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>
     const double range = p.norm();
     if (!(range >= min_range && range <= max_range)) continue;
     const Eigen::Vector3d scaled = p / voxel_size;
-    const Eigen::Vector3i key(static_cast<int>(std::floor(scaled.x())), static_cast<int>(std::floor(scaled.y())),
+    const Eigen::Vector3i key(static_cast<int>(std::floor(scaled.x())),
+                              static_cast<int>(std::floor(scaled.y())),
                               static_cast<int>(std::floor(scaled.z())));
     const double d = (scaled - key.cast<double>() - Eigen::Vector3d::Constant(0.5)).squaredNorm();
     auto [it, inserted] = voxels.try_emplace(key, Slot{kept.size(), d});

@@ -35,7 +35,9 @@ struct BuildOptions {
 };
 
 std::atomic<bool> g_interrupted{false};
-void on_signal(int) { g_interrupted = true; }
+void on_signal(int) {
+  g_interrupted = true;
+}
 
 /// Per-frame poses after optimisation: each frame follows the correction of the last keyframe before it.
 io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<std::size_t>& frames,
@@ -57,11 +59,13 @@ void write_trajectory(const std::string& stem, const std::vector<double>& times,
                       const std::optional<io::Calibration>& calib) {
   io::write_tum_trajectory(stem + "_tum.txt", times, poses);
   // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
-  io::write_kitti_poses(stem + "_kitti.txt", calib ? io::lidar_to_camera_poses(poses, calib->T_cam0_velo) : poses);
+  io::write_kitti_poses(stem + "_kitti.txt",
+                        calib ? io::lidar_to_camera_poses(poses, calib->T_cam0_velo) : poses);
 }
 
 int run(const BuildOptions& opt) {
-  const mapping::MappingConfig config = opt.config.empty() ? mapping::MappingConfig() : mapping::load_config(opt.config);
+  const mapping::MappingConfig config =
+      opt.config.empty() ? mapping::MappingConfig() : mapping::load_config(opt.config);
   io::SequenceOptions seq_options;
   seq_options.poses_path = opt.poses;
   const io::KittiSequence sequence(opt.sequence, seq_options);
@@ -69,7 +73,8 @@ int run(const BuildOptions& opt) {
   // With --poses, the sequence's own poses.txt (if any) is the ground truth.
   std::optional<io::KittiSequence> truth;
   if (!opt.poses.empty() && fs::exists(fs::path(opt.sequence) / "poses.txt")) truth.emplace(opt.sequence);
-  if (!sequence.has_poses()) std::cerr << "note: no poses: odometry from " << config.registration << " registration\n";
+  if (!sequence.has_poses())
+    std::cerr << "note: no poses: odometry from " << config.registration << " registration\n";
 
   const std::size_t first = std::min(opt.first, sequence.size());
   const std::size_t last = std::min(opt.last, sequence.size() - 1);
@@ -99,27 +104,32 @@ int run(const BuildOptions& opt) {
       std::cerr << "\nskipped frame: " << e.what() << "\n";
       continue;
     }
-    const Eigen::Isometry3d T = frame.T_world_lidar ? *frame.T_world_lidar : scan_odometry.add(frame.cloud.points);
+    const Eigen::Isometry3d T =
+        frame.T_world_lidar ? *frame.T_world_lidar : scan_odometry.add(frame.cloud.points);
     manager.add_frame(i, frame.time, frame.cloud.points, T);
     frames.push_back(i);
     times.push_back(frame.time);
     T_odom.push_back(T);
     const auto& map = manager.map();
-    progress.update(i - first + 1, map.keyframes.size(), map.polytopes.size(), manager.stats().loops_accepted);
+    progress.update(i - first + 1, map.keyframes.size(), map.polytopes.size(),
+                    manager.stats().loops_accepted);
   }
   manager.finish();
   progress.done();
   const double seconds = progress.seconds();
   if (frames.empty()) throw std::runtime_error("no frame of " + opt.sequence + " could be read");
-  if (g_interrupted) std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";
+  if (g_interrupted)
+    std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";
 
   mapping::TopoMap& map = manager.map();
   map.source = fs::absolute(opt.sequence).string();
   map.configuration_yaml = mapping::to_yaml(config);
-  const std::string map_path = (fs::path(opt.out) / ("map" + std::string(mapping::kMapFileExtension))).string();
+  const std::string map_path =
+      (fs::path(opt.out) / ("map" + std::string(mapping::kMapFileExtension))).string();
   mapping::save_map(map_path, map);
   std::ofstream(fs::path(opt.out) / "config.yaml") << map.configuration_yaml;
-  write_trajectory((fs::path(opt.out) / "trajectory_odometry").string(), times, T_odom, sequence.calibration());
+  write_trajectory((fs::path(opt.out) / "trajectory_odometry").string(), times, T_odom,
+                   sequence.calibration());
   write_trajectory((fs::path(opt.out) / "trajectory_optimized").string(), times,
                    corrected_frame_poses(map, frames, T_odom), sequence.calibration());
 
@@ -164,9 +174,10 @@ int run(const BuildOptions& opt) {
   }
   std::ofstream(fs::path(opt.out) / "metrics.json") << metrics.dump(2) << "\n";
   std::cout << "frames " << frames.size() << ", keyframes " << map.keyframes.size() << ", polytopes "
-            << map.polytopes.size() << ", loops " << stats.loops_accepted << ", edges " << map.edges.size() << ", "
-            << seconds << " s\n";
-  for (const char* key : {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
+            << map.polytopes.size() << ", loops " << stats.loops_accepted << ", edges " << map.edges.size()
+            << ", " << seconds << " s\n";
+  for (const char* key :
+       {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }
   std::cout << "wrote " << map_path << ", trajectories, config.yaml and metrics.json in " << opt.out << "\n";
@@ -174,7 +185,8 @@ int run(const BuildOptions& opt) {
 }
 
 const bool registered = register_command(
-    {"build", "replay a KITTI-format sequence and build the deformable topological map", 20, [](CLI::App& sub) {
+    {"build", "replay a KITTI-format sequence and build the deformable topological map", 20,
+     [](CLI::App& sub) {
        auto opt = std::make_shared<BuildOptions>();
        sub.add_option("sequence", opt->sequence, "KITTI-format sequence folder (velodyne/, poses.txt, ...)")
            ->required()

@@ -13,7 +13,11 @@ namespace topomap::tools {
 class Progress {
  public:
   Progress(std::size_t total, bool quiet)
-      : total_(total), quiet_(quiet), tty_(isatty(fileno(stderr)) != 0), start_(Clock::now()), last_(start_) {}
+      : total_(total),
+        quiet_(quiet),
+        tty_(isatty(fileno(stderr)) != 0),
+        start_(Clock::now()),
+        last_(start_) {}
 
   void update(std::size_t done, std::size_t keyframes, std::size_t polytopes, std::size_t loops) {
     if (quiet_) return;
@@ -24,7 +28,8 @@ class Progress {
     const double elapsed = seconds();
     const double fps = static_cast<double>(done) / std::max(elapsed, 1e-9);
     const double left = fps > 0 ? static_cast<double>(total_ - done) / fps : 0.0;
-    std::fprintf(stderr, "%sframe %zu of %zu, %.1f frames/s, %zu keyframes, %zu polytopes, %zu loops, %.0f s left%s",
+    std::fprintf(stderr,
+                 "%sframe %zu of %zu, %.1f frames/s, %zu keyframes, %zu polytopes, %zu loops, %.0f s left%s",
                  tty_ ? "\r" : "", done, total_, fps, keyframes, polytopes, loops, left, tty_ ? "   " : "\n");
     std::fflush(stderr);
   }

@@ -16,7 +16,9 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
+std::string error_of(const std::function<void()>& f) {
+  return testing::error_of<IoError>(f);
+}
 
 TEST(KittiBin, RoundTripKeepsPointsAndIntensity) {
   TempDir dir;

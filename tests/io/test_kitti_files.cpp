@@ -15,7 +15,9 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
+std::string error_of(const std::function<void()>& f) {
+  return testing::error_of<IoError>(f);
+}
 
 constexpr const char* kIdentityLine = "1 0 0 0 0 1 0 0 0 0 1 0\n";
 
@@ -36,7 +38,8 @@ TEST(Poses, RoundTrip) {
 
 TEST(Poses, LineWithoutTwelveNumbersNamesFileAndLine) {
   TempDir dir;
-  const std::string path = dir.write("p.txt", std::string(kIdentityLine) + kIdentityLine + "1 0 0 0 0 1 0 0 0 0 1\n");
+  const std::string path =
+      dir.write("p.txt", std::string(kIdentityLine) + kIdentityLine + "1 0 0 0 0 1 0 0 0 0 1\n");
   const std::string message = error_of([&] { read_kitti_poses(path); });
   EXPECT_NE(message.find(path + ":3:"), std::string::npos) << message;
   EXPECT_NE(message.find("expected 12 numbers, found 11"), std::string::npos) << message;

@@ -16,10 +16,13 @@ namespace {
 
 using testing::TempDir;
 
-std::string error_of(const std::function<void()>& f) { return testing::error_of<IoError>(f); }
+std::string error_of(const std::function<void()>& f) {
+  return testing::error_of<IoError>(f);
+}
 
 /// A sequence of `scans` frames, each a cloud of i + 1 points, moving 1 m along camera z per frame.
-void make_sequence(const TempDir& dir, std::size_t scans, std::size_t poses, bool with_calib, bool with_times) {
+void make_sequence(const TempDir& dir, std::size_t scans, std::size_t poses, bool with_calib,
+                   bool with_times) {
   std::filesystem::create_directories(dir.path() / "velodyne");
   for (std::size_t i = 0; i < scans; ++i) {
     PointCloud cloud;
@@ -85,7 +88,8 @@ TEST(KittiSequence, WithoutCalibAndTimesSaysSoAndAssumes10Hz) {
 }
 
 TEST(KittiSequence, MissingFolderAndMissingVelodyneAreErrors) {
-  EXPECT_NE(error_of([] { KittiSequence seq("/nonexistent/seq"); }).find("/nonexistent/seq"), std::string::npos);
+  EXPECT_NE(error_of([] { KittiSequence seq("/nonexistent/seq"); }).find("/nonexistent/seq"),
+            std::string::npos);
   TempDir dir;
   EXPECT_NE(error_of([&] { KittiSequence seq(dir.path().string()); }).find("velodyne"), std::string::npos);
 }
@@ -94,7 +98,8 @@ TEST(KittiSequence, BadPoseLineNamesTheLine) {
   TempDir dir;
   make_sequence(dir, 2, 2, true, true);
   dir.write("poses.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n");
-  EXPECT_NE(error_of([&] { KittiSequence seq(dir.path().string()); }).find("poses.txt:2:"), std::string::npos);
+  EXPECT_NE(error_of([&] { KittiSequence seq(dir.path().string()); }).find("poses.txt:2:"),
+            std::string::npos);
 }
 
 TEST(KittiSequence, RealScansWithoutPoses) {

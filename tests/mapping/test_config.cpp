@@ -45,7 +45,8 @@ TEST(Config, MissingKeysKeepDefaults) {
 TEST(Config, UnknownKeyWrongTypeAndInvalidValueAreErrors) {
   testing::TempDir dir;
   const std::string unknown = dir.write("u.yaml", "voxel_size: 0.5\nvoxle_size: 1\n");
-  EXPECT_NE(error_of(unknown).find(unknown + ":2: unknown key 'voxle_size'"), std::string::npos) << error_of(unknown);
+  EXPECT_NE(error_of(unknown).find(unknown + ":2: unknown key 'voxle_size'"), std::string::npos)
+      << error_of(unknown);
   const std::string type = dir.write("t.yaml", "exit_margin: [1, 2]\n");
   EXPECT_NE(error_of(type).find("bad value for 'exit_margin'"), std::string::npos) << error_of(type);
   const std::string invalid = dir.write("i.yaml", "voxel_size: -1\n");

@@ -44,7 +44,8 @@ TEST(CorrelativeMatch, RecoversALargeOffset) {
   options.search_yaw = 0.15;
   const CorrelativeResult r = correlative_match(source, target, guess, options);
   EXPECT_LT((r.T_target_source.translation() - T_target_source.translation()).norm(), 0.6);
-  EXPECT_LT(Eigen::AngleAxisd(r.T_target_source.linear().transpose() * T_target_source.linear()).angle(), 0.03);
+  EXPECT_LT(Eigen::AngleAxisd(r.T_target_source.linear().transpose() * T_target_source.linear()).angle(),
+            0.03);
   EXPECT_GT(r.score, 0.7);
 }
 

@@ -121,7 +121,8 @@ TEST(KeyframeManager, LargeModePlanesFollowTheirKeyframeAndSurviveTheMapFile) {
   const TopoMap& map = large.manager->map();
   std::size_t fixed_planes = 0;
   for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
-    for (const auto& plane : map.polytopes[k].planes) fixed_planes += plane.kind == PlaneRef::Kind::fixed ? 1 : 0;
+    for (const auto& plane : map.polytopes[k].planes)
+      fixed_planes += plane.kind == PlaneRef::Kind::fixed ? 1 : 0;
     for (const auto& p : large.world) ASSERT_FALSE(map.polytopes[k].contains(p, -1e-6));
   }
   EXPECT_GT(fixed_planes, 0u) << "large mode should add planes of stored normals";
@@ -138,7 +139,8 @@ TEST(KeyframeManager, LargeModePlanesFollowTheirKeyframeAndSurviveTheMapFile) {
   for (std::size_t k = 0; k < moved.polytopes.size(); ++k) {
     EXPECT_NEAR(moved.polytopes[k].volume_m3, map.polytopes[k].volume_m3, 1e-6 * map.polytopes[k].volume_m3);
     const Keyframe& kf = moved.keyframes[moved.polytopes[k].anchor];
-    for (const auto& p : kf.points_local) ASSERT_FALSE(moved.polytopes[k].contains(kf.T_world_keyframe * p, -1e-6));
+    for (const auto& p : kf.points_local)
+      ASSERT_FALSE(moved.polytopes[k].contains(kf.T_world_keyframe * p, -1e-6));
   }
   testing::TempDir dir;
   save_map(dir.file("m.topomap"), moved);
@@ -148,7 +150,8 @@ TEST(KeyframeManager, LargeModePlanesFollowTheirKeyframeAndSurviveTheMapFile) {
     ASSERT_EQ(back.polytopes[k].planes.size(), moved.polytopes[k].planes.size());
     for (std::size_t i = 0; i < back.polytopes[k].planes.size(); ++i) {
       EXPECT_EQ(back.polytopes[k].planes[i].kind, moved.polytopes[k].planes[i].kind);
-      EXPECT_EQ(back.polytopes[k].planes[i].fixed_normal_local, moved.polytopes[k].planes[i].fixed_normal_local);
+      EXPECT_EQ(back.polytopes[k].planes[i].fixed_normal_local,
+                moved.polytopes[k].planes[i].fixed_normal_local);
     }
   }
 }

@@ -35,7 +35,8 @@ std::vector<Eigen::Vector3d> street() {
     }
   }
   for (double px : {3.0, 14.0, 29.0, 47.0})
-    for (double z = -1.7; z < 3.0; z += 0.1) points.emplace_back(px, 4.0, z), points.emplace_back(px + 0.2, 4.0, z);
+    for (double z = -1.7; z < 3.0; z += 0.1)
+      points.emplace_back(px, 4.0, z), points.emplace_back(px + 0.2, 4.0, z);
   return points;
 }
 
@@ -63,7 +64,8 @@ TEST(ScanOdometry, RealKittiScansMoveForward) {
   ScanOdometry odometry(config);
   Eigen::Isometry3d previous = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 6; ++i) {
-    const Eigen::Isometry3d T = odometry.add(io::read_kitti_bin(dir + "/00000" + std::to_string(i) + ".bin").points);
+    const Eigen::Isometry3d T =
+        odometry.add(io::read_kitti_bin(dir + "/00000" + std::to_string(i) + ".bin").points);
     if (i == 0) continue;
     const Eigen::Isometry3d step = previous.inverse() * T;
     // The data's README: consecutive frames move about 0.7 m forward and turn about 0.2 degrees.

@@ -17,7 +17,8 @@ TEST(VoxelFilter, OnePointPerVoxelAndOnlyInputPoints) {
   const auto kept = voxel_downsample(points, 1.0);
   std::set<std::tuple<int, int, int>> voxels;
   for (const auto& k : kept) {
-    EXPECT_TRUE(voxels.emplace(int(std::floor(k.x())), int(std::floor(k.y())), int(std::floor(k.z()))).second);
+    EXPECT_TRUE(
+        voxels.emplace(int(std::floor(k.x())), int(std::floor(k.y())), int(std::floor(k.z()))).second);
     EXPECT_NE(std::find(points.begin(), points.end(), k), points.end());
   }
   EXPECT_EQ(kept.size(), 1000u);  // 10 x 10 x 10 unit voxels, all occupied by 20 points on average

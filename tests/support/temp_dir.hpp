@@ -17,7 +17,8 @@ class TempDir {
  public:
   TempDir() {
     std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("topomap_test_" + std::to_string(rd()) + std::to_string(rd()));
+    path_ = std::filesystem::temp_directory_path() /
+            ("topomap_test_" + std::to_string(rd()) + std::to_string(rd()));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
@@ -50,6 +51,6 @@ inline std::string shared_path(const std::string& relative) {
 }  // namespace topomap::testing
 
 /// Skips the current test with a message when `relative` is not in the shared data folder.
-#define TOPOMAP_REQUIRE_SHARED(var, relative)                                               \
-  const std::string var = ::topomap::testing::shared_path(relative);                         \
+#define TOPOMAP_REQUIRE_SHARED(var, relative)                        \
+  const std::string var = ::topomap::testing::shared_path(relative); \
   if (var.empty()) GTEST_SKIP() << "shared data absent: " << TOPOMAP_SHARED_DIR << "/" << relative

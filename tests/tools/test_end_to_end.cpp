@@ -18,7 +18,9 @@ namespace {
 
 const std::string kTopomap = std::string(TOPOMAP_BINARY_DIR) + "/bin/topomap";
 
-int run(const std::string& args) { return std::system((kTopomap + " " + args + " >/dev/null 2>&1").c_str()); }
+int run(const std::string& args) {
+  return std::system((kTopomap + " " + args + " >/dev/null 2>&1").c_str());
+}
 
 std::uintmax_t folder_bytes(const fs::path& folder) {
   std::uintmax_t bytes = 0;
@@ -34,7 +36,8 @@ class LoopSequence : public ::testing::Test {
     dir_ = new topomap::testing::TempDir();
     const std::string seq = dir_->file("seq");
     ASSERT_EQ(run("simulate --out " + seq + " --frames 850 --trajectory builtin --seed 3"), 0);
-    ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("out") + " --quiet"),
+    ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("out") +
+                  " --quiet"),
               0);
   }
   static void TearDownTestSuite() { delete dir_; }
@@ -47,14 +50,15 @@ class LoopSequence : public ::testing::Test {
 topomap::testing::TempDir* LoopSequence::dir_ = nullptr;
 
 TEST_F(LoopSequence, WritesEveryOutput) {
-  for (const char* name : {"map.topomap", "metrics.json", "config.yaml", "trajectory_odometry_kitti.txt",
-                           "trajectory_odometry_tum.txt", "trajectory_optimized_kitti.txt",
-                           "trajectory_optimized_tum.txt"}) {
+  for (const char* name :
+       {"map.topomap", "metrics.json", "config.yaml", "trajectory_odometry_kitti.txt",
+        "trajectory_odometry_tum.txt", "trajectory_optimized_kitti.txt", "trajectory_optimized_tum.txt"}) {
     EXPECT_TRUE(fs::exists(dir_->file("out/") + name)) << name;
   }
   const nlohmann::json m = metrics();
-  for (const char* key : {"frames", "keyframes", "polytopes", "loops", "seconds", "frames_per_second",
-                          "ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
+  for (const char* key :
+       {"frames", "keyframes", "polytopes", "loops", "seconds", "frames_per_second", "ate_odometry_m",
+        "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
   EXPECT_EQ(m["frames"], 850);
@@ -63,7 +67,8 @@ TEST_F(LoopSequence, WritesEveryOutput) {
 }
 
 /// Mean position error over frames [first, last] of a KITTI trajectory against the ground truth, metres.
-double mean_error(const std::string& estimate, const std::string& truth, std::size_t first, std::size_t last) {
+double mean_error(const std::string& estimate, const std::string& truth, std::size_t first,
+                  std::size_t last) {
   std::ifstream e(estimate), t(truth);
   std::vector<double> a(12), b(12);
   double sum = 0.0;
@@ -105,7 +110,9 @@ std::string file_bytes(const std::string& path) {
 
 TEST_F(LoopSequence, SameInputGivesAByteIdenticalMap) {
   const std::string seq = dir_->file("seq");
-  ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("again") + " --quiet"), 0);
+  ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("again") +
+                " --quiet"),
+            0);
   const std::string first = file_bytes(dir_->file("out/map.topomap"));
   EXPECT_FALSE(first.empty());
   EXPECT_TRUE(first == file_bytes(dir_->file("again/map.topomap")));
@@ -130,8 +137,8 @@ TEST_F(LoopSequence, QueriesAnswerOnTheBuiltMap) {
   // The first and the last polytope: a path through free space along the whole lap.
   const auto& first = info["polytope_list"].front()["interior"];
   const auto& last = info["polytope_list"].back()["interior"];
-  const nlohmann::json inside = run_json("query " + map + " contains " + first[0].dump() + " " + first[1].dump() +
-                                         " " + first[2].dump() + " --json");
+  const nlohmann::json inside = run_json("query " + map + " contains " + first[0].dump() + " " +
+                                         first[1].dump() + " " + first[2].dump() + " --json");
   EXPECT_TRUE(inside["inside"].get<bool>());
   std::string ends;
   for (const auto* p : {&first, &last})
@@ -146,7 +153,9 @@ TEST_F(LoopSequence, QueriesAnswerOnTheBuiltMap) {
 
 TEST_F(LoopSequence, ExportWritesAMeshAndATopView) {
   const std::string map = dir_->file("out/map.topomap");
-  ASSERT_EQ(run("export " + map + " --ply " + dir_->file("out/map.ply") + " --svg " + dir_->file("out/map.svg")), 0);
+  ASSERT_EQ(
+      run("export " + map + " --ply " + dir_->file("out/map.ply") + " --svg " + dir_->file("out/map.svg")),
+      0);
   const std::string ply = file_bytes(dir_->file("out/map.ply"));
   EXPECT_EQ(ply.rfind("ply", 0), 0u);
   EXPECT_NE(file_bytes(dir_->file("out/map.svg")).find("<svg"), std::string::npos);
