@@ -61,11 +61,10 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud) {
     raw[4 * i + 2] = p.z();
     raw[4 * i + 3] = i < cloud.intensity.size() ? cloud.intensity[i] : 0.0f;
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw IoError(path, "cannot open for writing");
+  std::ofstream out = detail::open_for_writing(path, true);
   out.write(reinterpret_cast<const char*>(raw.data()),
             static_cast<std::streamsize>(raw.size() * sizeof(float)));
-  if (!out) throw IoError(path, "write failed (disk full?)");
+  detail::finish_writing(out, path);
 }
 
 PointCloud read_xyz(const std::string& path) {

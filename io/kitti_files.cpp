@@ -49,17 +49,6 @@ std::string format_3x4(const Eigen::Matrix<double, 3, 4>& m) {
   return s;
 }
 
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw IoError(path, "cannot open for writing");
-  return out;
-}
-
-void finish_writing(std::ofstream& out, const std::string& path) {
-  out.flush();
-  if (!out) throw IoError(path, "write failed (disk full?)");
-}
-
 }  // namespace
 
 Poses read_kitti_poses(const std::string& path) {
@@ -77,9 +66,9 @@ Poses read_kitti_poses(const std::string& path) {
 }
 
 void write_kitti_poses(const std::string& path, const Poses& poses) {
-  std::ofstream out = open_for_writing(path);
+  std::ofstream out = detail::open_for_writing(path);
   for (const auto& T : poses) out << format_3x4(T.matrix().topRows<3>()) << '\n';
-  finish_writing(out, path);
+  detail::finish_writing(out, path);
 }
 
 Calibration read_kitti_calib(const std::string& path) {
@@ -109,10 +98,10 @@ Calibration read_kitti_calib(const std::string& path) {
 }
 
 void write_kitti_calib(const std::string& path, const Calibration& calib) {
-  std::ofstream out = open_for_writing(path);
+  std::ofstream out = detail::open_for_writing(path);
   for (int i = 0; i < 4; ++i) out << 'P' << i << ": " << format_3x4(calib.P[i]) << '\n';
   out << "Tr: " << format_3x4(calib.T_cam0_velo.matrix().topRows<3>()) << '\n';
-  finish_writing(out, path);
+  detail::finish_writing(out, path);
 }
 
 std::vector<double> read_kitti_times(const std::string& path) {
@@ -135,13 +124,13 @@ std::vector<double> read_kitti_times(const std::string& path) {
 }
 
 void write_kitti_times(const std::string& path, const std::vector<double>& times) {
-  std::ofstream out = open_for_writing(path);
+  std::ofstream out = detail::open_for_writing(path);
   char buf[32];
   for (double t : times) {
     std::snprintf(buf, sizeof(buf), "%.6e", t);
     out << buf << '\n';
   }
-  finish_writing(out, path);
+  detail::finish_writing(out, path);
 }
 
 Poses camera_to_lidar_poses(const Poses& T_cam0_cami, const Eigen::Isometry3d& T_cam0_velo) {

@@ -14,6 +14,17 @@ std::ifstream open_for_reading(const std::string& path, bool binary) {
   return in;
 }
 
+std::ofstream open_for_writing(const std::string& path, bool binary) {
+  std::ofstream out(path, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
+  if (!out) throw IoError(path, "cannot open for writing");
+  return out;
+}
+
+void finish_writing(std::ofstream& out, const std::string& path) {
+  out.flush();
+  if (!out) throw IoError(path, "write failed (disk full?)");
+}
+
 namespace {
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ',';

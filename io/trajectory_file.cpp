@@ -13,8 +13,7 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
     throw IoError(path, "cannot write: " + std::to_string(poses.size()) + " poses but " +
                             std::to_string(times.size()) + " timestamps");
   }
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw IoError(path, "cannot open for writing");
+  std::ofstream out = detail::open_for_writing(path);
   char buf[256];
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d t = poses[i].translation();
@@ -23,8 +22,7 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
                   t.z(), q.x(), q.y(), q.z(), q.w());
     out << buf;
   }
-  out.flush();
-  if (!out) throw IoError(path, "write failed (disk full?)");
+  detail::finish_writing(out, path);
 }
 
 Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "mapping/cell_hash.hpp"
 #include "mapping/reproject.hpp"
 
 namespace topomap::mapping {
@@ -23,13 +24,6 @@ Eigen::Isometry3d alignment(const TopoMap& map, const io::Poses& truth, PoseSet 
   const Keyframe& first = map.keyframes.front();
   return truth_at(truth, first.frame_index) * keyframe_pose(first, which).inverse();
 }
-
-struct CellHash {
-  std::size_t operator()(const Eigen::Vector3i& c) const {
-    return static_cast<std::size_t>(c.x()) * 73856093u ^ static_cast<std::size_t>(c.y()) * 19349669u ^
-           static_cast<std::size_t>(c.z()) * 83492791u;
-  }
-};
 
 }  // namespace
 

@@ -1,21 +1,12 @@
 #include "mapping/voxel_filter.hpp"
 
+#include "mapping/cell_hash.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
 
 namespace topomap::mapping {
-
-namespace {
-struct VoxelKeyHash {
-  std::size_t operator()(const Eigen::Vector3i& v) const {
-    // Large primes as in the spatial-hash literature (Teschner et al. 2003).
-    return static_cast<std::size_t>(static_cast<std::uint64_t>(v.x()) * 73856093u ^
-                                    static_cast<std::uint64_t>(v.y()) * 19349669u ^
-                                    static_cast<std::uint64_t>(v.z()) * 83492791u);
-  }
-};
-}  // namespace
 
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size,
                                               double min_range, double max_range) {
@@ -23,7 +14,7 @@ std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>
     std::size_t output;
     double distance_to_centre;
   };
-  std::unordered_map<Eigen::Vector3i, Slot, VoxelKeyHash> voxels;
+  std::unordered_map<Eigen::Vector3i, Slot, CellHash> voxels;
   voxels.reserve(points.size() / 2 + 1);
   std::vector<Eigen::Vector3d> kept;
   for (const auto& p : points) {
