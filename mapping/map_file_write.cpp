@@ -142,11 +142,23 @@ void put_polytope(const MapPolytope& p, const PointSelection& selection, Blocks&
     pw.u8(static_cast<std::uint8_t>(plane.box_face));
     pw.u8(plane.offset_at_margin ? 1 : 0);
     pw.u8(0);
-    std::array<PointRef, 4> refs{};  // unused slots stay (0, 0)
+    // Unused slots are written as (0, 0) without re-indexing: keyframe 0 may have no point 0 at all.
+    std::array<PointRef, 4> refs{};
+    std::array<bool, 4> used{};
     std::size_t slot = 0;
-    for_each_used_ref(
-        plane, [&](const PointRef& ref) { refs[plane.kind == PlaneRef::Kind::facet ? slot++ : 3] = ref; });
-    for (const PointRef& ref : refs) put_ref(pw, ref, selection);
+    for_each_used_ref(plane, [&](const PointRef& ref) {
+      const std::size_t at = plane.kind == PlaneRef::Kind::facet ? slot++ : 3;
+      refs[at] = ref;
+      used[at] = true;
+    });
+    for (std::size_t s = 0; s < refs.size(); ++s) {
+      if (used[s]) {
+        put_ref(pw, refs[s], selection);
+      } else {
+        pw.u32(0);
+        pw.u32(0);
+      }
+    }
     put_vector(pw, plane.fixed_normal_local);
     ByteWriter& hw = blocks.add(kHalfspaces);
     put_vector(hw, p.A_world.row(static_cast<Eigen::Index>(k)).transpose());

@@ -261,5 +261,19 @@ TEST(MapFile, RandomDamageNeverEscapesAsAnythingButIoError) {
   EXPECT_GT(rejected, 100u);  // many bytes are free (coordinates); flags, ids and ranges are not
 }
 
+// Found by fuzzing (docs/reliability.md, "Fuzzing"): the reference slots a plane kind does not use were
+// re-indexed as point 0 of keyframe 0, a read out of bounds when that keyframe has no points.
+TEST(MapFile, KeyframeWithoutPointsSavesAndLoads) {
+  SyntheticMapOptions options;
+  options.columns = 1;  // one box polytope: box planes only, no keyframe points at all
+  const TopoMap map = make_synthetic_map(options);
+  ASSERT_TRUE(map.keyframes[0].points_local.empty());
+  for (const bool all_points : {false, true}) {
+    MapSaveOptions save;
+    save.all_points = all_points;
+    expect_same_map(map, decode_map(encode_map(map, save), "no_points.topomap"));
+  }
+}
+
 }  // namespace
 }  // namespace topomap::mapping
