@@ -1,6 +1,7 @@
 #include "posegraph/g2o_reader.hpp"
 
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -53,7 +54,9 @@ void read_line(const G2oLine& line, const G2oReadOptions& options, Records& reco
     edge.to = line.id(2);
     edge.T_from_to = is_se3 ? line.se3_pose(3) : line.se2_pose(3);
     edge.information = is_se3 ? line.upper_triangle<6>(10) : embed_se2_information(line.upper_triangle<3>(6));
-    edge.kind = edge.to == edge.from + 1 ? EdgeKind::kOdometry : EdgeKind::kLoop;
+    // No id follows the largest one, and from + 1 would overflow there.
+    const bool to_next = edge.from < std::numeric_limits<NodeId>::max() && edge.to == edge.from + 1;
+    edge.kind = to_next ? EdgeKind::kOdometry : EdgeKind::kLoop;
     edge.loss = edge.kind == EdgeKind::kLoop ? options.loop_loss : RobustLoss::none();
     records.edges.push_back({edge, line.number()});
   } else if (tag == "FIX") {

@@ -151,5 +151,19 @@ TEST(G2oReader, DisconnectedEdgeOnlyFileAndMissingFileAreErrors) {
   }
 }
 
+// Found by fuzzing (docs/reliability.md, "Fuzzing"): telling odometry from loops computed from + 1, which
+// overflowed for the largest id (undefined; in practice it wrapped and made the edge below odometry).
+TEST(G2oReader, LargestIdsDoNotOverflowTheOdometryTest) {
+  const PoseGraph graph = parse(
+      "VERTEX_SE2 9223372036854775806 0 0 0\n"
+      "VERTEX_SE2 9223372036854775807 1 0 0\n"
+      "VERTEX_SE2 -9223372036854775808 2 0 0\n"
+      "EDGE_SE2 9223372036854775806 9223372036854775807 1 0 0 1 0 0 1 0 1\n"
+      "EDGE_SE2 9223372036854775807 -9223372036854775808 1 0 0 1 0 0 1 0 1\n");
+  ASSERT_EQ(graph.edges().size(), 2u);
+  EXPECT_EQ(graph.edges()[0].kind, EdgeKind::kOdometry);
+  EXPECT_EQ(graph.edges()[1].kind, EdgeKind::kLoop);
+}
+
 }  // namespace
 }  // namespace topomap::posegraph
