@@ -51,6 +51,9 @@ void Decoder::read_header(TopoMap& map) {
   } catch (const nlohmann::json::parse_error& e) {
     fail(kPreambleBytes + (e.byte > 0 ? e.byte - 1 : 0), "header",
          std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond the range of double ("1e999") is out_of_range, not a parse_error, and has no byte.
+    fail(kPreambleBytes, "header", std::string("not valid JSON: ") + e.what());
   }
   data_begin_ = (kPreambleBytes + header_bytes + kAlignment - 1) / kAlignment * kAlignment;
   using T = nlohmann::json::value_t;

@@ -275,5 +275,23 @@ TEST(MapFile, KeyframeWithoutPointsSavesAndLoads) {
   }
 }
 
+// Found by fuzzing (docs/reliability.md, "Fuzzing"): a header number beyond the range of double is
+// nlohmann's out_of_range, not its parse_error, and escaped decode_map as a foreign exception.
+TEST(MapFile, HeaderNumberBeyondDoubleIsReported) {
+  const std::string bytes = encode_map(small_map());
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + 12, sizeof length);
+  std::string text = bytes.substr(16, length);
+  const std::size_t at = text.find("\"version\": 1");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 12, "e999");
+  const auto new_length = static_cast<std::uint32_t>(text.size());
+  const std::string damaged = bytes.substr(0, 12) +
+                              std::string(reinterpret_cast<const char*>(&new_length), sizeof new_length) +
+                              text + bytes.substr(16 + length);
+  expect_rejected(damaged, "byte 16: header: not valid JSON");
+  expect_rejected(damaged, "number overflow");
+}
+
 }  // namespace
 }  // namespace topomap::mapping
