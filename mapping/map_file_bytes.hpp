@@ -48,8 +48,16 @@ class ByteWriter {
 /// Reads a range of a byte string; running past its end throws io::IoError at the offending byte.
 class ByteReader {
  public:
+  /// A non-empty range reaching past the end of `data` is an error at once: need() checks only `end`.
   ByteReader(const std::string& data, std::size_t begin, std::size_t end, const std::string& file)
-      : data_(data), offset_(begin), end_(end), file_(file) {}
+      : data_(data), offset_(begin), end_(end), file_(file) {
+    if (end > begin && end > data.size()) {
+      throw io::IoError::at_byte(file, begin,
+                                 "record range [" + std::to_string(begin) + ", " + std::to_string(end) +
+                                     ") runs past the end of the file (" + std::to_string(data.size()) +
+                                     " bytes)");
+    }
+  }
 
   std::uint8_t u8() {
     need(1);

@@ -36,6 +36,12 @@ PointRef Decoder::point_ref(ByteReader& r, const TopoMap& map, const MapPolytope
 }
 
 void Decoder::read_polytopes(TopoMap& map) {
+  // Halfspaces are read with the plane ranges (no range of their own), so their count is checked here.
+  if (blocks_[kHalfspaces].records != blocks_[kPlaneRefs].records) {
+    fail(blocks_[kHalfspaces].begin, "block halfspaces",
+         "has " + std::to_string(blocks_[kHalfspaces].records) + " records for " +
+             std::to_string(blocks_[kPlaneRefs].records) + " plane references: one halfspace per plane");
+  }
   ByteReader r = records(kPolytopes, 0, blocks_[kPolytopes].records);
   map.polytopes.resize(blocks_[kPolytopes].records);
   for (std::size_t k = 0; k < map.polytopes.size(); ++k) {

@@ -293,5 +293,28 @@ TEST(MapFile, HeaderNumberBeyondDoubleIsReported) {
   expect_rejected(damaged, "number overflow");
 }
 
+// Found while writing the fuzz target, confirmed by it under AddressSanitizer (docs/reliability.md,
+// "Fuzzing"): the halfspaces block's record count was never checked against the plane references, so
+// fewer halfspaces read into the next blocks, or past the end of the file when none followed.
+TEST(MapFile, HalfspaceCountMustMatchThePlanes) {
+  const std::string bytes = encode_map(small_map());
+  std::size_t data_begin = 0;
+  nlohmann::json header = header_of(bytes, &data_begin);
+  nlohmann::json& halfspaces = header["blocks"][7];
+  ASSERT_EQ(halfspaces["name"], "halfspaces");
+  halfspaces["records"] = halfspaces["records"].get<std::uint64_t>() - 1;
+  halfspaces["bytes"] = halfspaces["bytes"].get<std::uint64_t>() - 32;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx",
+                static_cast<unsigned long long>(
+                    map_file::checksum(bytes.data() + data_begin + halfspaces["offset"].get<std::size_t>(),
+                                       halfspaces["bytes"].get<std::size_t>())));
+  halfspaces["checksum"] = hex;
+  expect_rejected(with_header(bytes, header), "block halfspaces: has");
+  // And no reader of records reaches past the end of the bytes it reads.
+  const std::string five(5, '\0');
+  EXPECT_THROW(map_file::ByteReader(five, 0, 8, "short"), io::IoError);
+}
+
 }  // namespace
 }  // namespace topomap::mapping
