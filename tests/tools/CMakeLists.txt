@@ -1,3 +1,23 @@
 # End-to-end tests of the program: they run build/bin/topomap as a user would.
-topomap_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS nlohmann_json::nlohmann_json)
+# The sequence and the maps they read are made once per ctest run by the setup tests of two fixtures,
+# into e2e/ in this build folder (see e2e_data.hpp); run by hand, a test program makes its own.
+set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+add_executable(prepare_e2e prepare_e2e.cpp)
+target_include_directories(prepare_e2e PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(prepare_e2e PRIVATE topomap_warnings)
+target_compile_definitions(prepare_e2e PRIVATE TOPOMAP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set_target_properties(prepare_e2e PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+add_dependencies(prepare_e2e topomap)
+
+add_test(NAME e2e_prepare_sequence COMMAND prepare_e2e ${E2E_DIR} sequence)
+add_test(NAME e2e_prepare_map COMMAND prepare_e2e ${E2E_DIR} map)
+add_test(NAME e2e_prepare_interrupt COMMAND prepare_e2e ${E2E_DIR} interrupt)
+set_tests_properties(e2e_prepare_sequence PROPERTIES FIXTURES_SETUP e2e_sequence TIMEOUT 900)
+set_tests_properties(e2e_prepare_map PROPERTIES FIXTURES_SETUP e2e_map FIXTURES_REQUIRED e2e_sequence
+                                                TIMEOUT 900)
+set_tests_properties(e2e_prepare_interrupt PROPERTIES FIXTURES_SETUP e2e_interrupt
+                                                      FIXTURES_REQUIRED e2e_sequence TIMEOUT 900)
+
+topomap_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS nlohmann_json::nlohmann_json
+                 PROPERTIES FIXTURES_REQUIRED e2e_map ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
 add_dependencies(test_end_to_end topomap)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/support/temp_dir.hpp"
+#include "tests/tools/e2e_data.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,31 +30,36 @@ std::uintmax_t folder_bytes(const fs::path& folder) {
   return bytes;
 }
 
-/// One lap of the built-in 606 m loop plus 93 frames of revisit: drift, then a loop closure.
+/// One lap of the built-in 606 m loop plus 93 frames of revisit: drift, then a loop closure. The sequence and
+/// its map are made once per ctest run (e2e_data.hpp); the tests only read them.
 class LoopSequence : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new topomap::testing::TempDir();
-    const std::string seq = dir_->file("seq");
-    ASSERT_EQ(run("simulate --out " + seq + " --frames 850 --trajectory builtin --seed 3"), 0);
-    ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("out") +
-                  " --quiet"),
-              0);
+    scratch_ = new topomap::testing::TempDir();
+    std::string error;
+    root_ = topomap::e2e::prepared_folder({topomap::e2e::Part::map}, scratch_->path(), &error);
+    ASSERT_FALSE(root_.empty()) << error;
   }
-  static void TearDownTestSuite() { delete dir_; }
+  static void TearDownTestSuite() { delete scratch_; }
+  void SetUp() override {
+    if (root_.empty()) GTEST_SKIP() << "the sequence or its map could not be made";
+  }
+  static std::string file(const std::string& name) { return (root_ / name).string(); }
   static nlohmann::json metrics() {
-    std::ifstream in(dir_->file("out/metrics.json"));
+    std::ifstream in(file("out/metrics.json"));
     return nlohmann::json::parse(in);
   }
-  static topomap::testing::TempDir* dir_;
+  static topomap::testing::TempDir* scratch_;
+  static fs::path root_;
 };
-topomap::testing::TempDir* LoopSequence::dir_ = nullptr;
+topomap::testing::TempDir* LoopSequence::scratch_ = nullptr;
+fs::path LoopSequence::root_;
 
 TEST_F(LoopSequence, WritesEveryOutput) {
   for (const char* name :
        {"map.topomap", "metrics.json", "config.yaml", "trajectory_odometry_kitti.txt",
         "trajectory_odometry_tum.txt", "trajectory_optimized_kitti.txt", "trajectory_optimized_tum.txt"}) {
-    EXPECT_TRUE(fs::exists(dir_->file("out/") + name)) << name;
+    EXPECT_TRUE(fs::exists(file("out/") + name)) << name;
   }
   const nlohmann::json m = metrics();
   for (const char* key :
@@ -90,16 +96,16 @@ TEST_F(LoopSequence, LoopClosureReducesTrajectoryErrorAndPointsInside) {
   EXPECT_LT(m["ate_optimized_m"].get<double>(), m["ate_odometry_m"].get<double>());
   EXPECT_LE(m["gt_points_inside_after"].get<long>(), m["gt_points_inside_before"].get<long>());
   // On the revisit (frames 757-849 retrace frames 0-92) the loop pulls the drifted odometry back.
-  const std::string truth = dir_->file("seq/poses.txt");
-  const double odometry = mean_error(dir_->file("out/trajectory_odometry_kitti.txt"), truth, 757, 849);
-  const double optimised = mean_error(dir_->file("out/trajectory_optimized_kitti.txt"), truth, 757, 849);
+  const std::string truth = file("seq/poses.txt");
+  const double odometry = mean_error(file("out/trajectory_odometry_kitti.txt"), truth, 757, 849);
+  const double optimised = mean_error(file("out/trajectory_optimized_kitti.txt"), truth, 757, 849);
   EXPECT_GT(odometry, 1.0);  // the test means something only if the odometry has drifted
   EXPECT_LT(optimised, 0.4 * odometry) << "odometry " << odometry << " m, optimised " << optimised << " m";
 }
 
 TEST_F(LoopSequence, MapIsUnderOnePercentOfTheRawScans) {
-  const auto raw = folder_bytes(dir_->file("seq/velodyne"));
-  const auto map = fs::file_size(dir_->file("out/map.topomap"));
+  const auto raw = folder_bytes(file("seq/velodyne"));
+  const auto map = fs::file_size(file("out/map.topomap"));
   EXPECT_LT(static_cast<double>(map), 0.01 * static_cast<double>(raw)) << map << " bytes vs " << raw;
 }
 
@@ -109,13 +115,14 @@ std::string file_bytes(const std::string& path) {
 }
 
 TEST_F(LoopSequence, SameInputGivesAByteIdenticalMap) {
-  const std::string seq = dir_->file("seq");
-  ASSERT_EQ(run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + dir_->file("again") +
-                " --quiet"),
-            0);
-  const std::string first = file_bytes(dir_->file("out/map.topomap"));
+  const topomap::testing::TempDir again;  // the prepared folder is shared by every test process: read only
+  const std::string seq = file("seq");
+  ASSERT_EQ(
+      run("build " + seq + " --poses " + seq + "/poses_odometry.txt --out " + again.file("out") + " --quiet"),
+      0);
+  const std::string first = file_bytes(file("out/map.topomap"));
   EXPECT_FALSE(first.empty());
-  EXPECT_TRUE(first == file_bytes(dir_->file("again/map.topomap")));
+  EXPECT_TRUE(first == file_bytes(again.file("out/map.topomap")));
 }
 
 /// Runs the program and parses its standard output as one JSON object.
@@ -129,7 +136,7 @@ nlohmann::json run_json(const std::string& args) {
 }
 
 TEST_F(LoopSequence, QueriesAnswerOnTheBuiltMap) {
-  const std::string map = dir_->file("out/map.topomap");
+  const std::string map = file("out/map.topomap");
   const nlohmann::json info = run_json("query " + map + " info --json");
   ASSERT_FALSE(info.is_discarded());
   ASSERT_EQ(info["polytope_list"].size(), metrics()["polytopes"].get<std::size_t>());
@@ -152,13 +159,12 @@ TEST_F(LoopSequence, QueriesAnswerOnTheBuiltMap) {
 }
 
 TEST_F(LoopSequence, ExportWritesAMeshAndATopView) {
-  const std::string map = dir_->file("out/map.topomap");
-  ASSERT_EQ(
-      run("export " + map + " --ply " + dir_->file("out/map.ply") + " --svg " + dir_->file("out/map.svg")),
-      0);
-  const std::string ply = file_bytes(dir_->file("out/map.ply"));
+  const topomap::testing::TempDir views;  // the prepared folder is shared by every test process: read only
+  const std::string map = file("out/map.topomap");
+  ASSERT_EQ(run("export " + map + " --ply " + views.file("map.ply") + " --svg " + views.file("map.svg")), 0);
+  const std::string ply = file_bytes(views.file("map.ply"));
   EXPECT_EQ(ply.rfind("ply", 0), 0u);
-  EXPECT_NE(file_bytes(dir_->file("out/map.svg")).find("<svg"), std::string::npos);
+  EXPECT_NE(file_bytes(views.file("map.svg")).find("<svg"), std::string::npos);
 }
 
 TEST(EndToEnd, BadInputFailsWithoutOutput) {
