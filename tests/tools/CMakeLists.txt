@@ -21,3 +21,11 @@ set_tests_properties(e2e_prepare_interrupt PROPERTIES FIXTURES_SETUP e2e_interru
 topomap_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS nlohmann_json::nlohmann_json
                  PROPERTIES FIXTURES_REQUIRED e2e_map ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
 add_dependencies(test_end_to_end topomap)
+
+# Interrupting `topomap build`: SIGINT, SIGTERM, SIGKILL at several delays; the map file loader checks
+# what is left.
+if(TARGET topomap_mapping)
+  topomap_add_test(test_interrupt SOURCES test_interrupt.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json
+                   PROPERTIES FIXTURES_REQUIRED e2e_interrupt ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
+  add_dependencies(test_interrupt topomap)
+endif()
