@@ -5,16 +5,17 @@ add_library(topomap_polytope STATIC
   box.cpp
   chebyshev.cpp
   convex_hull.cpp
+  convex_hull_compute.cpp
   convex_hull_mesh.cpp
   convexify.cpp
   enlarge.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp
-  hull_prefilter.cpp
   polytope.cpp
   qhull_hull.cpp
   redundancy.cpp
+  seeded_hull.cpp
   sphere_flip.cpp
   verify_repair.cpp)
 target_include_directories(topomap_polytope PUBLIC ${PROJECT_SOURCE_DIR})

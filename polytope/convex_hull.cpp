@@ -15,10 +15,19 @@ double squared_distance_to_line(const Eigen::Vector3d& p, const Eigen::Vector3d&
 }  // namespace
 
 int ConvexHull3::add_face(int a, int b, int c, const std::vector<Eigen::Vector3d>& p) {
-  Face f;
+  // Reuse a deleted face's slot: the faces in use stay few and close together in memory.
+  int slot;
+  if (free_faces_.empty()) {
+    slot = static_cast<int>(faces_.size());
+    faces_.emplace_back();
+  } else {
+    slot = free_faces_.back();
+    free_faces_.pop_back();
+  }
+  Face& f = faces_[slot];
   f.v = {a, b, c};
   f.nbr = {-1, -1, -1};
-  Eigen::Vector3d n = (p[b] - p[a]).cross(p[c] - p[a]);
+  const Eigen::Vector3d n = (p[b] - p[a]).cross(p[c] - p[a]);
   const double len = n.norm();
   f.n = len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::UnitZ();
   f.offset = f.n.dot(p[a]);
@@ -27,8 +36,7 @@ int ConvexHull3::add_face(int a, int b, int c, const std::vector<Eigen::Vector3d
   f.furthest_distance = 0.0;
   f.alive = true;
   f.visible = false;
-  faces_.push_back(f);
-  return static_cast<int>(faces_.size()) - 1;
+  return slot;
 }
 
 void ConvexHull3::assign(int point, int face, double distance) {
@@ -74,7 +82,6 @@ bool ConvexHull3::initial_simplex(const std::vector<Eigen::Vector3d>& p, double 
   }
   if (i3 < 0) return false;
   if (n.dot(p[i3] - p[i0]) > 0.0) std::swap(i1, i2);  // base (i0,i1,i2) must face away from i3
-  inside_ = (p[i0] + p[i1] + p[i2] + p[i3]) / 4.0;
   add_face(i0, i1, i2, p);
   add_face(i1, i0, i3, p);
   add_face(i2, i1, i3, p);
@@ -150,71 +157,34 @@ bool ConvexHull3::add_point(int start, const std::vector<Eigen::Vector3d>& p, do
     faces_[new_faces_[i]].nbr[1] = new_faces_[(i + 1) % h];
     faces_[new_faces_[i]].nbr[2] = new_faces_[(i + h - 1) % h];
   }
+  // The new faces' planes side by side, for the loop below. An orphaned point goes to the first new face it
+  // sees: any face it sees is correct, and the first costs half the tests of the best (the furthest point of
+  // each face, which picks the next eye, is still exact).
+  new_planes_.resize(h);
+  for (std::size_t i = 0; i < h; ++i) {
+    const Face& nf = faces_[new_faces_[i]];
+    new_planes_[i] = {nf.n.x(), nf.n.y(), nf.n.z(), nf.offset + tol};
+  }
   for (int f : visible_) {
     faces_[f].alive = false;
     for (int q = faces_[f].head; q >= 0;) {
       const int next = next_[q];
       if (q != eye) {
-        int best_face = -1;
-        double best_d = tol;
-        for (int nf : new_faces_) {
-          const double d = faces_[nf].n.dot(p[q]) - faces_[nf].offset;
-          if (d > best_d) best_d = d, best_face = nf;
+        const Eigen::Vector3d& x = p[q];
+        for (std::size_t i = 0; i < h; ++i) {
+          const auto& plane = new_planes_[i];
+          const double above = plane[0] * x.x() + plane[1] * x.y() + plane[2] * x.z() - plane[3];
+          if (above > 0.0) {
+            assign(q, new_faces_[i], above + tol);
+            break;
+          }
         }
-        if (best_face >= 0) assign(q, best_face, best_d);
       }
       q = next;
     }
   }
   for (int nf : new_faces_) pending_.push_back(nf);
-  return true;
-}
-
-bool ConvexHull3::compute(const std::vector<Eigen::Vector3d>& points, double tolerance) {
-  faces_.clear();
-  pending_.clear();
-  triangles_.clear();
-  normals_.clear();
-  offsets_.clear();
-  vertices_.clear();
-  skipped_ = 0;
-  next_.assign(points.size(), -1);
-  faces_.reserve(8 * points.size() + 16);
-  is_vertex_.assign(points.size(), 0);
-  if (points.size() < 4 || !initial_simplex(points, tolerance)) return false;
-  for (int f = 0; f < 4; ++f) pending_.push_back(f);
-  while (!pending_.empty()) {
-    const int f = pending_.back();
-    if (!faces_[f].alive || faces_[f].head < 0) {
-      pending_.pop_back();
-      continue;
-    }
-    const int eye = faces_[f].furthest;
-    if (add_point(f, points, tolerance)) continue;
-    // Leave the eye out: drop it from its face's outside set and pick that face's next furthest.
-    ++skipped_;
-    Face& face = faces_[f];
-    int kept = -1;
-    face.furthest = -1;
-    face.furthest_distance = 0.0;
-    for (int q = face.head; q >= 0;) {
-      const int next = next_[q];
-      if (q != eye) {
-        next_[q] = kept;
-        kept = q;
-        const double d = face.n.dot(points[q]) - face.offset;
-        if (d > face.furthest_distance) face.furthest_distance = d, face.furthest = q;
-      }
-      q = next;
-    }
-    face.head = kept;
-    if (face.furthest < 0 && kept >= 0) face.furthest = kept;
-  }
-  collect(points.size());
-  edge_normals_.resize(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      edge_normals_[t][k] = points[triangles_[t][k]].cross(points[triangles_[t][(k + 1) % 3]]);
+  free_faces_.insert(free_faces_.end(), visible_.begin(), visible_.end());
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace topomap::polytope {
@@ -16,6 +17,13 @@ class ConvexHull3 {
  public:
   /// Returns false when the points are all within tolerance of a plane (no 3D hull).
   bool compute(const std::vector<Eigen::Vector3d>& points, double tolerance);
+  /// The hull of `points` grown from `seed`, a hull computed on the subset `seed_points` (seed index i is
+  /// points[seed_points[i]]): `outside` lists (point, seed triangle it may lie above); every point of
+  /// `points` not listed must lie within `tolerance` inside the seed hull. Seeding skips the early
+  /// quickhull steps, where every added point re-sorts most of the others.
+  void extend(const std::vector<Eigen::Vector3d>& points, const ConvexHull3& seed,
+              const std::vector<int>& seed_points, const std::vector<std::pair<int, int>>& outside,
+              double tolerance);
 
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   /// Unit outward normal and offset (n.x = offset) of each triangle.
@@ -25,6 +33,9 @@ class ConvexHull3 {
   const std::vector<int>& vertices() const { return vertices_; }
   /// Per triangle, the triangles across its edges v0v1, v1v2, v2v0.
   const std::vector<std::array<int, 3>>& neighbors() const { return neighbors_; }
+  /// Per triangle, v0 x v1, v1 x v2, v2 x v0: normals of its cone's side planes through the origin, pointing
+  /// into the cone (not unit).
+  const std::vector<std::array<Eigen::Vector3d, 3>>& edge_normals() const { return edge_normals_; }
   /// The triangle whose cone from the origin contains `direction` (the origin must be strictly inside the
   /// hull), found by walking across edges from triangle `start`; a full scan if the walk stalls.
   int locate(const Eigen::Vector3d& direction, int start) const;
@@ -44,6 +55,9 @@ class ConvexHull3 {
     bool visible;
   };
 
+  void reset(std::size_t n_points);
+  /// Adds eyes until no face has outside points, then fills the results.
+  void expand(const std::vector<Eigen::Vector3d>& points, double tolerance);
   bool initial_simplex(const std::vector<Eigen::Vector3d>& p, double tol);
   int add_face(int a, int b, int c, const std::vector<Eigen::Vector3d>& p);
   void assign(int point, int face, double distance);
@@ -58,16 +72,17 @@ class ConvexHull3 {
   std::vector<int> visible_;
   std::vector<std::pair<int, int>> horizon_;  ///< (face, edge) of the visible side, in order
   std::vector<int> new_faces_;
+  std::vector<int> free_faces_;                    ///< slots of deleted faces, reused by add_face
+  std::vector<std::array<double, 4>> new_planes_;  ///< n and offset + tolerance of new_faces_
   std::vector<int> orphans_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<std::array<int, 3>> neighbors_;
-  std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;  ///< v[k] x v[k+1]: the cone's side planes
+  std::vector<std::array<Eigen::Vector3d, 3>> edge_normals_;
   std::vector<int> alive_index_;
   std::vector<Eigen::Vector3d> normals_;
   std::vector<double> offsets_;
   std::vector<int> vertices_;
   std::vector<char> is_vertex_;
-  Eigen::Vector3d inside_ = Eigen::Vector3d::Zero();
   int skipped_ = 0;
 };
 

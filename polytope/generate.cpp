@@ -9,7 +9,6 @@
 #include "polytope/chebyshev.hpp"
 #include "polytope/convexify.hpp"
 #include "polytope/face_geometry.hpp"
-#include "polytope/hull_prefilter.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/redundancy.hpp"
@@ -65,7 +64,10 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
       for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
         if ((q.n - p.n).norm() < 1e-9 && std::abs(q.offset - p.offset) < 1e-9) p = q;
     }
-    find_violators(kept, &faces_local_, local_, n_real_, options.verify_tolerance, violators_);
+    double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
+    for (const Eigen::Vector3d& v : vertices_local_) bounding_radius = std::max(bounding_radius, v.norm());
+    find_violators(kept, &faces_local_, local_, n_real_, options.verify_tolerance, violators_,
+                   bounding_radius + 1e-6);
     if (violators_.empty()) return kept;
     out.counts.repaired_violations += violators_.size();
     out.counts.repair_planes += static_cast<std::size_t>(
@@ -108,8 +110,9 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.crop_ms = elapsed_ms(t);
   star_polytope(options, out);
   out.timings.hull_ms = elapsed_ms(t) - out.timings.flip_ms;
-  Planes planes;
-  for (Plane& p : convexify(star_local_, out.star_vertices, 1e-9, aux_hull_)) {
+  Planes planes = convexify(star_local_, out.star_vertices, 1e-9, aux_hull_);
+  std::size_t n_kept = 0;
+  for (Plane& p : planes) {
     // A plane made of box points only separates no input point: the box planes bound that side (box points
     // hidden by other box points would otherwise cut the box's corners). The verification catches the rest.
     bool virtual_only = p.source.offset_ref.kind == PointRef::Kind::box;
@@ -117,8 +120,9 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
       virtual_only = virtual_only && r.kind == PointRef::Kind::box;
     if (virtual_only) continue;
     if (p.offset < options.margin) p.offset = options.margin, p.source.offset_at_margin = true;
-    planes.push_back(p);
+    planes[n_kept++] = p;
   }
+  planes.resize(n_kept);
   for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
   out.timings.convexify_ms = elapsed_ms(t);
   Planes kept = reduce_verify_repair(std::move(planes), options, out);

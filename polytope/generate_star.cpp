@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "polytope/box.hpp"
-#include "polytope/hull_prefilter.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
+#include "polytope/seeded_hull.hpp"
 #include "polytope/sphere_flip.hpp"
 
 namespace topomap::polytope {
@@ -22,25 +22,25 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
                              const Options& options, Polytope& out) {
   local_.clear();
   refs_.clear();
+  local_.reserve(points.size() + 64);
+  refs_.reserve(points.size() + 64);
   const Box& box = options.box;
   const double clearance = std::max(options.margin, options.min_clearance);
-  double nearest = std::numeric_limits<double>::infinity();
+  double nearest_squared = std::numeric_limits<double>::infinity();
   std::size_t nearest_index = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
-    if (!p.allFinite()) {
-      ++out.counts.dropped_nonfinite;
-      continue;
-    }
-    if ((p.array() < box.min.array()).any() || (p.array() > box.max.array()).any()) {
-      ++out.counts.outside_box;
+    // One test for both: a NaN fails every comparison, an infinity is outside any finite box.
+    if (!((p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all())) {
+      ++(p.allFinite() ? out.counts.outside_box : out.counts.dropped_nonfinite);
       continue;
     }
     local_.push_back(p - query);
     refs_.push_back({PointRef::Kind::input, static_cast<std::uint32_t>(i)});
-    const double d = local_.back().norm();
-    if (d < nearest) nearest = d, nearest_index = i;
+    const double d2 = local_.back().squaredNorm();
+    if (d2 < nearest_squared) nearest_squared = d2, nearest_index = i;
   }
+  const double nearest = std::sqrt(nearest_squared);
   if (nearest <= clearance) {
     std::ostringstream msg;
     msg << "polytope: input point " << nearest_index << " is " << nearest
@@ -56,8 +56,9 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
 }
 
 void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
-  double farthest = 0.0;
-  for (const auto& p : local_) farthest = std::max(farthest, p.norm());
+  double farthest_squared = 0.0;
+  for (const auto& p : local_) farthest_squared = std::max(farthest_squared, p.squaredNorm());
+  const double farthest = std::sqrt(farthest_squared);
   out.radius = options.radius > 0.0 ? options.radius : options.radius_factor * farthest;
   if (!(out.radius > 0.5 * farthest))
     throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
@@ -69,12 +70,8 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   if (options.hull == HullBackend::qhull) {
     ok = qhull_triangles(flipped_, triangles_);
   } else {
-    hull_candidates(flipped_, options.hull_tolerance, aux_hull_, candidates_);
-    candidate_points_.clear();
-    for (int i : candidates_) candidate_points_.push_back(flipped_[i]);
-    ok = hull_.compute(candidate_points_, options.hull_tolerance);
-    for (const auto& c : hull_.triangles())
-      triangles_.push_back({candidates_[c[0]], candidates_[c[1]], candidates_[c[2]]});
+    ok = seeded_hull(flipped_, options.hull_tolerance, aux_hull_, hull_);
+    triangles_ = hull_.triangles();
   }
   if (!ok) throw std::logic_error("polytope: no 3D hull of the flipped points");
   // Hull vertices, by index, are the star polytope's vertices; its triangles are the hull's.

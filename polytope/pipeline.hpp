@@ -35,8 +35,6 @@ class PolytopeGenerator {
   std::vector<PointRef> refs_;          ///< what each entry of local_ is
   std::size_t n_real_ = 0;              ///< local_[0, n_real_) are input points
   std::vector<Eigen::Vector3d> flipped_;
-  std::vector<int> candidates_;  ///< flipped points that may be hull vertices
-  std::vector<Eigen::Vector3d> candidate_points_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;
   std::vector<Eigen::Vector3d> star_local_;

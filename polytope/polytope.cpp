@@ -5,6 +5,17 @@
 
 namespace topomap::polytope {
 
+namespace {
+/// A number in [0, 4) that increases with the angle of (x, y) from the +x axis, as atan2 does: sorting by it
+/// orders the same way at a fraction of the cost.
+double pseudo_angle(double y, double x) {
+  const double l1 = std::abs(x) + std::abs(y);
+  if (!(l1 > 0.0)) return 0.0;
+  if (y >= 0.0) return x >= 0.0 ? y / l1 : 1.0 - x / l1;
+  return x < 0.0 ? 2.0 - y / l1 : 3.0 + x / l1;
+}
+}  // namespace
+
 bool Polytope::contains(const Eigen::Vector3d& x, double tolerance) const {
   for (Eigen::Index i = 0; i < b.size(); ++i)
     if (A.row(i).dot(x) > b[i] + tolerance) return false;
@@ -30,7 +41,7 @@ void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside) {
     std::vector<std::pair<double, int>> by_angle;
     for (int v : face) {
       const Eigen::Vector3d r = vertices[v] - centroid;
-      by_angle.emplace_back(std::atan2(w.dot(r), u.dot(r)), v);
+      by_angle.emplace_back(pseudo_angle(w.dot(r), u.dot(r)), v);
     }
     std::sort(by_angle.begin(), by_angle.end());
     Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();

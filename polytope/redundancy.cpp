@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "polytope/seeded_hull.hpp"
+
 namespace topomap::polytope {
 
 namespace {
@@ -56,6 +58,7 @@ Planes without_duplicates(const Planes& planes, double tolerance) {
     }
   }
   Planes unique;
+  unique.reserve(planes.size());
   for (std::size_t i = 0; i < planes.size(); ++i)
     if (!dropped[i]) unique.push_back(planes[i]);
   return unique;
@@ -77,7 +80,8 @@ bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, C
     dual[i] = planes[i].n / depth;
     scale = std::max(scale, 1.0 / depth);
   }
-  if (!hull.compute(dual, 1e-11 * scale)) return false;
+  thread_local ConvexHull3 seed_scratch;
+  if (!seeded_hull(dual, 1e-11 * scale, seed_scratch, hull)) return false;
   for (std::size_t f = 0; f < hull.triangles().size(); ++f) {
     const double h = hull.offsets()[f];
     if (!(h > 1e-12 * scale)) return false;  // the origin is not inside the dual hull: unbounded
@@ -95,19 +99,29 @@ bool remove_redundant(const Planes& all_planes, const Eigen::Vector3d& centre, C
   // Each plane's face: the (merged) vertices of the dual facets around its dual point. Fewer than three means
   // it touches the polytope in an edge or a vertex only: redundant too (the caller verifies the points
   // again).
-  std::vector<std::vector<int>> around(planes.size());
+  // The facets around each dual point, as one flat table (start[i] .. start[i + 1] for plane i).
+  std::vector<int> start(planes.size() + 1, 0);
+  for (const auto& t : hull.triangles())
+    for (int i : t) ++start[i + 1];
+  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<int> around(static_cast<std::size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (std::size_t f = 0; f < hull.triangles().size(); ++f)
-    for (int i : hull.triangles()[f]) around[i].push_back(vertex_of_facet[f]);
+    for (int i : hull.triangles()[f]) around[fill[i]++] = vertex_of_facet[f];
   Planes with_faces;
-  faces.clear();
+  with_faces.reserve(hull.vertices().size());
+  std::size_t n_faces = 0;
   for (int i : hull.vertices()) {
-    std::vector<int>& face = around[i];
-    std::sort(face.begin(), face.end());
-    face.erase(std::unique(face.begin(), face.end()), face.end());
-    if (face.size() < 3) continue;
+    const auto first = around.begin() + start[i];
+    auto last = around.begin() + start[i + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    if (last - first < 3) continue;
     with_faces.push_back(planes[i]);
-    faces.push_back(std::move(face));
+    if (faces.size() <= n_faces) faces.emplace_back();
+    faces[n_faces++].assign(first, last);  // reuses the face's buffer from the last call
   }
+  faces.resize(n_faces);
   kept.swap(with_faces);
   return kept.size() >= 4;
 }

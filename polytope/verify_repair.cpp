@@ -62,7 +62,7 @@ int exit_plane(const Planes& planes, const std::vector<std::vector<int>>& neighb
 
 void find_violators(const Planes& planes, const std::vector<std::vector<int>>* faces,
                     const std::vector<Eigen::Vector3d>& points_local, std::size_t count, double tolerance,
-                    std::vector<int>& violators) {
+                    std::vector<int>& violators, double bounding_radius) {
   violators.clear();
   const int m = static_cast<int>(planes.size());
   if (m == 0) {
@@ -73,10 +73,12 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
   const std::vector<std::vector<int>> neighbours =
       walk ? plane_neighbours(*faces) : std::vector<std::vector<int>>{};
   // Points in similar directions from the query are usually cut off by the same plane: remember it per cell.
-  constexpr int kCells = 8;
+  constexpr int kCells = 4;
   int cached[6 * kCells * kCells] = {};
+  const double far_squared = bounding_radius * bounding_radius;
   for (std::size_t j = 0; j < count; ++j) {
     const Eigen::Vector3d& p = points_local[j];
+    if (p.squaredNorm() > far_squared) continue;
     const int cell = cube_cell(p, kCells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
     if (walk) {

@@ -3,6 +3,7 @@
 /// Verification of the point-free guarantee against every point, and repair of violations.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "polytope/plane.hpp"
@@ -12,10 +13,13 @@ namespace topomap::polytope {
 /// Indices of the first `count` points that are strictly inside: n_i.p < offset_i - tolerance for every
 /// plane i (query frame, query strictly inside). With the polytope's `faces` (vertex indices per plane, from
 /// the redundancy removal) the plane a point's direction leaves through is found by greedy ascent over
-/// planes sharing a vertex, so many planes cost no full scan; `faces` may be null.
+/// planes sharing a vertex, so many planes cost no full scan; `faces` may be null. A point farther than
+/// `bounding_radius` (metres; the polytope lies in the ball of that radius about the query) is outside
+/// without a test.
 void find_violators(const Planes& planes, const std::vector<std::vector<int>>* faces,
                     const std::vector<Eigen::Vector3d>& points_local, std::size_t count, double tolerance,
-                    std::vector<int>& violators);
+                    std::vector<int>& violators,
+                    double bounding_radius = std::numeric_limits<double>::infinity());
 
 /// Adds, for each violator not yet cut off, a plane through it: the nearest plane shifted onto the point
 /// when that keeps the query at least `margin` inside, else the plane normal to the ray from the query.
