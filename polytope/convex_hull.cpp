@@ -157,13 +157,13 @@ bool ConvexHull3::add_point(int start, const std::vector<Eigen::Vector3d>& p, do
     faces_[new_faces_[i]].nbr[1] = new_faces_[(i + 1) % h];
     faces_[new_faces_[i]].nbr[2] = new_faces_[(i + h - 1) % h];
   }
-  // The new faces' planes side by side, for the loop below. An orphaned point goes to the first new face it
-  // sees: any face it sees is correct, and the first costs half the tests of the best (the furthest point of
-  // each face, which picks the next eye, is still exact).
+  // The new faces' planes side by side, for the loop below. An orphaned point goes to the new face it is
+  // furthest above: the first face it sees would do in exact arithmetic, but on nearly coplanar input that
+  // picks eyes barely above their faces, whose visible regions come out ragged (found at 1e6 m offsets).
   new_planes_.resize(h);
   for (std::size_t i = 0; i < h; ++i) {
     const Face& nf = faces_[new_faces_[i]];
-    new_planes_[i] = {nf.n.x(), nf.n.y(), nf.n.z(), nf.offset + tol};
+    new_planes_[i] = {nf.n.x(), nf.n.y(), nf.n.z(), nf.offset};
   }
   for (int f : visible_) {
     faces_[f].alive = false;
@@ -171,14 +171,14 @@ bool ConvexHull3::add_point(int start, const std::vector<Eigen::Vector3d>& p, do
       const int next = next_[q];
       if (q != eye) {
         const Eigen::Vector3d& x = p[q];
+        std::size_t best = h;
+        double best_above = tol;
         for (std::size_t i = 0; i < h; ++i) {
           const auto& plane = new_planes_[i];
           const double above = plane[0] * x.x() + plane[1] * x.y() + plane[2] * x.z() - plane[3];
-          if (above > 0.0) {
-            assign(q, new_faces_[i], above + tol);
-            break;
-          }
+          if (above > best_above) best_above = above, best = i;
         }
+        if (best < h) assign(q, new_faces_[best], best_above);
       }
       q = next;
     }

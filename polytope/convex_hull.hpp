@@ -73,7 +73,7 @@ class ConvexHull3 {
   std::vector<std::pair<int, int>> horizon_;  ///< (face, edge) of the visible side, in order
   std::vector<int> new_faces_;
   std::vector<int> free_faces_;                    ///< slots of deleted faces, reused by add_face
-  std::vector<std::array<double, 4>> new_planes_;  ///< n and offset + tolerance of new_faces_
+  std::vector<std::array<double, 4>> new_planes_;  ///< n and offset of new_faces_
   std::vector<int> orphans_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<std::array<int, 3>> neighbors_;

@@ -4,54 +4,12 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "guarantees.hpp"
 #include "polytope/polytope.hpp"
 #include "random_clouds.hpp"
 
 namespace topomap::polytope {
 namespace {
-
-constexpr double kInsideTolerance = 1e-9;
-
-/// Largest violation of "some plane has a.p >= b - 1e-9" over the points, and how many violate.
-std::size_t points_strictly_inside(const Polytope& poly, const std::vector<Eigen::Vector3d>& points) {
-  std::size_t inside = 0;
-  for (const auto& p : points) {
-    if (!p.allFinite()) continue;
-    bool cut_off = false;
-    for (Eigen::Index i = 0; i < poly.b.size() && !cut_off; ++i)
-      cut_off = poly.A.row(i).dot(p) >= poly.b[i] - kInsideTolerance;
-    inside += cut_off ? 0 : 1;
-  }
-  return inside;
-}
-
-void expect_guarantees(const Polytope& poly, const testing::RandomCase& c, const std::string& what) {
-  ASSERT_GE(poly.b.size(), 4) << what;
-  EXPECT_TRUE(poly.A.allFinite() && poly.b.allFinite()) << what;
-  for (Eigen::Index i = 0; i < poly.A.rows(); ++i) EXPECT_NEAR(poly.A.row(i).norm(), 1.0, 1e-12) << what;
-  EXPECT_EQ(points_strictly_inside(poly, c.points), 0u) << what;
-  // The query is inside by at least the margin.
-  const Eigen::VectorXd slack = poly.b - poly.A * c.query;
-  EXPECT_GE(slack.minCoeff(), c.options.margin - 1e-12) << what;
-  EXPECT_GT(slack.minCoeff(), 0.0) << what;
-  // Bounded: inside the box, with finite vertices that satisfy every plane.
-  ASSERT_GE(poly.vertices.size(), 4u) << what;
-  for (const auto& v : poly.vertices) {
-    EXPECT_TRUE(v.allFinite()) << what;
-    EXPECT_TRUE(poly.contains(v, 1e-6)) << what;
-    EXPECT_TRUE((v.array() >= c.options.box.min.array() - 1e-6).all()) << what;
-    EXPECT_TRUE((v.array() <= c.options.box.max.array() + 1e-6).all()) << what;
-  }
-  // No redundant plane: each bounds a face of at least three vertices.
-  ASSERT_EQ(poly.faces.size(), static_cast<std::size_t>(poly.b.size())) << what;
-  for (const auto& face : poly.faces) EXPECT_GE(face.size(), 3u) << what;
-  const Eigen::Vector3d extent = c.options.box.max - c.options.box.min;
-  EXPECT_GT(poly.volume(), 0.0) << what;
-  EXPECT_LE(poly.volume(), extent.prod() * (1.0 + 1e-9)) << what;
-  EXPECT_TRUE(poly.contains(poly.interior_point)) << what;
-  EXPECT_GE(poly.interior_depth, poly.query_depth - 1e-9) << what;
-  EXPECT_NEAR(poly.query_depth, slack.minCoeff(), 1e-9) << what;
-}
 
 TEST(GenerateProperties, TenThousandRandomCloudsKeepEveryGuarantee) {
   std::size_t repaired = 0, cases = 0;

@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// The guarantees of generate() (docs/algorithm.md) as GoogleTest expectations, shared by the property and
+/// stress tests.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "polytope/polytope.hpp"
+#include "random_clouds.hpp"
+
+namespace topomap::polytope {
+
+constexpr double kInsideTolerance = 1e-9;
+
+/// Largest violation of "some plane has a.p >= b - 1e-9" over the points, and how many violate.
+inline std::size_t points_strictly_inside(const Polytope& poly, const std::vector<Eigen::Vector3d>& points) {
+  std::size_t inside = 0;
+  for (const auto& p : points) {
+    if (!p.allFinite()) continue;
+    bool cut_off = false;
+    for (Eigen::Index i = 0; i < poly.b.size() && !cut_off; ++i)
+      cut_off = poly.A.row(i).dot(p) >= poly.b[i] - kInsideTolerance;
+    inside += cut_off ? 0 : 1;
+  }
+  return inside;
+}
+
+/// `rounding` (metres) allows for the rounding of b - A x evaluated at the query's coordinates (a few units
+/// in the last place of |query|, 1e-12 m near the origin); the point-free check keeps its 1e-9 m.
+inline void expect_guarantees(const Polytope& poly, const testing::RandomCase& c, const std::string& what) {
+  const double rounding = std::max(1e-12, 16.0 * 2.2e-16 * c.query.lpNorm<Eigen::Infinity>());
+  ASSERT_GE(poly.b.size(), 4) << what;
+  EXPECT_TRUE(poly.A.allFinite() && poly.b.allFinite()) << what;
+  for (Eigen::Index i = 0; i < poly.A.rows(); ++i) EXPECT_NEAR(poly.A.row(i).norm(), 1.0, 1e-12) << what;
+  EXPECT_EQ(points_strictly_inside(poly, c.points), 0u) << what;
+  // The query is inside by at least the margin.
+  const Eigen::VectorXd slack = poly.b - poly.A * c.query;
+  EXPECT_GE(slack.minCoeff(), c.options.margin - rounding) << what;
+  EXPECT_GT(slack.minCoeff(), 0.0) << what;
+  // Bounded: inside the box, with finite vertices that satisfy every plane.
+  ASSERT_GE(poly.vertices.size(), 4u) << what;
+  for (const auto& v : poly.vertices) {
+    EXPECT_TRUE(v.allFinite()) << what;
+    EXPECT_TRUE(poly.contains(v, 1e-6)) << what;
+    EXPECT_TRUE((v.array() >= c.options.box.min.array() - 1e-6).all()) << what;
+    EXPECT_TRUE((v.array() <= c.options.box.max.array() + 1e-6).all()) << what;
+  }
+  // No redundant plane: each bounds a face of at least three vertices.
+  ASSERT_EQ(poly.faces.size(), static_cast<std::size_t>(poly.b.size())) << what;
+  for (const auto& face : poly.faces) EXPECT_GE(face.size(), 3u) << what;
+  const Eigen::Vector3d extent = c.options.box.max - c.options.box.min;
+  EXPECT_GT(poly.volume(), 0.0) << what;
+  EXPECT_LE(poly.volume(), extent.prod() * (1.0 + 1e-9)) << what;
+  EXPECT_TRUE(poly.contains(poly.interior_point)) << what;
+  EXPECT_GE(poly.interior_depth, poly.query_depth - 1e-9) << what;
+  EXPECT_NEAR(poly.query_depth, slack.minCoeff(), 1e-9 + rounding) << what;
+}
+
+}  // namespace topomap::polytope
