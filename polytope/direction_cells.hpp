@@ -10,7 +10,9 @@ namespace topomap::polytope {
 /// Cell of direction x (x != 0) in a cube map with g x g cells on each of the 6 cube faces: 0 .. 6g^2-1.
 inline int cube_cell(const Eigen::Vector3d& x, int g) {
   const Eigen::Vector3d a = x.cwiseAbs();
-  const int axis = a.x() >= a.y() ? (a.x() >= a.z() ? 0 : 2) : (a.y() >= a.z() ? 1 : 2);
+  // Arithmetic, not branches: for points in random directions a branch here mispredicts every other time.
+  const int x_dominant = (a.x() >= a.y()) & (a.x() >= a.z());
+  const int axis = (1 - x_dominant) * (2 - (a.y() >= a.z()));
   const double inv = 1.0 / a[axis];
   const double s = x[(axis + 1) % 3] * inv, t = x[(axis + 2) % 3] * inv;
   const int i = std::clamp(static_cast<int>((s + 1.0) * 0.5 * g), 0, g - 1);

@@ -37,6 +37,7 @@ struct Buffers {
   std::vector<Eigen::Vector3d> sample;
   std::vector<char> is_seed_vertex;
   std::vector<int> start;  ///< per cell, walk start
+  std::vector<int> to_test;
   std::vector<std::pair<int, int>> outside;
 };
 
@@ -48,8 +49,8 @@ bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, C
   if (n < 150) return hull.compute(points, tolerance);
   const int g = std::clamp(static_cast<int>(std::sqrt(n / 80.0)), 4, 24);
   thread_local Buffers buffers;  // kept between calls: no allocation once warm
-  auto& [farthest, radius, cell, squared_norm, sample_points, sample, is_seed_vertex, start, outside] =
-      buffers;
+  auto& [farthest, radius, cell, squared_norm, sample_points, sample, is_seed_vertex, start, to_test,
+         outside] = buffers;
   farthest.assign(static_cast<std::size_t>(6 * g * g), -1);
   radius.assign(farthest.size(), -1.0);
   cell.resize(static_cast<std::size_t>(n));
@@ -81,9 +82,17 @@ bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, C
   for (int v : scratch.vertices()) is_seed_vertex[sample_points[v]] = 1;
   const double ball = (inradius - 2.0 * tolerance) * (inradius - 2.0 * tolerance);
   cell_start_facets(scratch, g, start);
-  outside.clear();
+  // The points left to test: not a seed vertex already, not inside the seed's inscribed ball. Collected
+  // without a branch (which would mispredict for about every other point), then walked.
+  to_test.resize(static_cast<std::size_t>(n));
+  std::size_t n_test = 0;
   for (int i = 0; i < n; ++i) {
-    if (is_seed_vertex[i] || squared_norm[i] < ball) continue;  // a vertex already, or inside the inball
+    to_test[n_test] = i;
+    n_test += static_cast<std::size_t>(!is_seed_vertex[i] & (squared_norm[i] >= ball));
+  }
+  outside.clear();
+  for (std::size_t k = 0; k < n_test; ++k) {
+    const int i = to_test[k];
     const int facet = scratch.locate(points[i], start[cell[i]]);
     if (scratch.normals()[facet].dot(points[i]) - scratch.offsets()[facet] > tolerance)
       outside.emplace_back(i, facet);

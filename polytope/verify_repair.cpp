@@ -75,10 +75,18 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
   // Points in similar directions from the query are usually cut off by the same plane: remember it per cell.
   constexpr int kCells = 4;
   int cached[6 * kCells * kCells] = {};
+  // Only points within the bounding ball can be inside; collected without a branch, which would mispredict.
   const double far_squared = bounding_radius * bounding_radius;
+  thread_local std::vector<int> near;
+  near.resize(count);
+  std::size_t n_near = 0;
   for (std::size_t j = 0; j < count; ++j) {
+    near[n_near] = static_cast<int>(j);
+    n_near += static_cast<std::size_t>(points_local[j].squaredNorm() <= far_squared);
+  }
+  for (std::size_t k = 0; k < n_near; ++k) {
+    const int j = near[k];
     const Eigen::Vector3d& p = points_local[j];
-    if (p.squaredNorm() > far_squared) continue;
     const int cell = cube_cell(p, kCells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
     if (walk) {
@@ -97,7 +105,7 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
     if (found >= 0)
       cached[cell] = found;
     else
-      violators.push_back(static_cast<int>(j));
+      violators.push_back(j);
   }
 }
 
