@@ -1,5 +1,5 @@
 # End-to-end tests of the program: they run build/bin/topomap as a user would.
-# The sequence and the maps they read are made once per ctest run by the setup tests of two fixtures,
+# The sequence and the maps they read are made once per ctest run by the setup tests of three fixtures,
 # into e2e/ in this build folder (see e2e_data.hpp); run by hand, a test program makes its own.
 set(E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 add_executable(prepare_e2e prepare_e2e.cpp)

@@ -10,7 +10,8 @@
 ///   out/             `topomap build` of all of seq/ with its drifting odometry (poses_odometry.txt)
 ///   short/           frames 0..kShortLast on the true poses: what an uninterrupted run of the interruption
 ///                    test writes
-///   previous/        frames 0..kPreviousLast on the true poses: the map present before an interrupted build
+///   previous/        frames kPreviousFirst..kPreviousLast on the true poses: the map present before an
+///                    interrupted build (other frames, so that no map of frames 0..k can equal it)
 ///   short.seconds    wall time of the short build, seconds
 ///   PART.done        written last by each part; PART.log holds the program's output
 
@@ -36,7 +37,8 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kSequenceFrames = 850;
 constexpr std::size_t kShortLast = 349;
-constexpr std::size_t kPreviousLast = 99;
+constexpr std::size_t kPreviousFirst = 400;
+constexpr std::size_t kPreviousLast = 499;
 
 inline std::string topomap_program() {
   return std::string(TOPOMAP_BINARY_DIR) + "/bin/topomap";
@@ -100,16 +102,20 @@ inline bool run_topomap(const std::vector<std::string>& args, const std::string&
   return false;
 }
 
-/// `topomap build` of frames 0..last of seq/ into `out`: with the drifting odometry and the evaluation
+/// `topomap build` of frames first..last of seq/ into `out`: with the drifting odometry and the evaluation
 /// against the ground truth (the full map), or, for the interruption test, on the true poses (no
 /// evaluation after the frames, so that most of the run is spent on frames).
-inline std::vector<std::string> build_args(const fs::path& dir, const fs::path& out, std::size_t last,
-                                           bool odometry) {
+inline std::vector<std::string> build_args(const fs::path& dir, const fs::path& out, std::size_t first,
+                                           std::size_t last, bool odometry) {
   const std::string seq = (dir / "seq").string();
   std::vector<std::string> args = {"build", seq, "--out", out.string(), "--quiet"};
   if (odometry) {
     args.push_back("--poses");
     args.push_back(seq + "/poses_odometry.txt");
+  }
+  if (first != 0) {
+    args.push_back("--first");
+    args.push_back(std::to_string(first));
   }
   if (last != kSequenceFrames - 1) {
     args.push_back("--last");
@@ -120,7 +126,7 @@ inline std::vector<std::string> build_args(const fs::path& dir, const fs::path& 
 
 /// The build of an interruption case: frames 0..kShortLast on the true poses.
 inline std::vector<std::string> short_build_args(const fs::path& dir, const fs::path& out) {
-  return build_args(dir, out, kShortLast, false);
+  return build_args(dir, out, 0, kShortLast, false);
 }
 
 enum class Part { sequence, map, interrupt };
@@ -159,7 +165,7 @@ inline bool prepare(const fs::path& dir, Part part, std::string* error) {
       break;
     case Part::map:
       fs::remove_all(dir / "out");
-      if (!run_topomap(build_args(dir, dir / "out", kSequenceFrames - 1, true), log, error)) return false;
+      if (!run_topomap(build_args(dir, dir / "out", 0, kSequenceFrames - 1, true), log, error)) return false;
       break;
     case Part::interrupt: {
       fs::remove_all(dir / "short");
@@ -168,7 +174,8 @@ inline bool prepare(const fs::path& dir, Part part, std::string* error) {
       if (!run_topomap(short_build_args(dir, dir / "short"), log, error)) return false;
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::ofstream(dir / "short.seconds") << seconds << "\n";
-      if (!run_topomap(build_args(dir, dir / "previous", kPreviousLast, false), log, error)) return false;
+      if (!run_topomap(build_args(dir, dir / "previous", kPreviousFirst, kPreviousLast, false), log, error))
+        return false;
       break;
     }
   }

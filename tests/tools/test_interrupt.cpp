@@ -1,9 +1,9 @@
 // Interrupting `topomap build` (SIGINT, SIGTERM, SIGKILL) leaves either the previous map or a complete,
 // loadable map of what was processed so far, never a corrupted file. Each case starts the program on
 // frames 0..349 of the end-to-end sequence (true poses), in an out folder that already holds a previous map
-// (of frames 0..99), and signals it after a delay: a fraction of the wall time of an uninterrupted run of the
-// same input. The delays only spread the signals over the run; what is asserted is the outcome, whatever the
-// load of the machine made the program reach by then.
+// (of frames 400..499), and signals it after a delay: a fraction of the wall time of an uninterrupted run of
+// the same input. The delays only spread the signals over the run; what is asserted is the outcome, whatever
+// the load of the machine made the program reach by then.
 #include <gtest/gtest.h>
 
 #include <signal.h>
