@@ -11,7 +11,7 @@ namespace topomap::polytope {
 inline int cube_cell(const Eigen::Vector3d& x, int g) {
   const Eigen::Vector3d a = x.cwiseAbs();
   // Arithmetic, not branches: for points in random directions a branch here mispredicts every other time.
-  const int x_dominant = (a.x() >= a.y()) & (a.x() >= a.z());
+  const int x_dominant = static_cast<int>(a.x() >= a.y()) & static_cast<int>(a.x() >= a.z());
   const int axis = (1 - x_dominant) * (2 - (a.y() >= a.z()));
   const double inv = 1.0 / a[axis];
   const double s = x[(axis + 1) % 3] * inv, t = x[(axis + 2) % 3] * inv;

@@ -88,7 +88,8 @@ bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, C
   std::size_t n_test = 0;
   for (int i = 0; i < n; ++i) {
     to_test[n_test] = i;
-    n_test += static_cast<std::size_t>(!is_seed_vertex[i] & (squared_norm[i] >= ball));
+    n_test += static_cast<std::size_t>(static_cast<int>(!is_seed_vertex[i]) &
+                                       static_cast<int>(squared_norm[i] >= ball));
   }
   outside.clear();
   for (std::size_t k = 0; k < n_test; ++k) {
