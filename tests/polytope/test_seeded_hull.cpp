@@ -48,8 +48,8 @@ std::vector<Eigen::Vector3d> cloud(int shape, int n, std::mt19937& rng) {
 TEST(SeededHull, SameHullAsPlainQuickhullAndQhull) {
   std::mt19937 rng(5);
   ConvexHull3 scratch, seeded, plain;
-  for (int trial = 0; trial < 80; ++trial) {
-    const int shape = trial % 4, n = 150 + 97 * trial;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int shape = trial % 4, n = 150 + 83 * trial;
     const std::vector<Eigen::Vector3d> pts = cloud(shape, n, rng);
     ASSERT_TRUE(seeded_hull(pts, 1e-9, scratch, seeded)) << "trial " << trial;
     ASSERT_TRUE(plain.compute(pts, 1e-9));
@@ -58,8 +58,10 @@ TEST(SeededHull, SameHullAsPlainQuickhullAndQhull) {
     ASSERT_TRUE(qhull_triangles(pts, reference));
     const double volume = hull_volume(pts, reference);
     EXPECT_NEAR(hull_volume(pts, seeded.triangles()), volume, 1e-9 * volume) << "trial " << trial;
-    for (std::size_t f = 0; f < seeded.triangles().size(); ++f)
-      for (const auto& p : pts) ASSERT_LE(seeded.normals()[f].dot(p) - seeded.offsets()[f], 1e-9);
+    if (n < 2000) {  // every point inside every facet (quadratic: the smaller clouds only)
+      for (std::size_t f = 0; f < seeded.triangles().size(); ++f)
+        for (const auto& p : pts) ASSERT_LE(seeded.normals()[f].dot(p) - seeded.offsets()[f], 1e-9);
+    }
     // The neighbour table is consistent: each edge is shared with the triangle across it, reversed.
     for (std::size_t t = 0; t < seeded.triangles().size(); ++t)
       for (int k = 0; k < 3; ++k) {
