@@ -4,15 +4,16 @@
 # Configures with clang 14 (the libFuzzer targets share this build tree and need clang), builds, runs
 # ctest. Exits non-zero when a test fails or when any process of the suite (a test program or a
 # `topomap` it started) wrote a sanitizer report, whatever its exit code.
-# TOPOMAP_JOBS: parallel jobs (default nproc). TOPOMAP_SANITIZE_OPT: optimisation and debug flags
-# (default: those of RelWithDebInfo, -O2 -g).
+# TOPOMAP_JOBS: parallel jobs (default nproc). TOPOMAP_SANITIZE_OPT: optimisation and debug flags, default
+# -O2 -gline-tables-only: line tables are all a sanitizer's stack trace needs, and building them instead
+# of full -g halves the build; -O1 builds as fast but tests twice as slowly (docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 
 build="${1:-$root/build-sanitize}"
 jobs="${TOPOMAP_JOBS:-$(nproc)}"
-opt="${TOPOMAP_SANITIZE_OPT:--O2 -g}"
+opt="${TOPOMAP_SANITIZE_OPT:--O2 -gline-tables-only}"
 
 cmake -S . -B "$build" -G Ninja -Wno-dev \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
