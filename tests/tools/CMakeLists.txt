@@ -17,6 +17,9 @@ set_tests_properties(e2e_prepare_map PROPERTIES FIXTURES_SETUP e2e_map FIXTURES_
                                                 TIMEOUT 900)
 set_tests_properties(e2e_prepare_interrupt PROPERTIES FIXTURES_SETUP e2e_interrupt
                                                       FIXTURES_REQUIRED e2e_sequence TIMEOUT 900)
+# The sequence takes 360 MB: removed once every test that reads the folder has run.
+add_test(NAME e2e_cleanup COMMAND ${CMAKE_COMMAND} -E rm -rf ${E2E_DIR})
+set_tests_properties(e2e_cleanup PROPERTIES FIXTURES_CLEANUP "e2e_sequence;e2e_map;e2e_interrupt")
 
 topomap_add_test(test_end_to_end SOURCES test_end_to_end.cpp LIBS nlohmann_json::nlohmann_json
                  PROPERTIES FIXTURES_REQUIRED e2e_map ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
