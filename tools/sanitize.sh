@@ -9,9 +9,10 @@
 # of full -g halves the build; -O1 builds as fast but tests twice as slowly (docs/reliability.md).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# Absolute (a relative BUILD_DIR is the caller's): the sanitizers' log_path is resolved in each test's folder.
+build="$(realpath -m "${1:-$root/build-sanitize}")"
 cd "$root"
 
-build="${1:-$root/build-sanitize}"
 jobs="${TOPOMAP_JOBS:-$(nproc)}"
 opt="${TOPOMAP_SANITIZE_OPT:--O2 -gline-tables-only}"
 
