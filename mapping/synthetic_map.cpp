@@ -38,7 +38,8 @@ Keyframe make_keyframe(const SyntheticMapOptions& options, int k, std::mt19937& 
   }
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   while (static_cast<int>(keyframe.points_local.size()) < options.ray_planes + options.extra_points) {
-    const Eigen::Vector3d p(unit(random), unit(random), unit(random));
+    const double z = unit(random), y = unit(random), x = unit(random);  // a fixed order of draws
+    const Eigen::Vector3d p(x, y, z);
     const Eigen::Vector3d scaled = p.cwiseProduct(options.box_half_m) * 1.6;
     if ((scaled.cwiseAbs() - options.box_half_m).maxCoeff() > 0.1) keyframe.points_local.push_back(scaled);
   }

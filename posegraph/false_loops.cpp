@@ -32,7 +32,8 @@ Eigen::Quaterniond random_rotation(std::mt19937_64& random) {
 Eigen::Isometry3d random_measurement(const PoseGraph& graph, double range, std::mt19937_64& random) {
   std::uniform_real_distribution<double> offset(-range, range);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(offset(random), offset(random), offset(random));
+  const double z = offset(random), y = offset(random), x = offset(random);  // a fixed order of draws
+  T.translation() = Eigen::Vector3d(x, y, z);
   if (graph.dimension() == Dimension::kSE2) {
     std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     return planar_pose(T.translation().x(), T.translation().y(), yaw(random));

@@ -117,6 +117,10 @@ int run(const BuildOptions& opt) {
   manager.finish();
   progress.done();
   const double seconds = progress.seconds();
+  if (frames.empty() && g_interrupted) {  // stopped before the first frame: the previous map stays
+    std::cerr << "interrupted before the first frame: no map written\n";
+    return 130;
+  }
   if (frames.empty()) throw std::runtime_error("no frame of " + opt.sequence + " could be read");
   if (g_interrupted)
     std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";

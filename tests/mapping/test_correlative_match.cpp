@@ -14,7 +14,8 @@ std::vector<Eigen::Vector3d> place(std::uint32_t seed) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Eigen::Vector3d> points;
   for (int wall = 0; wall < 14; ++wall) {
-    const Eigen::Vector2d a(-40 + 80 * u(rng), -40 + 80 * u(rng));
+    const double ay = -40 + 80 * u(rng), ax = -40 + 80 * u(rng);  // a fixed order of draws
+    const Eigen::Vector2d a(ax, ay);
     const double angle = M_PI * u(rng), length = 5 + 15 * u(rng);
     const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
     for (double s = 0; s < length; s += 0.2)

@@ -251,7 +251,10 @@ TEST(MapFile, RandomDamageNeverEscapesAsAnythingButIoError) {
   std::uniform_int_distribution<int> value(0, 255);
   std::size_t rejected = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const std::string damaged = patched(bytes, where(random), static_cast<std::uint8_t>(value(random)));
+    const auto byte =
+        static_cast<std::uint8_t>(value(random));  // drawn first, as GCC evaluated the arguments
+    const std::size_t at = where(random);
+    const std::string damaged = patched(bytes, at, byte);
     try {
       decode_map(damaged, "random");
     } catch (const io::IoError&) {
