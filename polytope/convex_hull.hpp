@@ -25,6 +25,22 @@ class ConvexHull3 {
               const std::vector<int>& seed_points, const std::vector<std::pair<int, int>>& outside,
               double tolerance);
 
+  /// Takes a hull computed elsewhere (qhull): outward triangles over indices into `points` with their unit
+  /// normals and offsets. Returns false unless the triangles close up (each edge shared by two).
+  bool adopt(const std::vector<Eigen::Vector3d>& points, const std::vector<std::array<int, 3>>& triangles,
+             const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& offsets);
+  /// Whether the hull can be trusted around the origin: no point was left out, every facet's plane agrees
+  /// with its triangle's orientation, goes through its vertices within `slack` and has the origin more than
+  /// `tolerance` behind it, and every edge is convex within `slack` (the far vertex of each neighbour at
+  /// most that far above).
+  /// Nearly coplanar input can break the quickhull's tolerance decisions (a facet folded over its
+  /// neighbour); this finds out when it does, in time linear in the facets. It is a local test: small
+  /// concavities it lets pass can add up over a large flat region (docs/algorithm.md).
+  bool valid_around_origin(const std::vector<Eigen::Vector3d>& points, double tolerance, double slack) const;
+
+  /// Whether the last result was adopted from qhull.
+  bool from_qhull() const { return adopted_; }
+
   const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
   /// Unit outward normal and offset (n.x = offset) of each triangle.
   const std::vector<Eigen::Vector3d>& normals() const { return normals_; }
@@ -65,6 +81,7 @@ class ConvexHull3 {
   /// Adds the furthest outside point of face `start`; false when its visible region is not a disk.
   bool add_point(int start, const std::vector<Eigen::Vector3d>& p, double tol);
   void collect(std::size_t n_points);
+  void fill_edge_normals(const std::vector<Eigen::Vector3d>& points);
 
   std::vector<Face> faces_;
   std::vector<int> next_;
@@ -84,6 +101,7 @@ class ConvexHull3 {
   std::vector<int> vertices_;
   std::vector<char> is_vertex_;
   int skipped_ = 0;
+  bool adopted_ = false;
 };
 
 }  // namespace topomap::polytope

@@ -14,6 +14,7 @@ void ConvexHull3::reset(std::size_t n_points) {
   offsets_.clear();
   vertices_.clear();
   skipped_ = 0;
+  adopted_ = false;
   next_.assign(n_points, -1);
   is_vertex_.assign(n_points, 0);
 }
@@ -47,10 +48,7 @@ void ConvexHull3::expand(const std::vector<Eigen::Vector3d>& points, double tole
     if (face.furthest < 0 && kept >= 0) face.furthest = kept;
   }
   collect(points.size());
-  edge_normals_.resize(triangles_.size());
-  for (std::size_t t = 0; t < triangles_.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      edge_normals_[t][k] = points[triangles_[t][k]].cross(points[triangles_[t][(k + 1) % 3]]);
+  fill_edge_normals(points);
 }
 
 bool ConvexHull3::compute(const std::vector<Eigen::Vector3d>& points, double tolerance) {

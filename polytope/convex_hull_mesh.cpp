@@ -1,6 +1,11 @@
 // Result extraction and point location on a computed hull.
 #include "polytope/convex_hull.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
 namespace topomap::polytope {
 
 void ConvexHull3::collect(std::size_t n_points) {
@@ -21,6 +26,62 @@ void ConvexHull3::collect(std::size_t n_points) {
   }
   for (std::size_t i = 0; i < n_points; ++i)
     if (is_vertex_[i]) vertices_.push_back(static_cast<int>(i));
+}
+
+void ConvexHull3::fill_edge_normals(const std::vector<Eigen::Vector3d>& points) {
+  edge_normals_.resize(triangles_.size());
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edge_normals_[t][k] = points[triangles_[t][k]].cross(points[triangles_[t][(k + 1) % 3]]);
+}
+
+bool ConvexHull3::adopt(const std::vector<Eigen::Vector3d>& points,
+                        const std::vector<std::array<int, 3>>& triangles,
+                        const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& offsets) {
+  reset(points.size());
+  triangles_ = triangles;
+  normals_ = normals;
+  offsets_ = offsets;
+  std::unordered_map<std::uint64_t, int> edge_owner;  // directed edge a -> b: the triangle holding it
+  auto key = [](int a, int b) { return static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b); };
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      edge_owner[key(triangles_[t][k], triangles_[t][(k + 1) % 3])] = static_cast<int>(t);
+  neighbors_.assign(triangles_.size(), {-1, -1, -1});
+  for (std::size_t t = 0; t < triangles_.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto twin = edge_owner.find(key(triangles_[t][(k + 1) % 3], triangles_[t][k]));
+      if (twin == edge_owner.end()) return false;
+      neighbors_[t][k] = twin->second;
+    }
+  for (const auto& t : triangles_)
+    for (int v : t) is_vertex_[v] = 1;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (is_vertex_[i]) vertices_.push_back(static_cast<int>(i));
+  fill_edge_normals(points);
+  adopted_ = true;
+  return !triangles_.empty();
+}
+
+bool ConvexHull3::valid_around_origin(const std::vector<Eigen::Vector3d>& points, double tolerance,
+                                      double slack) const {
+  if (skipped_ > 0 || triangles_.empty()) return false;
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    // Normals are unit by construction (add_face, or qhull's); a degenerate triangle's stand-in normal fails
+    // the orientation test or the plane-through-the-triangle test.
+    const Eigen::Vector3d& n = normals_[t];
+    if (!(offsets_[t] > tolerance)) return false;
+    const auto& v = triangles_[t];
+    if (!((points[v[1]] - points[v[0]]).cross(points[v[2]] - points[v[0]]).dot(n) > 0.0)) return false;
+    for (int k = 0; k < 3; ++k)
+      if (!(std::abs(n.dot(points[v[k]]) - offsets_[t]) <= slack)) return false;
+    for (int k = 0; k < 3; ++k) {  // the far vertex of the neighbour across each edge (from both sides)
+      const int g = neighbors_[t][k];
+      for (int u : triangles_[g])
+        if (u != v[k] && u != v[(k + 1) % 3] && !(n.dot(points[u]) - offsets_[t] <= slack)) return false;
+    }
+  }
+  return true;
 }
 
 int ConvexHull3::locate(const Eigen::Vector3d& x, int start) const {

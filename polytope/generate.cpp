@@ -54,8 +54,9 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
     if (min_depth < 1e-3) centre = chebyshev_ball(planes).centre;
-    if (!remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_))
-      throw std::logic_error("polytope: redundancy removal found no bounded polytope");
+    const bool bounded = remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_);
+    out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
+    if (!bounded) throw std::logic_error("polytope: redundancy removal found no bounded polytope");
     Planes box_faces;
     for (const Plane& q : planes)
       if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);
@@ -111,6 +112,7 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   star_polytope(options, out);
   out.timings.hull_ms = elapsed_ms(t) - out.timings.flip_ms;
   Planes planes = convexify(star_local_, out.star_vertices, 1e-9, aux_hull_);
+  out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
   std::size_t n_kept = 0;
   for (Plane& p : planes) {
     // A plane made of box points only separates no input point: the box planes bound that side (box points

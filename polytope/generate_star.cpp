@@ -71,6 +71,7 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
     ok = qhull_triangles(flipped_, triangles_);
   } else {
     ok = seeded_hull(flipped_, options.hull_tolerance, aux_hull_, hull_);
+    out.counts.qhull_hulls += hull_.from_qhull() ? 1 : 0;
     triangles_ = hull_.triangles();
   }
   if (!ok) throw std::logic_error("polytope: no 3D hull of the flipped points");

@@ -78,6 +78,8 @@ struct Counts {
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair
   std::size_t redundancy_passes = 0;
+  std::size_t qhull_hulls =
+      0;  ///< hulls recomputed by qhull: the quickhull's failed its check (near-coplanar)
 };
 
 /// The result: the convex polytope {x : A x <= b} (rows of A are unit normals) and how it was made.

@@ -8,7 +8,10 @@ extern "C" {
 
 namespace topomap::polytope {
 
-bool qhull_triangles(const std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& triangles) {
+namespace {
+
+bool run_qhull(const std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& triangles,
+               std::vector<Eigen::Vector3d>* normals, std::vector<double>* offsets) {
   triangles.clear();
   if (points.size() < 4) return false;
   std::vector<coordT> coords(points.size() * 3);
@@ -36,12 +39,27 @@ bool qhull_triangles(const std::vector<Eigen::Vector3d>& points, std::vector<std
       const Eigen::Vector3d outward(facet->normal[0], facet->normal[1], facet->normal[2]);
       if (n.dot(outward) < 0.0) std::swap(t[1], t[2]);
       triangles.push_back(t);
+      if (normals) normals->push_back(outward);
+      if (offsets) offsets->push_back(-facet->offset);  // qhull's plane: normal . x + offset = 0
     }
   }
   qh_freeqhull(qh, !qh_ALL);
   int curlong = 0, totlong = 0;
   qh_memfreeshort(qh, &curlong, &totlong);
   return status == 0 && !triangles.empty();
+}
+
+}  // namespace
+
+bool qhull_triangles(const std::vector<Eigen::Vector3d>& points, std::vector<std::array<int, 3>>& triangles) {
+  return run_qhull(points, triangles, nullptr, nullptr);
+}
+
+bool qhull_hull(const std::vector<Eigen::Vector3d>& points, ConvexHull3& hull) {
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> offsets;
+  return run_qhull(points, triangles, &normals, &offsets) && hull.adopt(points, triangles, normals, offsets);
 }
 
 }  // namespace topomap::polytope

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "polytope/direction_cells.hpp"
+#include "polytope/qhull_hull.hpp"
 
 namespace topomap::polytope {
 
@@ -41,10 +42,9 @@ struct Buffers {
   std::vector<std::pair<int, int>> outside;
 };
 
-}  // namespace
-
-bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
-                 ConvexHull3& hull) {
+/// The quickhull result, seeded when that helps.
+bool grow_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
+               ConvexHull3& hull) {
   const int n = static_cast<int>(points.size());
   if (n < 150) return hull.compute(points, tolerance);
   const int g = std::clamp(static_cast<int>(std::sqrt(n / 80.0)), 4, 24);
@@ -100,6 +100,18 @@ bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, C
   }
   hull.extend(points, scratch, sample_points, outside, tolerance);
   return true;
+}
+
+}  // namespace
+
+bool seeded_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
+                 ConvexHull3& hull) {
+  // The tolerance decisions leave concavities of tens of tolerances and points a few tolerances out; a fold
+  // leaves far more.
+  if (grow_hull(points, tolerance, scratch, hull) &&
+      hull.valid_around_origin(points, tolerance, 100.0 * tolerance))
+    return true;
+  return qhull_hull(points, hull);
 }
 
 }  // namespace topomap::polytope

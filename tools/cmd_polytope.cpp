@@ -102,6 +102,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"radius", p.radius},
           {"repaired_violations", p.counts.repaired_violations},
           {"repair_planes", p.counts.repair_planes},
+          {"qhull_hulls", p.counts.qhull_hulls},
           {"repeat", o.repeat},
           {"median_ms", median_ms},
           {"stage_ms",

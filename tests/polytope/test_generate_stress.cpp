@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -25,38 +26,46 @@ testing::RandomCase moved(unsigned seed, const Eigen::Vector3d& offset) {
   return c;
 }
 
-// Known failures, open in issue 7 (run with --gtest_also_run_disabled_tests): with the random clouds drawn in
-// a compiler-independent order, seed 353 (planes, moved 1e6 m along z) throws "convexify: the query is not
-// strictly inside the star polytope", and seed 938 (planes, 1e6 m along z) gives a polytope vertex more than
-// 1e-6 m outside a plane, in both modes. Nearly flat clouds lose too much to the rounding of p - query there.
-TEST(GenerateStress, DISABLED_CloudsAMillionMetresAwayKeepEveryGuarantee) {
+// Nearly flat clouds ("planes") are the hard case: moving them by 1e6 m perturbs them by the rounding of the
+// coordinates (1.2e-10 m), and seeds 353, 938, 2324 and 2351 then made hull facets fold over their neighbours
+// (now caught by ConvexHull3::valid_around_origin, and the hull recomputed by qhull). Every case is run at
+// every offset; TOPOMAP_STRESS_SEEDS=60000 makes a longer soak (docs/reliability.md).
+TEST(GenerateStress, CloudsAMillionMetresAwayKeepEveryGuarantee) {
   // At 1e6 m a double resolves 1.2e-10 m: the 1e-9 m point-free tolerance is a few units in the last place.
   const Eigen::Vector3d offsets[] = {{1e6, 0.0, 0.0}, {-1e6, 1e6, -1e6}, {0.0, 0.0, 1e6}};
+  const char* soak = std::getenv("TOPOMAP_STRESS_SEEDS");
+  const unsigned n_seeds = soak ? static_cast<unsigned>(std::stoul(soak)) : 1500u;
   std::size_t cases = 0;
-  for (unsigned seed = 0; seed < 1500; ++seed) {
-    const Eigen::Vector3d& offset = offsets[seed % 3];
-    const testing::RandomCase c = moved(seed, offset);
-    if (!c.query_clear) continue;
-    const std::string what = "seed " + std::to_string(seed) + " (" + c.shape + ") moved by " +
-                             std::to_string(offset.x()) + "," + std::to_string(offset.y()) + "," +
-                             std::to_string(offset.z());
-    Polytope poly;
-    ASSERT_NO_THROW(poly = generate(c.points, c.query, c.options)) << what;
-    expect_guarantees(poly, c, what);
-    // The same cloud at the origin gives the same polytope, up to rounding of the coordinates.
+  for (unsigned seed = 0; seed < n_seeds; ++seed) {
     const testing::RandomCase here = testing::random_case(seed);
+    if (!here.query_clear) continue;
     const Polytope reference = generate(here.points, here.query, here.options);
-    EXPECT_NEAR(poly.volume(), reference.volume(), 1e-6 * reference.volume() + 1e-6) << what;
-    if (seed % 5 == 0) {  // the large mode too, on a fifth of the cases
-      testing::RandomCase large = c;
-      large.options.mode = Mode::large;
-      ASSERT_NO_THROW(poly = generate(large.points, large.query, large.options)) << what << " large";
-      expect_guarantees(poly, large, what + " large");
+    for (const Eigen::Vector3d& offset : offsets) {
+      const testing::RandomCase c = moved(seed, offset);
+      if (!c.query_clear) continue;
+      const std::string what = "seed " + std::to_string(seed) + " (" + c.shape + ") moved by " +
+                               std::to_string(offset.x()) + "," + std::to_string(offset.y()) + "," +
+                               std::to_string(offset.z());
+      Polytope poly;
+      ASSERT_NO_THROW(poly = generate(c.points, c.query, c.options)) << what;
+      expect_guarantees(poly, c, what);
+      // The same cloud at the origin gives the same polytope, up to rounding of the coordinates. Not on the
+      // integer grid: its exactly coplanar flipped points give hull facets that are triangulated one way
+      // or another by rounding, and each triangulation its own valid polytope (seed 17024: 337 and 421 m^3).
+      if (c.shape != "grid") {
+        EXPECT_NEAR(poly.volume(), reference.volume(), 1e-6 * reference.volume() + 1e-6) << what;
+      }
+      if (seed % 5 == 0) {  // the large mode too, on a fifth of the cases
+        testing::RandomCase large = c;
+        large.options.mode = Mode::large;
+        ASSERT_NO_THROW(poly = generate(large.points, large.query, large.options)) << what << " large";
+        expect_guarantees(poly, large, what + " large");
+      }
+      ++cases;
+      if (::testing::Test::HasFailure()) return;
     }
-    ++cases;
-    if (::testing::Test::HasFailure()) break;
   }
-  EXPECT_GE(cases, 1400u);
+  EXPECT_GE(cases, 3 * 1400u * n_seeds / 1500);
 }
 
 TEST(GenerateStress, HundredThousandPointsWithinOneCentimetre) {

@@ -1,8 +1,10 @@
 // The hull grown from a sample's hull against the plain quickhull and qhull: same vertices, same volume,
-// every point inside, on clouds around the origin of several shapes and sizes.
+// every point inside, on clouds around the origin of several shapes and sizes; the check of the result and
+// the qhull fallback on nearly coplanar clouds.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "polytope/convex_hull.hpp"
@@ -75,14 +77,109 @@ TEST(SeededHull, SameHullAsPlainQuickhullAndQhull) {
   }
 }
 
-TEST(SeededHull, OriginOutsideFallsBackToThePlainHull) {
+TEST(SeededHull, OriginOutsideIsLeftToQhull) {
   std::mt19937 rng(9);
   std::vector<Eigen::Vector3d> pts = cloud(1, 3000, rng);
-  for (auto& p : pts) p.x() += 50.0;  // the origin is outside: the walk is undefined, the plain hull is used
+  for (auto& p : pts) p.x() += 50.0;  // the origin is outside: the walk is undefined, the check fails
   ConvexHull3 scratch, seeded, plain;
   ASSERT_TRUE(seeded_hull(pts, 1e-9, scratch, seeded));
+  EXPECT_TRUE(seeded.from_qhull());
   ASSERT_TRUE(plain.compute(pts, 1e-9));
+  EXPECT_FALSE(plain.valid_around_origin(pts, 1e-9, 1e-7));
   EXPECT_EQ(seeded.vertices(), plain.vertices());
+}
+
+/// Points on the faces of a random convex polytope around the origin (flat walls), moved by `move` and back:
+/// the rounding of that move leaves them off their planes by up to 1e-10 m, nearly coplanar.
+std::vector<Eigen::Vector3d> walls(int n_planes, int per_plane, const Eigen::Vector3d& move,
+                                   std::mt19937& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> offsets;
+  for (int j = 0; j < n_planes; ++j) {
+    const double x = g(rng), y = g(rng), z = g(rng);
+    normals.push_back(Eigen::Vector3d(x, y, z).normalized());
+    offsets.push_back(2.0 + 2.0 * (u(rng) + 1.0));
+  }
+  for (int j = 0; j < 6; ++j) {  // a 20 m cube bounds it
+    Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+    axis[j / 2] = j % 2 ? 1.0 : -1.0;
+    normals.push_back(axis);
+    offsets.push_back(10.0);
+  }
+  std::vector<Eigen::Vector3d> pts;
+  for (std::size_t j = 0; j < normals.size(); ++j) {
+    const Eigen::Vector3d a = normals[j].unitOrthogonal(), b = normals[j].cross(a);
+    for (int i = 0; i < per_plane; ++i) {
+      const double s = u(rng), t = u(rng);
+      const Eigen::Vector3d p = offsets[j] * normals[j] + 10.0 * (s * a + t * b);
+      bool on_boundary = true;
+      for (std::size_t m = 0; m < normals.size(); ++m)
+        on_boundary = on_boundary && (m == j || normals[m].dot(p) <= offsets[m]);
+      if (on_boundary) pts.push_back((p + move) - move);
+    }
+  }
+  return pts;
+}
+
+// Found with clouds 1e6 m from the origin: the quickhull's tolerance decisions on such points can fold a new
+// facet over its neighbour (inward normal, origin outside its plane). The check finds that; qhull then
+// computes the hull.
+TEST(SeededHull, NearlyCoplanarWallsGiveAConvexHull) {
+  std::mt19937 rng(11);
+  ConvexHull3 scratch, seeded, plain;
+  int raw_invalid = 0, by_qhull = 0;
+  double worst_all = 0.0;
+  const int trials = 300;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::Vector3d move = trial % 2 ? Eigen::Vector3d(0.0, 0.0, 1e6) : Eigen::Vector3d(-1e6, 1e6, 1e6);
+    const std::vector<Eigen::Vector3d> pts = walls(6 + trial % 10, 50 + trial % 400, move, rng);
+    ASSERT_TRUE(plain.compute(pts, 1e-9));
+    raw_invalid += plain.valid_around_origin(pts, 1e-9, 1e-7) ? 0 : 1;
+    ASSERT_TRUE(seeded_hull(pts, 1e-9, scratch, seeded)) << "trial " << trial;
+    by_qhull += seeded.from_qhull() ? 1 : 0;
+    // Every point inside every facet, to 10 um: the local check lets concavities of 0.1 um pass, which can
+    // add up over a wall of many nearly coplanar facets (4.1 um at most over 2000 such clouds).
+    double worst = 0.0;
+    for (std::size_t f = 0; f < seeded.triangles().size(); ++f) {
+      ASSERT_GT(seeded.offsets()[f], 0.0) << "trial " << trial << ": the origin is outside facet " << f;
+      for (const auto& p : pts) worst = std::max(worst, seeded.normals()[f].dot(p) - seeded.offsets()[f]);
+    }
+    worst_all = std::max(worst_all, worst);
+    ASSERT_LE(worst, 1e-5) << "trial " << trial << (seeded.from_qhull() ? " (qhull)" : " (quickhull)");
+  }
+  // The case is a real one: the plain quickhull fails the check on many of these clouds.
+  EXPECT_GT(raw_invalid, trials / 10);
+  EXPECT_GE(by_qhull, raw_invalid / 2);
+  std::printf("%d of %d clouds failed the check, %d hulls by qhull, worst point %.2g m outside\n",
+              raw_invalid, trials, by_qhull, worst_all);
+}
+
+TEST(SeededHull, QhullHullAdoptedWithItsNeighbours) {
+  std::mt19937 rng(3);
+  const std::vector<Eigen::Vector3d> pts = cloud(0, 2000, rng);
+  ConvexHull3 adopted, plain;
+  ASSERT_TRUE(qhull_hull(pts, adopted));
+  ASSERT_TRUE(plain.compute(pts, 1e-9));
+  EXPECT_TRUE(adopted.from_qhull());
+  EXPECT_FALSE(plain.from_qhull());
+  EXPECT_EQ(adopted.vertices(), plain.vertices());
+  EXPECT_TRUE(adopted.valid_around_origin(pts, 1e-9, 1e-7));
+  for (std::size_t t = 0; t < adopted.triangles().size(); ++t) {
+    // The triangle's own plane agrees with qhull's facet plane.
+    const auto& v = adopted.triangles()[t];
+    const Eigen::Vector3d n = (pts[v[1]] - pts[v[0]]).cross(pts[v[2]] - pts[v[0]]).normalized();
+    EXPECT_GT(n.dot(adopted.normals()[t]), 1.0 - 1e-9);
+    for (int k = 0; k < 3; ++k) {
+      const auto& w = adopted.triangles()[adopted.neighbors()[t][k]];
+      bool reversed = false;
+      for (int j = 0; j < 3; ++j) reversed = reversed || (w[j] == v[(k + 1) % 3] && w[(j + 1) % 3] == v[k]);
+      ASSERT_TRUE(reversed) << "triangle " << t << " edge " << k;
+    }
+    // locate() finds the triangle from its centroid's direction, as for the quickhull's own result.
+    EXPECT_EQ(adopted.locate((pts[v[0]] + pts[v[1]] + pts[v[2]]) / 3.0, 0), static_cast<int>(t));
+  }
 }
 
 }  // namespace
