@@ -94,7 +94,9 @@ int run(const BuildOptions& opt) {
   io::Poses T_odom;
   Progress progress(last - first + 1, opt.quiet);
   std::size_t unreadable = 0;
-  for (std::size_t i = first; i <= last && !g_interrupted; ++i) {
+  std::size_t next = first;  // the first frame not looked at
+  for (; next <= last && !g_interrupted; ++next) {
+    const std::size_t i = next;
     io::Frame frame;
     try {
       frame = sequence.read(i);
@@ -117,12 +119,15 @@ int run(const BuildOptions& opt) {
   manager.finish();
   progress.done();
   const double seconds = progress.seconds();
-  if (frames.empty() && g_interrupted) {  // stopped before the first frame: the previous map stays
+  // Interrupted means frames were left: a signal after the last frame (while writing, say) changes nothing,
+  // and the exit code, the console and metrics.json agree on it.
+  const bool interrupted = next <= last;
+  if (frames.empty() && interrupted) {  // stopped before the first frame: the previous map stays
     std::cerr << "interrupted before the first frame: no map written\n";
     return 130;
   }
   if (frames.empty()) throw std::runtime_error("no frame of " + opt.sequence + " could be read");
-  if (g_interrupted)
+  if (interrupted)
     std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";
 
   mapping::TopoMap& map = manager.map();
@@ -156,7 +161,7 @@ int run(const BuildOptions& opt) {
   metrics["deformation_points_inside"] = stats.deformation_points_inside;
   metrics["polytopes_repaired"] = stats.polytopes_repaired;
   metrics["skipped"] = stats.skipped;
-  metrics["interrupted"] = g_interrupted.load();
+  metrics["interrupted"] = interrupted;
   double volume = 0.0;
   for (const auto& p : map.polytopes) volume += p.volume_m3;
   metrics["total_volume_m3"] = volume;
@@ -185,7 +190,7 @@ int run(const BuildOptions& opt) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }
   std::cout << "wrote " << map_path << ", trajectories, config.yaml and metrics.json in " << opt.out << "\n";
-  return g_interrupted ? 130 : 0;
+  return interrupted ? 130 : 0;
 }
 
 const bool registered = register_command(

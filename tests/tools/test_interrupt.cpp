@@ -164,13 +164,9 @@ TEST_P(Interrupt, LeavesThePreviousMapOrACompleteOne) {
       std::ifstream metrics_file(out / "metrics.json");
       const nlohmann::json metrics = nlohmann::json::parse(metrics_file, nullptr, false);
       ASSERT_FALSE(metrics.is_discarded());
-      // The flag is stored when the signal came before the metrics were: then the exit code says so too.
-      if (metrics["interrupted"].get<bool>()) {
-        EXPECT_EQ(code, 130);
-      }
-      if (code == 0) {
-        EXPECT_FALSE(metrics["interrupted"].get<bool>());
-      }
+      // Interrupted means frames were left unprocessed; the exit code and the metrics agree on it, whenever
+      // the signal came.
+      EXPECT_EQ(metrics["interrupted"].get<bool>(), code == 130);
       const topomap::mapping::TopoMap map = topomap::mapping::load_map(map_path.string());
       EXPECT_EQ(metrics["keyframes"].get<std::size_t>(), map.keyframes.size());
       EXPECT_LE(metrics["frames"].get<std::size_t>(), e2e::kShortLast + 1);
