@@ -1,5 +1,6 @@
 // Atomic write and whole-file read of map files.
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -37,14 +38,30 @@ void sync_folder(const std::filesystem::path& folder) {
   ::close(fd);
 }
 
+/// Removes `prefix`PID files in `folder` whose process is gone: a run killed between writing its temporary
+/// file and the rename leaves one. Best effort; a file of a live process (or an unreadable name) stays.
+void remove_stale_temporaries(const std::filesystem::path& folder, const std::string& prefix) {
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH)
+      std::filesystem::remove(entry.path(), error);
+  }
+}
+
 }  // namespace
 
 void save_map(const std::string& path, const TopoMap& map, const MapSaveOptions& options) {
   const std::string bytes = encode_map(map, options);
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  const std::filesystem::path temporary =
-      folder / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  const std::string temporary_prefix = "." + target.filename().string() + ".tmp-";
+  const std::filesystem::path temporary = folder / (temporary_prefix + std::to_string(::getpid()));
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw io::IoError(path, system_error("cannot create " + temporary.string()));
   try {
@@ -61,6 +78,7 @@ void save_map(const std::string& path, const TopoMap& map, const MapSaveOptions&
     throw io::IoError(path, message);
   }
   sync_folder(folder);
+  remove_stale_temporaries(folder, temporary_prefix);
 }
 
 TopoMap load_map(const std::string& path) {

@@ -1,6 +1,8 @@
 // Map file: save then load gives the same map, the same bytes every time, atomic writes, and every kind
 // of damage reported with its place instead of a crash.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -136,6 +138,25 @@ TEST(MapFile, SameMapGivesTheSameBytes) {
   const std::string on_disk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(on_disk, encode_map(small_map()));
   EXPECT_EQ(encode_map(load_map(dir.file("a.topomap"))), on_disk);
+}
+
+TEST(MapFile, SaveRemovesTemporariesOfDeadRunsOnly) {
+  topomap::testing::TempDir dir;
+  // A process that has exited and been waited for: its PID names no process (until reused, which the
+  // kernel does not do at once).
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);
+  const std::string stale = dir.file(".map.topomap.tmp-" + std::to_string(dead));
+  const std::string live = dir.file(".map.topomap.tmp-1");                           // init never exits
+  const std::string other = dir.file(".other.topomap.tmp-" + std::to_string(dead));  // another map's
+  for (const std::string& f : {stale, live, other}) std::ofstream(f) << "partial";
+  save_map(dir.file("map.topomap"), small_map());
+  EXPECT_FALSE(std::filesystem::exists(stale)) << "a dead run's temporary file was left";
+  EXPECT_TRUE(std::filesystem::exists(live)) << "a live process's temporary file was removed";
+  EXPECT_TRUE(std::filesystem::exists(other)) << "another map's temporary file was removed";
+  EXPECT_EQ(encode_map(load_map(dir.file("map.topomap"))), encode_map(small_map()));
 }
 
 TEST(MapFile, FailedSaveLeavesNothingAndNamesTheFile) {
