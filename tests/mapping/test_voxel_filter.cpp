@@ -5,6 +5,7 @@
 
 #include <random>
 #include <set>
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::mapping {
 namespace {
@@ -13,7 +14,7 @@ TEST(VoxelFilter, OnePointPerVoxelAndOnlyInputPoints) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-5.0, 5.0);
   std::vector<Eigen::Vector3d> points(20000);
-  for (auto& p : points) p = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  for (auto& p : points) p = topomap::testing::random_vector(u, rng);
   const auto kept = voxel_downsample(points, 1.0);
   std::set<std::tuple<int, int, int>> voxels;
   for (const auto& k : kept) {

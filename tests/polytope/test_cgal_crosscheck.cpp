@@ -13,6 +13,7 @@
 #include "polytope/polytope.hpp"
 #include "polytope/redundancy.hpp"
 #include "random_clouds.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -91,7 +92,7 @@ TEST(CgalCrossCheck, RedundancyRemovalKeepsExactlyTheFacetsOfTheIntersection) {
     }
     for (int k = 0; k < 20; ++k) {
       Plane p;
-      p.n = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+      p.n = topomap::testing::random_vector(u, rng).normalized();
       double reach = 0.0;
       for (const auto& v : poly.vertices) reach = std::max(reach, p.n.dot(v - c.query));
       p.offset = reach + 0.01 + std::abs(u(rng));

@@ -5,6 +5,7 @@
 
 #include "polytope/box.hpp"
 #include "polytope/chebyshev.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -44,7 +45,7 @@ TEST(Chebyshev, NoRandomPerturbationOfTheCentreDoesBetter) {
     Planes planes;
     for (int i = 0; i < 8 + trial % 60; ++i) {
       Plane p;
-      p.n = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      p.n = topomap::testing::random_vector(g, rng).normalized();
       p.offset = 0.5 + std::abs(g(rng));
       planes.push_back(p);
     }
@@ -59,7 +60,7 @@ TEST(Chebyshev, NoRandomPerturbationOfTheCentreDoesBetter) {
     EXPECT_NEAR(depth(ball.centre), ball.radius, 1e-12);
     EXPECT_GE(ball.radius, depth(Eigen::Vector3d::Zero()) - 1e-12);
     for (int k = 0; k < 50; ++k)
-      EXPECT_LE(depth(ball.centre + 1e-3 * Eigen::Vector3d(g(rng), g(rng), g(rng))), ball.radius + 1e-12);
+      EXPECT_LE(depth(ball.centre + 1e-3 * topomap::testing::random_vector(g, rng)), ball.radius + 1e-12);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "polytope/convex_hull.hpp"
 #include "polytope/qhull_hull.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -31,7 +32,10 @@ TEST(ConvexHull, MatchesQhullOnRandomCloudsInGeneralPosition) {
   for (int trial = 0; trial < 300; ++trial) {
     const int n = 4 + trial * 7;
     std::vector<Eigen::Vector3d> pts;
-    for (int i = 0; i < n; ++i) pts.emplace_back(g(rng), g(rng), trial % 2 ? g(rng) : 3.0 * g(rng));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d v = topomap::testing::random_vector(g, rng);
+      pts.emplace_back(v.x(), v.y(), trial % 2 ? v.z() : 3.0 * v.z());
+    }
     ASSERT_TRUE(hull.compute(pts, 1e-12));
     std::vector<std::array<int, 3>> reference;
     ASSERT_TRUE(qhull_triangles(pts, reference));

@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "polytope/polytope.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -24,7 +25,7 @@ std::vector<Eigen::Vector3d> uniform_cloud(int n, unsigned seed, double half) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-half, half);
   std::vector<Eigen::Vector3d> pts;
-  for (int i = 0; i < n; ++i) pts.emplace_back(u(rng), u(rng), u(rng));
+  for (int i = 0; i < n; ++i) pts.push_back(topomap::testing::random_vector(u, rng));
   return pts;
 }
 

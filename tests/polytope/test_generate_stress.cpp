@@ -12,6 +12,7 @@
 #include "guarantees.hpp"
 #include "polytope/polytope.hpp"
 #include "random_clouds.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -74,7 +75,7 @@ TEST(GenerateStress, HundredThousandPointsWithinOneCentimetre) {
   for (const Eigen::Vector3d& centre :
        {Eigen::Vector3d(2.0, 0.0, 0.0), Eigen::Vector3d(0.06, 0.0, 0.0), Eigen::Vector3d(3.0, -1.0, 0.5)}) {
     testing::RandomCase c;
-    for (int i = 0; i < 100000; ++i) c.points.push_back(centre + Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    for (int i = 0; i < 100000; ++i) c.points.push_back(centre + topomap::testing::random_vector(u, rng));
     for (int i = 0; i < 1000; ++i) c.points.push_back(centre);  // exact duplicates as well
     c.options.margin = 0.01;
     const std::string what = "cluster at " + std::to_string(centre.x());

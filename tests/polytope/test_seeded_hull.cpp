@@ -10,6 +10,7 @@
 #include "polytope/convex_hull.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/seeded_hull.hpp"
+#include "tests/support/random_vector.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -27,7 +28,7 @@ std::vector<Eigen::Vector3d> cloud(int shape, int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i < n; ++i) {
-    Eigen::Vector3d d(g(rng), g(rng), g(rng));
+    Eigen::Vector3d d = topomap::testing::random_vector(g, rng);
     d.normalize();
     switch (shape) {
       case 0:
