@@ -76,9 +76,10 @@ bool ConvexHull3::valid_around_origin(const std::vector<Eigen::Vector3d>& points
     for (int k = 0; k < 3; ++k)
       if (!(std::abs(n.dot(points[v[k]]) - offsets_[t]) <= slack)) return false;
     for (int k = 0; k < 3; ++k) {  // the far vertex of the neighbour across each edge (from both sides)
-      const int g = neighbors_[t][k];
-      for (int u : triangles_[g])
-        if (u != v[k] && u != v[(k + 1) % 3] && !(n.dot(points[u]) - offsets_[t] <= slack)) return false;
+      const auto& w = triangles_[neighbors_[t][k]];
+      const int far = w[0] + w[1] + w[2] - v[k] - v[(k + 1) % 3];  // w holds the edge's two ends and it
+      if (far < 0 || far >= static_cast<int>(points.size())) return false;  // a broken neighbour table
+      if (!(n.dot(points[far]) - offsets_[t] <= slack)) return false;
     }
   }
   return true;
