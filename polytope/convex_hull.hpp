@@ -81,6 +81,8 @@ class ConvexHull3 {
   /// Adds the furthest outside point of face `start`; false when its visible region is not a disk.
   bool add_point(int start, const std::vector<Eigen::Vector3d>& p, double tol);
   void collect(std::size_t n_points);
+  /// is_vertex_ and vertices_ from triangles_.
+  void collect_vertices(std::size_t n_points);
   void fill_edge_normals(const std::vector<Eigen::Vector3d>& points);
 
   std::vector<Face> faces_;

@@ -9,7 +9,6 @@
 namespace topomap::polytope {
 
 void ConvexHull3::collect(std::size_t n_points) {
-  is_vertex_.assign(n_points, 0);
   alive_index_.assign(faces_.size(), -1);
   neighbors_.clear();
   for (std::size_t i = 0; i < faces_.size(); ++i)
@@ -22,8 +21,15 @@ void ConvexHull3::collect(std::size_t n_points) {
     triangles_.push_back(f.v);
     normals_.push_back(f.n);
     offsets_.push_back(f.offset);
-    for (int v : f.v) is_vertex_[v] = 1;
   }
+  collect_vertices(n_points);
+}
+
+void ConvexHull3::collect_vertices(std::size_t n_points) {
+  is_vertex_.assign(n_points, 0);
+  for (const auto& t : triangles_)
+    for (int v : t) is_vertex_[v] = 1;
+  vertices_.clear();
   for (std::size_t i = 0; i < n_points; ++i)
     if (is_vertex_[i]) vertices_.push_back(static_cast<int>(i));
 }
@@ -54,10 +60,7 @@ bool ConvexHull3::adopt(const std::vector<Eigen::Vector3d>& points,
       if (twin == edge_owner.end()) return false;
       neighbors_[t][k] = twin->second;
     }
-  for (const auto& t : triangles_)
-    for (int v : t) is_vertex_[v] = 1;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (is_vertex_[i]) vertices_.push_back(static_cast<int>(i));
+  collect_vertices(points.size());
   fill_edge_normals(points);
   adopted_ = true;
   return !triangles_.empty();
