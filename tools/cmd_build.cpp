@@ -94,9 +94,8 @@ int run(const BuildOptions& opt) {
   io::Poses T_odom;
   Progress progress(last - first + 1, opt.quiet);
   std::size_t unreadable = 0;
-  std::size_t next = first;  // the first frame not looked at
-  for (; next <= last && !g_interrupted; ++next) {
-    const std::size_t i = next;
+  std::size_t i = first;  // after the loop: the first frame not looked at
+  for (; i <= last && !g_interrupted; ++i) {
     io::Frame frame;
     try {
       frame = sequence.read(i);
@@ -121,7 +120,7 @@ int run(const BuildOptions& opt) {
   const double seconds = progress.seconds();
   // Interrupted means frames were left: a signal after the last frame (while writing, say) changes nothing,
   // and the exit code, the console and metrics.json agree on it.
-  const bool interrupted = next <= last;
+  const bool interrupted = i <= last;
   if (frames.empty() && interrupted) {  // stopped before the first frame: the previous map stays
     std::cerr << "interrupted before the first frame: no map written\n";
     return 130;
