@@ -5,6 +5,7 @@
 
 #include <random>
 #include <set>
+
 #include "tests/support/random_vector.hpp"
 
 namespace topomap::mapping {

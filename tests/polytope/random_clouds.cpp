@@ -3,28 +3,23 @@
 #include <algorithm>
 #include <array>
 
+#include "tests/support/random_vector.hpp"
+
 namespace topomap::polytope::testing {
 
 namespace {
 
 using Rng = std::mt19937_64;
-
-/// Three draws in a fixed order (z, y, x: what GCC did with Vector3d(d(rng), d(rng), d(rng)), whose argument
-/// order C++ leaves open and clang evaluates the other way round).
-template <typename Distribution>
-Eigen::Vector3d draw3(Distribution& d, Rng& rng) {
-  const double z = d(rng), y = d(rng), x = d(rng);
-  return {x, y, z};
-}
+using ::topomap::testing::random_vector;
 
 Eigen::Vector3d uniform_in(const Box& box, Rng& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  return box.min + draw3(u, rng).cwiseProduct(box.max - box.min);
+  return box.min + random_vector(u, rng).cwiseProduct(box.max - box.min);
 }
 
 Eigen::Vector3d unit_vector(Rng& rng) {
   std::normal_distribution<double> g(0.0, 1.0);
-  const Eigen::Vector3d v = draw3(g, rng);
+  const Eigen::Vector3d v = random_vector(g, rng);
   return v.norm() > 1e-12 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitX();
 }
 
@@ -82,7 +77,7 @@ void add_shape(int shape, int n, const Box& box, Rng& rng, std::vector<Eigen::Ve
     default: {  // clusters
       for (int k = 0; k < 4; ++k) {
         const Eigen::Vector3d c = uniform_in(box, rng);
-        for (int i = 0; i < n / 4; ++i) pts.push_back(c + 0.05 * size * draw3(u, rng));
+        for (int i = 0; i < n / 4; ++i) pts.push_back(c + 0.05 * size * random_vector(u, rng));
       }
     }
   }
@@ -94,13 +89,14 @@ RandomCase random_case(unsigned seed) {
   Rng rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   RandomCase c;
-  // Every draw in its own full expression (or as one of draw3's), so that the data do not depend on the
-  // compiler's order of evaluating arguments.
+  // Every draw in its own full expression (or as one of random_vector's), so that the data do not depend on
+  // the compiler's order of evaluating arguments.
   const Eigen::Vector3d half =
-      Eigen::Vector3d(0.5, 0.5, 0.5) + Eigen::Vector3d(10.0, 10.0, 5.0).cwiseProduct(draw3(u, rng));
+      Eigen::Vector3d(0.5, 0.5, 0.5) + Eigen::Vector3d(10.0, 10.0, 5.0).cwiseProduct(random_vector(u, rng));
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   if (!(u(rng) < 0.3))
-    centre = Eigen::Vector3d(200.0, 200.0, 20.0).cwiseProduct(draw3(u, rng) - Eigen::Vector3d::Constant(0.5));
+    centre = Eigen::Vector3d(200.0, 200.0, 20.0)
+                 .cwiseProduct(random_vector(u, rng) - Eigen::Vector3d::Constant(0.5));
   c.options.box.min = centre - half;
   c.options.box.max = centre + half;
   const int shape = static_cast<int>(seed % 9);
@@ -115,7 +111,7 @@ RandomCase random_case(unsigned seed) {
   if (shape != 8) add_shape(shape, n, c.options.box, rng, c.points);
   // Some points outside the box, which must be ignored.
   for (int i = 0; i < n / 10; ++i) {
-    const Eigen::Vector3d r = 2.0 * draw3(u, rng) - Eigen::Vector3d::Ones();
+    const Eigen::Vector3d r = 2.0 * random_vector(u, rng) - Eigen::Vector3d::Ones();
     c.points.push_back(centre + 3.0 * half.cwiseProduct(r));
   }
   c.options.margin = u(rng) < 0.5 ? 0.0 : 0.1 * u(rng) * half.minCoeff();
