@@ -3,6 +3,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 
 add_library(topomap_io STATIC
   error.cpp
+  atomic_file.cpp
   text_parsing.cpp
   cloud_file.cpp
   cloud_file_pcl.cpp

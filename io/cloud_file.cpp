@@ -6,7 +6,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/text_parsing.hpp"
 
@@ -61,10 +63,10 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud) {
     raw[4 * i + 2] = p.z();
     raw[4 * i + 3] = i < cloud.intensity.size() ? cloud.intensity[i] : 0.0f;
   }
-  std::ofstream out = detail::open_for_writing(path, true);
+  std::ostringstream out;
   out.write(reinterpret_cast<const char*>(raw.data()),
             static_cast<std::streamsize>(raw.size() * sizeof(float)));
-  detail::finish_writing(out, path);
+  write_file_atomically(path, out.str());
 }
 
 PointCloud read_xyz(const std::string& path) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/text_parsing.hpp"
 
@@ -66,9 +67,9 @@ Poses read_kitti_poses(const std::string& path) {
 }
 
 void write_kitti_poses(const std::string& path, const Poses& poses) {
-  std::ofstream out = detail::open_for_writing(path);
+  std::ostringstream out;
   for (const auto& T : poses) out << format_3x4(T.matrix().topRows<3>()) << '\n';
-  detail::finish_writing(out, path);
+  write_file_atomically(path, out.str());
 }
 
 Calibration read_kitti_calib(const std::string& path) {
@@ -98,10 +99,10 @@ Calibration read_kitti_calib(const std::string& path) {
 }
 
 void write_kitti_calib(const std::string& path, const Calibration& calib) {
-  std::ofstream out = detail::open_for_writing(path);
+  std::ostringstream out;
   for (int i = 0; i < 4; ++i) out << 'P' << i << ": " << format_3x4(calib.P[i]) << '\n';
   out << "Tr: " << format_3x4(calib.T_cam0_velo.matrix().topRows<3>()) << '\n';
-  detail::finish_writing(out, path);
+  write_file_atomically(path, out.str());
 }
 
 std::vector<double> read_kitti_times(const std::string& path) {
@@ -124,13 +125,13 @@ std::vector<double> read_kitti_times(const std::string& path) {
 }
 
 void write_kitti_times(const std::string& path, const std::vector<double>& times) {
-  std::ofstream out = detail::open_for_writing(path);
+  std::ostringstream out;
   char buf[32];
   for (double t : times) {
     std::snprintf(buf, sizeof(buf), "%.6e", t);
     out << buf << '\n';
   }
-  detail::finish_writing(out, path);
+  write_file_atomically(path, out.str());
 }
 
 Poses camera_to_lidar_poses(const Poses& T_cam0_cami, const Eigen::Isometry3d& T_cam0_velo) {

@@ -4,25 +4,16 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 
 namespace topomap::io::detail {
 
 std::ifstream open_for_reading(const std::string& path, bool binary) {
+  require_regular_file(path);
   std::ifstream in(path, binary ? std::ios::binary : std::ios::in);
   if (!in) throw IoError(path, "cannot open for reading (missing or unreadable)");
   return in;
-}
-
-std::ofstream open_for_writing(const std::string& path, bool binary) {
-  std::ofstream out(path, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-  if (!out) throw IoError(path, "cannot open for writing");
-  return out;
-}
-
-void finish_writing(std::ofstream& out, const std::string& path) {
-  out.flush();
-  if (!out) throw IoError(path, "write failed (disk full?)");
 }
 
 namespace {

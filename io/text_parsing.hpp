@@ -9,14 +9,9 @@
 
 namespace topomap::io::detail {
 
-/// Opens `path` for reading; throws IoError("cannot open") when it does not exist or is unreadable.
+/// Opens `path` for reading; throws IoError when it is missing, not a regular file (a FIFO would block in
+/// open()) or unreadable.
 std::ifstream open_for_reading(const std::string& path, bool binary = false);
-
-/// Opens `path` for writing (truncating); throws IoError("cannot open for writing").
-std::ofstream open_for_writing(const std::string& path, bool binary = false);
-
-/// Flushes `out`; throws IoError naming `path` when anything written failed (disk full, ...).
-void finish_writing(std::ofstream& out, const std::string& path);
 
 /// Splits `line` on white space and parses every token as a double (locale independent).
 /// Returns the index of the first token that is not a number, or -1 when all parsed.

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
+#include "io/atomic_file.hpp"
 #include "io/error.hpp"
 #include "io/text_parsing.hpp"
 
@@ -13,7 +15,7 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
     throw IoError(path, "cannot write: " + std::to_string(poses.size()) + " poses but " +
                             std::to_string(times.size()) + " timestamps");
   }
-  std::ofstream out = detail::open_for_writing(path);
+  std::ostringstream out;
   char buf[256];
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Eigen::Vector3d t = poses[i].translation();
@@ -22,7 +24,7 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
                   t.z(), q.x(), q.y(), q.z(), q.w());
     out << buf;
   }
-  detail::finish_writing(out, path);
+  write_file_atomically(path, out.str());
 }
 
 Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {

@@ -32,3 +32,5 @@ if(TARGET topomap_mapping)
                    PROPERTIES FIXTURES_REQUIRED e2e_interrupt ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
   add_dependencies(test_interrupt topomap)
 endif()
+
+topomap_add_test(test_option_checks SOURCES test_option_checks.cpp LIBS CLI11::CLI11)
