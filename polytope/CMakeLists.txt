@@ -9,6 +9,7 @@ add_library(topomap_polytope STATIC
   convex_hull_mesh.cpp
   convexify.cpp
   enlarge.cpp
+  observation.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp
