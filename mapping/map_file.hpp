@@ -10,7 +10,9 @@
 
 namespace topomap::mapping {
 
-constexpr std::uint32_t kMapFileVersion = 1;
+/// The version written. 2: the JSON header is covered by a checksum in the preamble, as the blocks are by
+/// theirs. Version 1 files (no header checksum) are still read.
+constexpr std::uint32_t kMapFileVersion = 2;
 constexpr const char* kMapFileExtension = ".topomap";
 
 struct MapSaveOptions {

@@ -11,8 +11,14 @@
 namespace topomap::mapping::map_file {
 
 constexpr char kMagic[8] = {'T', 'O', 'P', 'O', 'M', 'A', 'P', '\n'};
-constexpr std::size_t kPreambleBytes = 16;  ///< magic, u32 version, u32 header length
-constexpr std::size_t kAlignment = 8;       ///< the data section and every block start on 8 bytes
+/// Version 2 (written): magic, u32 version, u32 header length H, u64 checksum of the H header bytes.
+constexpr std::size_t kPreambleBytes = 24;
+/// Version 1 (still read): magic, u32 version, u32 header length; its header has no checksum.
+constexpr std::size_t kPreambleBytesV1 = 16;
+constexpr std::uint32_t kOldestReadableVersion = 1;
+/// Byte offsets of the preamble's fields.
+constexpr std::size_t kVersionAt = 8, kHeaderLengthAt = 12, kHeaderChecksumAt = 16;
+constexpr std::size_t kAlignment = 8;  ///< the data section and every block start on 8 bytes
 
 /// Blocks in file order, with the bytes of one record.
 enum Block : int {

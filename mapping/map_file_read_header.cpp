@@ -25,37 +25,57 @@ const nlohmann::json& member(const nlohmann::json& object, const std::string& po
 }  // namespace
 
 void Decoder::read_header(TopoMap& map) {
-  if (bytes_.size() < kPreambleBytes) {
+  if (bytes_.size() < kPreambleBytesV1) {
     fail(bytes_.size(), "",
-         "file ends inside the preamble (" + std::to_string(kPreambleBytes) + " bytes needed)");
+         "file ends inside the preamble (" + std::to_string(kPreambleBytesV1) + " bytes needed)");
   }
   if (std::memcmp(bytes_.data(), kMagic, sizeof kMagic) != 0)
     fail(0, "", "not a topomap map file (bad magic)");
-  ByteReader preamble(bytes_, 8, kPreambleBytes, name_);
-  const std::uint32_t version = preamble.u32();
-  if (version != kMapFileVersion) {
-    fail(8, "",
-         "format version " + std::to_string(version) + ", this build reads version " +
-             std::to_string(kMapFileVersion));
+  ByteReader version_field(bytes_, kVersionAt, kVersionAt + 4, name_);
+  const std::uint32_t version = version_field.u32();
+  if (version < kOldestReadableVersion || version > kMapFileVersion) {
+    fail(kVersionAt, "",
+         "format version " + std::to_string(version) + ", this build reads versions " +
+             std::to_string(kOldestReadableVersion) + " to " + std::to_string(kMapFileVersion) +
+             (version > kMapFileVersion ? ": the file was written by a newer topomap" : ""));
   }
+  const std::size_t preamble_bytes = version == 1 ? kPreambleBytesV1 : kPreambleBytes;
+  if (bytes_.size() < preamble_bytes) {
+    fail(bytes_.size(), "",
+         "file ends inside the preamble (" + std::to_string(preamble_bytes) + " bytes needed)");
+  }
+  ByteReader preamble(bytes_, kHeaderLengthAt, preamble_bytes, name_);
   const std::uint32_t header_bytes = preamble.u32();
-  if (header_bytes > bytes_.size() - kPreambleBytes) {
-    fail(12, "",
+  if (header_bytes > bytes_.size() - preamble_bytes) {
+    fail(kHeaderLengthAt, "",
          "header length " + std::to_string(header_bytes) + " runs past the end of the file (" +
              std::to_string(bytes_.size()) + " bytes)");
   }
+  if (version >= 2) check_header_checksum(preamble.u64(), preamble_bytes, header_bytes);
+  parse_header(map, version, preamble_bytes, header_bytes);
+}
+
+void Decoder::check_header_checksum(std::uint64_t stored, std::size_t begin, std::size_t bytes) const {
+  const std::uint64_t computed = checksum(bytes_.data() + begin, bytes);
+  if (stored == computed) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%016llx differs from the preamble's %016llx",
+                static_cast<unsigned long long>(computed), static_cast<unsigned long long>(stored));
+  fail(kHeaderChecksumAt, "header", std::string("checksum ") + text + ": the file is corrupt");
+}
+
+void Decoder::parse_header(TopoMap& map, std::uint32_t version, std::size_t begin, std::size_t header_bytes) {
   nlohmann::json header;
   try {
-    header = nlohmann::json::parse(bytes_.begin() + kPreambleBytes,
-                                   bytes_.begin() + kPreambleBytes + header_bytes);
+    const auto first = bytes_.begin() + static_cast<std::ptrdiff_t>(begin);
+    header = nlohmann::json::parse(first, first + header_bytes);
   } catch (const nlohmann::json::parse_error& e) {
-    fail(kPreambleBytes + (e.byte > 0 ? e.byte - 1 : 0), "header",
-         std::string("not valid JSON: ") + e.what());
+    fail(begin + (e.byte > 0 ? e.byte - 1 : 0), "header", std::string("not valid JSON: ") + e.what());
   } catch (const nlohmann::json::exception& e) {
     // A number beyond the range of double ("1e999") is out_of_range, not a parse_error, and has no byte.
-    fail(kPreambleBytes, "header", std::string("not valid JSON: ") + e.what());
+    fail(begin, "header", std::string("not valid JSON: ") + e.what());
   }
-  data_begin_ = (kPreambleBytes + header_bytes + kAlignment - 1) / kAlignment * kAlignment;
+  data_begin_ = (begin + header_bytes + kAlignment - 1) / kAlignment * kAlignment;
   using T = nlohmann::json::value_t;
   try {
     if (!header.is_object()) throw std::runtime_error(": is not an object");

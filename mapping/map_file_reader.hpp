@@ -63,6 +63,10 @@ class Decoder {
   };
 
   void read_header(TopoMap& map);
+  /// Throws unless the `bytes` header bytes at `begin` have the checksum `stored` (version 2 on).
+  void check_header_checksum(std::uint64_t stored, std::size_t begin, std::size_t bytes) const;
+  /// Parses and checks the JSON header of `header_bytes` bytes at `begin`, then the block table.
+  void parse_header(TopoMap& map, std::uint32_t version, std::size_t begin, std::size_t header_bytes);
   void read_block_table(const nlohmann::json& blocks);
   void read_keyframes(TopoMap& map);
   void read_polytopes(TopoMap& map);

@@ -216,6 +216,7 @@ std::string encode_map(const TopoMap& map, const MapSaveOptions& options) {
   file.bytes(std::string(kMagic, sizeof kMagic));
   file.u32(kMapFileVersion);
   file.u32(static_cast<std::uint32_t>(text.size()));
+  file.u64(checksum(text.data(), text.size()));
   file.bytes(text);
   file.pad_to(kAlignment);
   for (ByteWriter& block : blocks.data) {

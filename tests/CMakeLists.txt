@@ -12,7 +12,8 @@ function(topomap_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE topomap_warnings ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE TOPOMAP_SHARED_DIR="${TOPOMAP_SHARED_DIR}"
-                                             TOPOMAP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                                             TOPOMAP_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                             TOPOMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()

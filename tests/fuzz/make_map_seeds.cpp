@@ -68,8 +68,8 @@ void write(const std::string& dir, const std::string& name, const std::string& b
 /// Where the data section starts (the first keyframe record).
 std::size_t data_begin(const std::string& bytes) {
   std::uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, sizeof length);
-  return (16 + length + 7) / 8 * 8;
+  std::memcpy(&length, bytes.data() + mp::map_file::kHeaderLengthAt, sizeof length);
+  return (mp::map_file::kPreambleBytes + length + 7) / 8 * 8;
 }
 
 template <typename T>
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   write(dir, "every_plane_kind_all_points.topomap", kinds);
   // Nearly valid: the decoder must say what is wrong and where.
   write(dir, "truncated.topomap", rays.substr(0, rays.size() / 2));
-  write(dir, "version_2.topomap", patched<std::uint32_t>(box, 8, 2));
+  write(dir, "version_3.topomap", patched<std::uint32_t>(box, mp::map_file::kVersionAt, 3));
   write(dir, "nan_time.topomap",
         topomap::fuzz::with_fixed_checksums(
             patched(kinds, data_begin(kinds) + 24, std::numeric_limits<double>::quiet_NaN())));

@@ -16,6 +16,7 @@
 #include "map_test_support.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/map_file_bytes.hpp"
+#include "mapping/map_file_layout.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {
@@ -24,12 +25,26 @@ namespace {
 using testing::expect_same_map;
 using testing::small_map;
 
+constexpr std::size_t kHeaderAt = map_file::kPreambleBytes;  // version 2: the header follows the preamble
+
+std::uint32_t header_length(const std::string& bytes) {
+  std::uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + map_file::kHeaderLengthAt, 4);
+  return length;
+}
+
 /// The file's header, parsed, and where its data section starts.
 nlohmann::json header_of(const std::string& bytes, std::size_t* data_begin = nullptr) {
-  std::uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, 4);
-  if (data_begin != nullptr) *data_begin = (16 + length + 7) / 8 * 8;
-  return nlohmann::json::parse(bytes.substr(16, length));
+  const std::uint32_t length = header_length(bytes);
+  if (data_begin != nullptr) *data_begin = (kHeaderAt + length + 7) / 8 * 8;
+  return nlohmann::json::parse(bytes.substr(kHeaderAt, length));
+}
+
+/// `bytes` with the preamble's header checksum recomputed, after a test changed the header on purpose.
+std::string with_header_checksum(std::string bytes) {
+  const std::uint64_t sum = map_file::checksum(bytes.data() + kHeaderAt, header_length(bytes));
+  std::memcpy(bytes.data() + map_file::kHeaderChecksumAt, &sum, sizeof sum);
+  return bytes;
 }
 
 /// Byte offset of record `record` of block `name`.
@@ -70,7 +85,7 @@ std::string patched(std::string bytes, std::size_t offset, T value) {
     const std::size_t at = bytes.find(stored);
     if (at < data_begin) bytes.replace(at, 16, hex);
   }
-  return bytes;
+  return with_header_checksum(bytes);
 }
 
 /// The same data section under a different header.
@@ -78,12 +93,13 @@ std::string with_header(const std::string& bytes, const nlohmann::json& header) 
   std::size_t data_begin = 0;
   header_of(bytes, &data_begin);
   const std::string text = header.dump(1);
-  std::string out = bytes.substr(0, 12);
+  std::string out = bytes.substr(0, map_file::kHeaderLengthAt);
   const auto length = static_cast<std::uint32_t>(text.size());
   out.append(reinterpret_cast<const char*>(&length), 4);
+  out.append(8, '\0');  // the header checksum, set below
   out += text;
   out.resize((out.size() + 7) / 8 * 8, '\0');
-  return out + bytes.substr(data_begin);
+  return with_header_checksum(out + bytes.substr(data_begin));
 }
 
 /// decode_map must throw io::IoError naming the file and containing `expected`.
@@ -189,12 +205,50 @@ TEST(MapFile, PreambleProblems) {
   const std::string bytes = encode_map(small_map());
   expect_rejected("TOPO", "preamble");
   expect_rejected("NOTAMAP" + bytes.substr(7), "byte 0: not a topomap map file");
-  expect_rejected(raw_patched(bytes, 8, std::uint32_t{2}),
-                  "byte 8: format version 2, this build reads version 1");
+  expect_rejected(raw_patched(bytes, 8, std::uint32_t{3}),
+                  "byte 8: format version 3, this build reads versions 1 to 2: the file was written by a "
+                  "newer topomap");
+  expect_rejected(raw_patched(bytes, 8, std::uint32_t{0}), "byte 8: format version 0");
   expect_rejected(raw_patched(bytes, 12, std::uint32_t{1u << 30}), "byte 12: header length");
+  expect_rejected(bytes.substr(0, 20), "preamble (24 bytes needed)");
   std::string not_json = bytes;
-  not_json[16] = '#';
-  expect_rejected(not_json, "byte 16: header: not valid JSON");
+  not_json[kHeaderAt] = '#';
+  expect_rejected(with_header_checksum(not_json), "byte 24: header: not valid JSON");
+}
+
+// Version 2 covers the JSON header with a checksum: a flipped byte in `source` or in the configuration
+// used to load silently (the blocks had checksums, the header none).
+TEST(MapFile, AnyChangedHeaderByteFailsTheHeaderChecksum) {
+  const std::string bytes = encode_map(small_map());
+  const std::string text = bytes.substr(kHeaderAt, header_length(bytes));
+  for (const char* inside : {"\"source\": \"", "\"configuration_yaml\": \"", "\"points_stored\": \""}) {
+    const std::size_t at = text.find(inside);
+    ASSERT_NE(at, std::string::npos) << inside;
+    std::string damaged = bytes;
+    damaged[kHeaderAt + at + std::strlen(inside)] ^= 0x01;  // the first character of the value
+    expect_rejected(damaged, "byte 16: header: checksum");
+  }
+  for (std::size_t at = 0; at < text.size(); at += 7) {
+    std::string damaged = bytes;
+    damaged[kHeaderAt + at] ^= 0x20;
+    EXPECT_THROW(decode_map(damaged, "flipped"), io::IoError) << "header byte " << at;
+  }
+}
+
+// Maps written before the header checksum (version 1: a 16-byte preamble) still load, unchanged.
+TEST(MapFile, VersionOneFilesAreStillRead) {
+  const TopoMap map = small_map();
+  std::string bytes = encode_map(map);
+  std::string text = bytes.substr(kHeaderAt, header_length(bytes));
+  const std::size_t at = text.find("\"version\": 2");
+  ASSERT_NE(at, std::string::npos);
+  text[at + 11] = '1';
+  std::string v1 =
+      bytes.substr(0, map_file::kHeaderChecksumAt) + text + bytes.substr(kHeaderAt + text.size());
+  const std::uint32_t one = 1;
+  std::memcpy(v1.data() + map_file::kVersionAt, &one, sizeof one);
+  ASSERT_EQ(v1.size(), bytes.size() - 8);
+  expect_same_map(map, decode_map(v1, "old.topomap"));
 }
 
 TEST(MapFile, HeaderProblemsNameTheirJsonPointer) {
@@ -303,17 +357,17 @@ TEST(MapFile, KeyframeWithoutPointsSavesAndLoads) {
 // nlohmann's out_of_range, not its parse_error, and escaped decode_map as a foreign exception.
 TEST(MapFile, HeaderNumberBeyondDoubleIsReported) {
   const std::string bytes = encode_map(small_map());
-  std::uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, sizeof length);
-  std::string text = bytes.substr(16, length);
-  const std::size_t at = text.find("\"version\": 1");
+  const std::uint32_t length = header_length(bytes);
+  std::string text = bytes.substr(kHeaderAt, length);
+  const std::size_t at = text.find("\"version\": 2");
   ASSERT_NE(at, std::string::npos);
   text.insert(at + 12, "e999");
   const auto new_length = static_cast<std::uint32_t>(text.size());
-  const std::string damaged = bytes.substr(0, 12) +
-                              std::string(reinterpret_cast<const char*>(&new_length), sizeof new_length) +
-                              text + bytes.substr(16 + length);
-  expect_rejected(damaged, "byte 16: header: not valid JSON");
+  const std::string damaged = with_header_checksum(
+      bytes.substr(0, map_file::kHeaderLengthAt) +
+      std::string(reinterpret_cast<const char*>(&new_length), sizeof new_length) +
+      bytes.substr(map_file::kHeaderChecksumAt, 8) + text + bytes.substr(kHeaderAt + length));
+  expect_rejected(damaged, "byte 24: header: not valid JSON");
   expect_rejected(damaged, "number overflow");
 }
 
