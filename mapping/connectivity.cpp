@@ -6,7 +6,7 @@
 
 namespace topomap::mapping {
 
-DeepestPoint overlap(const MapPolytope& p, const MapPolytope& q, DeepestPointLp& lp) {
+polytope::DeepestPoint overlap(const MapPolytope& p, const MapPolytope& q, polytope::DeepestPointLp& lp) {
   return lp.solve(p.A_world, p.b_world, q.A_world, q.b_world);
 }
 
@@ -28,7 +28,7 @@ ConnectivityStats update_connectivity(TopoMap& map, double min_depth) {
   });
 
   ConnectivityStats stats;
-  DeepestPointLp lp;
+  polytope::DeepestPointLp lp;
   std::vector<OverlapEdge> edges;
   std::vector<std::size_t> active;  // boxes whose x range may still reach the sweep position
   for (const std::size_t next : by_min_x) {
@@ -42,7 +42,7 @@ ConnectivityStats update_connectivity(TopoMap& map, double min_depth) {
       const MapPolytope& p = polytopes[a];
       if (!boxes_may_overlap(p, q, min_depth)) continue;
       ++stats.box_pairs;
-      const DeepestPoint deepest = overlap(p, q, lp);
+      const polytope::DeepestPoint deepest = overlap(p, q, lp);
       if (!deepest.solved) {
         ++stats.lp_failures;
         continue;

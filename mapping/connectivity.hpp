@@ -4,14 +4,14 @@
 
 #include <cstddef>
 
-#include "mapping/connectivity_lp.hpp"
 #include "mapping/topo_map.hpp"
+#include "polytope/deepest_point.hpp"
 
 namespace topomap::mapping {
 
 /// Deepest point of the intersection of two polytopes (world frame): the LP
 /// max s s.t. A_i x + s <= b_i, A_j x + s <= b_j. Depth <= 0 means no common interior.
-DeepestPoint overlap(const MapPolytope& p, const MapPolytope& q, DeepestPointLp& lp);
+polytope::DeepestPoint overlap(const MapPolytope& p, const MapPolytope& q, polytope::DeepestPointLp& lp);
 
 /// True when the polytopes' bounding boxes (aabb_min/max) overlap by at least 2 * min_depth on every
 /// axis: a ball of radius min_depth in both polytopes lies in both boxes, so otherwise there is no edge.

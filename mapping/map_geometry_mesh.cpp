@@ -3,7 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "mapping/connectivity_lp.hpp"
+#include "polytope/deepest_point.hpp"
 
 namespace topomap::mapping {
 
@@ -56,8 +56,8 @@ int vertex_index(std::vector<Eigen::Vector3d>& vertices, const Eigen::Vector3d& 
 
 HalfspaceMesh mesh_of_halfspaces(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b) {
   HalfspaceMesh mesh;
-  DeepestPointLp lp;
-  const DeepestPoint deepest = lp.solve(A, b);
+  polytope::DeepestPointLp lp;
+  const polytope::DeepestPoint deepest = lp.solve(A, b);
   if (!deepest.solved) {
     mesh.problem = "the halfspaces do not bound a region";
     return mesh;

@@ -8,6 +8,7 @@ add_library(topomap_polytope STATIC
   convex_hull_compute.cpp
   convex_hull_mesh.cpp
   convexify.cpp
+  deepest_point.cpp
   enlarge.cpp
   observation.cpp
   generate.cpp

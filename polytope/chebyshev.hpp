@@ -15,8 +15,8 @@ struct ChebyshevBall {
   bool solved = false;  ///< false: unbounded or iteration limit (should not happen)
 };
 
-/// max r s.t. n_i.c + r <= offset_i, solved as its dual (min offset.y, sum n_i y_i = 0, sum y = 1, y >= 0)
-/// with a revised two-phase simplex on a 4x4 basis. The polytope must be bounded.
+/// max r s.t. n_i.c + r <= offset_i: the deepest point LP (polytope/deepest_point.hpp). The polytope must
+/// be bounded.
 ChebyshevBall chebyshev_ball(const Planes& planes);
 
 }  // namespace topomap::polytope

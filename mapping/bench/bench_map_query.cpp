@@ -91,7 +91,7 @@ void BM_Contains(benchmark::State& state) {
 
 void BM_OverlapLp(benchmark::State& state) {
   const mp::TopoMap& map = thousand_polytopes();
-  mp::DeepestPointLp lp;
+  topomap::polytope::DeepestPointLp lp;
   for (auto _ : state) benchmark::DoNotOptimize(mp::overlap(map.polytopes[10], map.polytopes[11], lp).depth);
   state.counters["planes_each"] = static_cast<double>(map.polytopes[10].planes.size());
 }

@@ -1,12 +1,16 @@
 #pragma once
 /// \file
 /// The deepest point of an intersection of halfspaces: max s s.t. a_k.x + s <= b_k (unit normals a_k),
-/// an LP in the four variables (x, s), solved exactly by an active-set simplex with Bland's rule.
+/// an LP in the four variables (x, s), solved exactly by an active-set simplex with Bland's rule. The one
+/// solver of this problem in topomap: a polytope's Chebyshev ball (polytope/chebyshev.hpp), a map
+/// polytope's interior point and the overlap of two polytopes (mapping/connectivity) all use it.
 
 #include <Eigen/Core>
 #include <vector>
 
-namespace topomap::mapping {
+#include "polytope/plane.hpp"
+
+namespace topomap::polytope {
 
 /// Centre and radius of the largest ball inside every halfspace (a Chebyshev ball).
 struct DeepestPoint {
@@ -21,6 +25,8 @@ class DeepestPointLp {
  public:
   /// Deepest point of {x : A x <= b}.
   DeepestPoint solve(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b);
+  /// Deepest point of {x : n_k.x <= offset_k}.
+  DeepestPoint solve(const Planes& planes);
   /// Deepest point of {x : A1 x <= b1, A2 x <= b2}.
   DeepestPoint solve(const Eigen::MatrixX3d& A1, const Eigen::VectorXd& b1, const Eigen::MatrixX3d& A2,
                      const Eigen::VectorXd& b2);
@@ -38,4 +44,4 @@ class DeepestPointLp {
   std::vector<double> rhs_;            ///< b_k - a_k.x_ref
 };
 
-}  // namespace topomap::mapping
+}  // namespace topomap::polytope

@@ -1,11 +1,11 @@
-#include "mapping/connectivity_lp.hpp"
+#include "polytope/deepest_point.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace topomap::mapping {
+namespace topomap::polytope {
 
 namespace {
 constexpr double kTolerance = 1e-12;                   ///< on multipliers and on unit-length directions
@@ -29,6 +29,16 @@ DeepestPoint DeepestPointLp::solve(const Eigen::MatrixX3d& A1, const Eigen::Vect
   rhs_.clear();
   append(A1, b1);
   append(A2, b2);
+  return run();
+}
+
+DeepestPoint DeepestPointLp::solve(const Planes& planes) {
+  rows_.clear();
+  rhs_.clear();
+  for (const Plane& p : planes) {
+    rows_.emplace_back(p.n.x(), p.n.y(), p.n.z(), 1.0);
+    rhs_.push_back(p.offset);
+  }
   return run();
 }
 
@@ -124,4 +134,4 @@ DeepestPoint DeepestPointLp::run() {
   return result;
 }
 
-}  // namespace topomap::mapping
+}  // namespace topomap::polytope
