@@ -12,8 +12,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(TOPOMAP_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(TOPOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Tests and benchmarks only when topomap is the project being built, not when another project pulls it in
+# with add_subdirectory.
+option(TOPOMAP_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(TOPOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(TOPOMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOPOMAP_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
@@ -32,6 +34,8 @@ if(TOPOMAP_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(cmake/topomap_install.cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -39,14 +43,11 @@ find_package(yaml-cpp REQUIRED)
 
 # Folders are modules: one static library each; the include root is the repository root,
 # so headers are included as "io/kitti_sequence.hpp", "polytope/polytope.hpp", ...
-set(TOPOMAP_MODULES "io;polytope;posegraph;mapping" CACHE STRING
-    "Modules to build; a subset (io always included) speeds up work on one module")
-foreach(module ${TOPOMAP_MODULES})
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+foreach(module io polytope posegraph mapping)
+  add_subdirectory(${module})
 endforeach()
 add_subdirectory(tools)
+topomap_install_package()
 
 if(TOPOMAP_BUILD_TESTS)
   enable_testing()

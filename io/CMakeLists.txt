@@ -10,7 +10,15 @@ add_library(topomap_io STATIC
   kitti_files.cpp
   kitti_sequence.cpp
   trajectory_file.cpp)
-target_include_directories(topomap_io PUBLIC ${PROJECT_SOURCE_DIR})
+# The headers a user of topomap::io includes (installed); the others are internal.
+topomap_module(io PUBLIC_HEADERS
+  atomic_file.hpp
+  cloud_file.hpp
+  error.hpp
+  kitti_files.hpp
+  kitti_sequence.hpp
+  point_cloud.hpp
+  trajectory_file.hpp)
 target_link_libraries(topomap_io PUBLIC Eigen3::Eigen PRIVATE topomap_warnings)
 # PCL stays private: only cloud_file_pcl.cpp sees its headers.
 target_include_directories(topomap_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

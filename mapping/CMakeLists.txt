@@ -1,18 +1,33 @@
 # topomap_mapping: the deformable topological map. Uses polytope/, posegraph/ and io/; nothing uses it
 # but tools/. Every .cpp in this folder is part of the library; PCL registration stays inside
 # registration.cpp.
-find_package(PCL 1.13 REQUIRED COMPONENTS common registration filters kdtree)
+find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
 
 file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
-target_include_directories(topomap_mapping PUBLIC ${PROJECT_SOURCE_DIR})
+# The headers a user of topomap::mapping includes (installed); the others are internal.
+topomap_module(mapping PUBLIC_HEADERS
+  config.hpp
+  keyframe.hpp
+  map_polytope.hpp
+  topo_map.hpp
+  keyframe_manager.hpp
+  scan_odometry.hpp
+  reproject.hpp
+  connectivity.hpp
+  map_geometry.hpp
+  map_geometry_mesh.hpp
+  map_file.hpp
+  map_query.hpp
+  map_export.hpp
+  evaluation.hpp)
 target_link_libraries(topomap_mapping
   PUBLIC topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)
 target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
-                                              ${PCL_FILTERS_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
+                                              ${PCL_KDTREE_LIBRARIES})
 # GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
 

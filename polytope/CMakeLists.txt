@@ -20,7 +20,14 @@ add_library(topomap_polytope STATIC
   seeded_hull.cpp
   sphere_flip.cpp
   verify_repair.cpp)
-target_include_directories(topomap_polytope PUBLIC ${PROJECT_SOURCE_DIR})
+# The headers a user of topomap::polytope includes (installed); the others are internal.
+topomap_module(polytope PUBLIC_HEADERS
+  polytope.hpp
+  plane.hpp
+  box.hpp
+  chebyshev.hpp
+  deepest_point.hpp
+  observation.hpp)
 target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r)
 
 if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)

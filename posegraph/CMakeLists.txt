@@ -16,5 +16,17 @@ add_library(topomap_posegraph STATIC
   g2o_writer.cpp
   false_loops.cpp
   compare.cpp)
-target_include_directories(topomap_posegraph PUBLIC ${PROJECT_SOURCE_DIR})
+# The headers a user of topomap::posegraph includes (installed); the others are internal.
+topomap_module(posegraph PUBLIC_HEADERS
+  pose_graph.hpp
+  se2.hpp
+  g2o_error.hpp
+  g2o_reader.hpp
+  g2o_writer.hpp
+  solver.hpp
+  initialise.hpp
+  information.hpp
+  edge_error.hpp
+  compare.hpp
+  false_loops.hpp)
 target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_warnings)

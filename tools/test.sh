@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, then runs three stages; exits non-zero on any failure:
-#   1. Release build into build/ and the whole suite;
+#   1. Release build into build/ and the whole suite; then the installed package (tools/test_package.sh:
+#      install into a temporary prefix, every public header on its own, examples/ built against it and run);
 #   2. the whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer, clang, in
 #      build-sanitize/ (tools/sanitize.sh; this tree also holds the libFuzzer targets and replays their
 #      seed corpora and crash regressions as tests);
@@ -19,6 +20,10 @@ cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
 echo "test.sh: release stage passed in $((SECONDS - stage_start)) s"
 [ "${TOPOMAP_QUICK:-0}" = 1 ] && exit 0
+
+stage_start=$SECONDS
+tools/test_package.sh build
+echo "test.sh: package stage passed in $((SECONDS - stage_start)) s"
 
 stage_start=$SECONDS
 tools/sanitize.sh "$root/build-sanitize"

@@ -46,9 +46,7 @@ function(topomap_add_fuzzer name)
 endfunction()
 
 topomap_add_fuzzer(map_file LIBS topomap_fuzz_map_file)
-if(TARGET topomap_posegraph)  # TOPOMAP_MODULES may leave posegraph out
-  topomap_add_fuzzer(g2o LIBS topomap_posegraph)
-endif()
+topomap_add_fuzzer(g2o LIBS topomap_posegraph)
 topomap_add_fuzzer(kitti_bin LIBS topomap_io)
 topomap_add_fuzzer(kitti_text LIBS topomap_io)
 
