@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
-#include "io/error.hpp"
+#include "io/atomic_file.hpp"
 #include "mapping/map_export_colour.hpp"
 
 namespace topomap::mapping {
@@ -34,8 +33,7 @@ void put_vertex(std::ostream& out, const Eigen::Vector3d& p, const Rgb& c) {
 
 }  // namespace
 
-ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses) {
-  ExportStats stats;
+std::string ply_document(const TopoMap& map, PoseSet poses, ExportStats& stats) {
   std::ostringstream vertices, faces;
   std::size_t vertex_count = 0, face_count = 0;
   for (const MapPolytope& polytope : map.polytopes) {
@@ -64,8 +62,7 @@ ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses
   vertex_count += map.keyframes.size();
   const std::size_t edge_count = map.keyframes.empty() ? 0 : map.keyframes.size() - 1;
 
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw io::IoError(path, "cannot open for writing");
+  std::ostringstream out;
   out << "ply\nformat ascii 1.0\ncomment topomap map: polytopes (one colour each) and keyframe trajectory, "
       << (poses == PoseSet::odometry ? "odometry" : "optimised") << " poses, world frame, metres\n"
       << "element vertex " << vertex_count
@@ -76,7 +73,12 @@ ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses
       << vertices.str() << faces.str();
   for (std::size_t k = 0; k < edge_count; ++k)
     out << trajectory_first + k << ' ' << trajectory_first + k + 1 << '\n';
-  if (!out.flush()) throw io::IoError(path, "write failed");
+  return out.str();
+}
+
+ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses) {
+  ExportStats stats;
+  io::write_file_atomically(path, ply_document(map, poses, stats));
   return stats;
 }
 

@@ -20,15 +20,21 @@ struct ExportStats {
   bool side_by_side = false;          ///< SVG: before and after deformation were both drawn
 };
 
-/// Writes an ASCII PLY: per polytope its triangulated faces in one colour, then the keyframe positions as
-/// vertices joined by edges (element "edge"), all placed by `poses`. Throws io::IoError when the file
-/// cannot be written.
-ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses = PoseSet::optimised);
+/// An ASCII PLY: per polytope its triangulated faces in one colour, then the keyframe positions as
+/// vertices joined by edges (element "edge"), all placed by `poses`. What was drawn goes into `stats`.
+std::string ply_document(const TopoMap& map, PoseSet poses, ExportStats& stats);
 
-/// Writes an SVG top view (x right, y up, metres with a scale bar): footprints (the convex hull of each
+/// An SVG top view (x right, y up, metres with a scale bar): footprints (the convex hull of each
 /// polytope's vertices projected on z = 0), the trajectory and its keyframes. When some keyframe's
 /// odometry pose differs from its optimised pose, two panels share one scale: the map placed by the
 /// odometry poses (polytopes rebuilt from their references) and the optimised map.
+std::string svg_document(const TopoMap& map, ExportStats& stats);
+
+/// ply_document written atomically (io::write_file_atomically): a failed write throws io::IoError naming
+/// the file and leaves a previous file at `path` byte-identical.
+ExportStats write_ply(const TopoMap& map, const std::string& path, PoseSet poses = PoseSet::optimised);
+
+/// svg_document written atomically, as write_ply.
 ExportStats write_svg(const TopoMap& map, const std::string& path);
 
 /// One polytope's geometry under `poses`: the stored halfspaces for PoseSet::optimised, planes rebuilt

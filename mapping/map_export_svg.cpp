@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 
-#include "io/error.hpp"
+#include "io/atomic_file.hpp"
 #include "mapping/map_export.hpp"
 #include "mapping/map_export_colour.hpp"
 
@@ -118,8 +118,7 @@ void draw_panel(std::ostream& out, const View& view, int index, const Panel& pan
 
 }  // namespace
 
-ExportStats write_svg(const TopoMap& map, const std::string& path) {
-  ExportStats stats;
+std::string svg_document(const TopoMap& map, ExportStats& stats) {
   std::vector<Panel> panels;
   stats.side_by_side = poses_differ(map);
   if (stats.side_by_side)
@@ -146,14 +145,18 @@ ExportStats write_svg(const TopoMap& map, const std::string& path) {
   const double width = View::kMargin + panels.size() * (view.panel_width + View::kMargin);
   const double height = View::kTitle + View::kMargin / 2 + view.panel_height + View::kFooter;
 
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw io::IoError(path, "cannot open for writing");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\""
       << number(width) << "\" height=\"" << number(height) << "\" viewBox=\"0 0 " << number(width) << " "
       << number(height) << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (std::size_t i = 0; i < panels.size(); ++i) draw_panel(out, view, static_cast<int>(i), panels[i]);
   out << "</svg>\n";
-  if (!out.flush()) throw io::IoError(path, "write failed");
+  return out.str();
+}
+
+ExportStats write_svg(const TopoMap& map, const std::string& path) {
+  ExportStats stats;
+  io::write_file_atomically(path, svg_document(map, stats));
   return stats;
 }
 

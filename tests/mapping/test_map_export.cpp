@@ -1,6 +1,11 @@
 // Views and the geometry they draw: halfspace meshes, planes rebuilt under odometry poses, PLY and SVG
 // contents checked against the map.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
+#include <filesystem>
+#include <functional>
 
 #include <fstream>
 #include <sstream>
@@ -9,6 +14,7 @@
 #include "map_test_support.hpp"
 #include "mapping/map_export.hpp"
 #include "mapping/map_geometry_mesh.hpp"
+#include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {
@@ -178,6 +184,55 @@ TEST(MapExport, PolytopesThatCannotBeRebuiltAreCountedNotDrawn) {
   EXPECT_EQ(stats.polytopes_skipped, 1u);
   ASSERT_EQ(stats.skipped.size(), 1u);
   EXPECT_NE(stats.skipped[0].find("polytope 1"), std::string::npos) << stats.skipped[0];
+}
+
+/// While alive, files of this process cannot grow past `bytes` (RLIMIT_FSIZE, SIGXFSZ ignored): a write
+/// beyond fails with EFBIG, as on a full disk.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    getrlimit(RLIMIT_FSIZE, &saved_);
+    handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limited = saved_;
+    limited.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limited);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &saved_);
+    std::signal(SIGXFSZ, handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit saved_{};
+  void (*handler_)(int) = nullptr;
+};
+
+TEST(MapExport, AFailedWriteLeavesThePreviousViewByteIdentical) {
+  topomap::testing::TempDir dir;
+  const TopoMap map = testing::small_map();
+  const std::string previous = "the previous, good view\n";
+  const std::vector<std::pair<std::string, std::function<void(const std::string&)>>> writers = {
+      {"map.ply", [&](const std::string& path) { write_ply(map, path); }},
+      {"map.svg", [&](const std::string& path) { write_svg(map, path); }}};
+  for (const auto& [name, write] : writers) {
+    const std::string path = dir.write(name, previous);
+    std::string message;
+    {
+      const FileSizeLimit limit(512);  // both views of the small map are larger
+      message = topomap::testing::error_of<io::IoError>([&] { write(path); });
+    }
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_EQ(read_text(path), previous);
+  }
+  EXPECT_EQ(
+      std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()),
+      2)
+      << "no temporary file is left";
+  write_svg(map, dir.file("map.svg"));  // without the limit the same call succeeds
+  ExportStats stats;
+  EXPECT_EQ(read_text(dir.file("map.svg")), svg_document(map, stats));
 }
 
 }  // namespace
