@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tools/command_registry.hpp"
+#include "tools/option_checks.hpp"
 #include "tools/simulate/simulator.hpp"
 
 namespace {
@@ -23,6 +24,20 @@ void print_progress(std::size_t done, std::size_t total) {
   last_line = now;
   std::cout << (terminal ? "\r" : "") << "simulate: frame " << done << " of " << total
             << (terminal && done < total ? "" : "\n") << std::flush;
+}
+
+/// Counts and seeds: digits only (so that "1.5" or "1e3" is refused saying what was expected, not with
+/// CLI11's "Could not convert"), then topomap::tools::finite_in(lo, hi, unit).
+CLI::Validator whole_in(double lo, double hi, const std::string& unit = "") {
+  const CLI::Validator range = topomap::tools::finite_in(lo, hi, unit);
+  const std::string described = range.get_description();
+  return CLI::Validator(
+      [range, described](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "'" + text + "' is not a whole number; expected digits only, " + described;
+        return range(text);
+      },
+      described);
 }
 
 int run(const SimulationOptions& options) {
@@ -53,23 +68,32 @@ const bool registered = topomap::tools::register_command(
      "write a simulated KITTI-format sequence with ground truth (world, poses, drifting odometry)", 20,
      [](CLI::App& sub) {
        auto opt = std::make_shared<SimulationOptions>();
+       // Ranges (simulator.hpp, docs/simulator.md): frames far beyond KITTI 00's 4541 poses, seeds a double
+       // holds exactly, and surface spacings that keep the sample count in memory.
        sub.add_option("--out", opt->out_dir, "output folder (KITTI layout)")->required();
        sub.add_option("--frames", opt->frames, "number of frames (10 Hz)")
            ->capture_default_str()
-           ->check(CLI::PositiveNumber);
-       sub.add_option("--first", opt->first, "first frame of the trajectory to use")->capture_default_str();
+           ->check(whole_in(1, static_cast<double>(topomap::simulate::kMaxFrames), "frames"));
+       sub.add_option("--first", opt->first, "first frame of the trajectory to use")
+           ->capture_default_str()
+           ->check(whole_in(0, static_cast<double>(topomap::simulate::kMaxFrames), "frames"));
        sub.add_option("--trajectory", opt->trajectory_path,
                       "KITTI poses file (cam0 frame) or 'builtin' for the built-in loop; default: "
                       "../shared/data/kitti/poses/00.txt when present, else the built-in loop");
        sub.add_option("--lidar", opt->lidar, "sensor model")
            ->capture_default_str()
            ->check(CLI::IsMember({"vlp16", "hdl64"}));
-       sub.add_option("--seed", opt->seed, "random seed of world, noise and drift")->capture_default_str();
-       sub.add_option("--threads", opt->threads, "ray-casting threads (0: all cores)")->capture_default_str();
+       sub.add_option("--seed", opt->seed, "random seed of world, noise and drift")
+           ->capture_default_str()
+           ->check(whole_in(0, 1e15));
+       sub.add_option("--threads", opt->threads, "ray-casting threads (0: all cores)")
+           ->capture_default_str()
+           ->check(whole_in(0, topomap::simulate::kMaxThreads, "threads"));
        sub.add_option("--surface-spacing", opt->surface_spacing,
                       "spacing of world_surface.ply samples, metres")
            ->capture_default_str()
-           ->check(CLI::PositiveNumber);
+           ->check(topomap::tools::finite_in(topomap::simulate::kMinSurfaceSpacing,
+                                             topomap::simulate::kMaxSurfaceSpacing, "m"));
        return std::function<int()>([opt] { return run(*opt); });
      }});
 

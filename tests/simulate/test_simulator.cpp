@@ -2,10 +2,15 @@
 // for the same seed whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "io/cloud_file.hpp"
 #include "io/kitti_sequence.hpp"
@@ -204,6 +209,58 @@ TEST(Simulator, MissingTrajectoryFileIsAnErrorNamingIt) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/poses.txt"), std::string::npos) << e.what();
   }
+}
+
+/// The message of what simulate_sequence throws, or "" when it succeeds.
+std::string refusal(const SimulationOptions& options) {
+  try {
+    simulate_sequence(options);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Simulator, OptionsOutOfRangeAreRefusedBeforeAnythingIsWritten) {
+  const std::string dir = fresh_dir("ranges");
+  const std::vector<std::pair<std::function<void(SimulationOptions&)>, std::string>> cases = {
+      {[](SimulationOptions& o) { o.frames = 0; }, "--frames is 0; expected 1 to 100000"},
+      {[](SimulationOptions& o) { o.frames = kMaxFrames + 1; }, "--frames is 100001"},
+      {[](SimulationOptions& o) { o.first = std::numeric_limits<std::size_t>::max(); }, "--first is"},
+      {[](SimulationOptions& o) { o.threads = 100000; }, "--threads is 100000; expected 0 to 256"},
+      {[](SimulationOptions& o) { o.surface_spacing = std::nan(""); }, "--surface-spacing is nan m"},
+      {[](SimulationOptions& o) { o.surface_spacing = 0.0; }, "expected 0.05 to 10 m"},
+      {[](SimulationOptions& o) { o.out_dir = ""; }, "--out"},
+  };
+  for (const auto& [change, said] : cases) {
+    SimulationOptions options = loop_options(dir);
+    change(options);
+    const std::string message = refusal(options);
+    EXPECT_NE(message.find(said), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(dir)) << said;
+  }
+}
+
+TEST(Simulator, ATrajectoryTheRunWouldOverwriteIsRefused) {
+  const std::string dir = fresh_dir("overwrite");
+  fs::create_directories(dir);
+  const std::string text = "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 1 0 1 0 0 0 0 1 0\n";
+  for (const char* name : {"poses.txt", "poses_odometry.txt", "times.txt"}) {
+    std::ofstream(fs::path(dir) / name) << text;
+    SimulationOptions options = loop_options(dir);
+    options.frames = 2;
+    options.first = 0;
+    options.trajectory_path = (fs::path(dir) / "." / name).string();
+    const std::string message = refusal(options);
+    EXPECT_NE(message.find("--trajectory"), std::string::npos) << message;
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_EQ(file_bytes(fs::path(dir) / name), text);
+  }
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "velodyne")) << "nothing was written";
+  SimulationOptions options = loop_options(dir);
+  options.trajectory_path = dir;
+  EXPECT_NE(refusal(options).find("is a directory"), std::string::npos) << refusal(options);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "tools/simulate/trajectory.hpp"
 
@@ -77,6 +80,20 @@ TEST(KittiTrajectory, TooFewPosesIsAnErrorNamingTheFile) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("00.txt"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("4541"), std::string::npos) << e.what();
+  }
+}
+
+TEST(KittiTrajectory, AFirstFrameNearTheLargestCountDoesNotWrapAround) {
+  if (!std::filesystem::exists(kKitti00)) GTEST_SKIP() << kKitti00 << " not found (../shared absent)";
+  const std::size_t huge = std::numeric_limits<std::size_t>::max();
+  for (const auto& [first, frames] :
+       {std::pair<std::size_t, std::size_t>{huge, 1}, {1, huge}, {huge, huge}}) {
+    try {
+      kitti_trajectory(kKitti00, kitti00_calibration().T_cam0_velo, first, frames);
+      FAIL() << "expected an error for first " << first << ", frames " << frames;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("4541"), std::string::npos) << e.what();
+    }
   }
 }
 

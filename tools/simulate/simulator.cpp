@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/kitti_files.hpp"
 #include "tools/simulate/bvh.hpp"
 #include "tools/simulate/lidar.hpp"
@@ -22,14 +26,48 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// The files of out_dir a run replaces (the scans aside).
+const char* const kOutputFiles[] = {"calib.txt",          "times.txt",  "poses.txt",
+                                    "poses_odometry.txt", "world.json", "world_surface.ply"};
+
+/// Every check that needs no file read, made before anything is written; messages name the option.
+void check_options(const SimulationOptions& options) {
+  if (options.out_dir.empty()) throw std::invalid_argument("no output folder given (--out)");
+  const auto count = [](const char* option, std::size_t value, std::size_t low) {
+    if (value < low || value > kMaxFrames) {
+      throw std::invalid_argument(std::string(option) + " is " + std::to_string(value) + "; expected " +
+                                  std::to_string(low) + " to " + std::to_string(kMaxFrames) + " frames");
+    }
+  };
+  count("--frames", options.frames, 1);
+  count("--first", options.first, 0);
+  if (options.threads > kMaxThreads) {
+    throw std::invalid_argument("--threads is " + std::to_string(options.threads) + "; expected 0 to " +
+                                std::to_string(kMaxThreads));
+  }
+  if (!(options.surface_spacing >= kMinSurfaceSpacing && options.surface_spacing <= kMaxSurfaceSpacing)) {
+    std::ostringstream message;
+    message << "--surface-spacing is " << options.surface_spacing << " m; expected " << kMinSurfaceSpacing
+            << " to " << kMaxSurfaceSpacing << " m";
+    throw std::invalid_argument(message.str());
+  }
+  std::error_code error;
+  if (fs::exists(options.out_dir, error) && !fs::is_directory(options.out_dir, error)) {
+    throw std::invalid_argument("--out " + options.out_dir + " exists and is not a folder");
+  }
+  const std::string& trajectory = options.trajectory_path;
+  if (trajectory.empty() || trajectory == kBuiltinTrajectory) return;
+  io::require_regular_file(trajectory, "trajectory (--trajectory)");
+  std::vector<io::NamedPath> outputs;
+  for (const char* name : kOutputFiles)
+    outputs.push_back({std::string("--out folder's ") + name, (fs::path(options.out_dir) / name).string()});
+  io::require_distinct_paths({{"--trajectory", trajectory}}, outputs);
+}
+
 io::Poses load_trajectory(const SimulationOptions& options, const io::Calibration& calib,
                           const SimulationCallbacks& callbacks, std::string& source) {
-  if (options.frames == 0) throw std::invalid_argument("--frames must be at least 1");
   std::string path = options.trajectory_path;
   const bool builtin = path == kBuiltinTrajectory;
-  if (!builtin && !path.empty() && !fs::is_regular_file(path)) {
-    throw std::runtime_error(path + ": trajectory file not found");
-  }
   if (path.empty()) path = default_trajectory_path();
   if (!builtin && !path.empty()) {
     source = path;
@@ -77,7 +115,7 @@ Bvh world_mesh(const World& world) {
 
 SimulationSummary simulate_sequence(const SimulationOptions& options, const SimulationCallbacks& callbacks) {
   const auto start = std::chrono::steady_clock::now();
-  if (options.out_dir.empty()) throw std::invalid_argument("no output folder given (--out)");
+  check_options(options);
   const LidarModel lidar = LidarModel::by_name(options.lidar);
   const io::Calibration calib = kitti00_calibration();
   SimulationSummary summary;

@@ -15,6 +15,14 @@ namespace topomap::simulate {
 /// `SimulationOptions::trajectory_path` value that selects the built-in loop even when KITTI 00 is present.
 inline constexpr const char* kBuiltinTrajectory = "builtin";
 
+/// Largest number of frames, and largest first frame (100000 frames: 2.8 hours at 10 Hz).
+inline constexpr std::size_t kMaxFrames = 100000;
+/// Surface sample spacing, metres: the smallest gives 16 times the samples of the default 0.2 m (24 M for
+/// 500 frames); the largest still samples every obstacle face.
+inline constexpr double kMinSurfaceSpacing = 0.05, kMaxSurfaceSpacing = 10.0;
+/// Most ray-casting threads.
+inline constexpr unsigned kMaxThreads = 256;
+
 /// What to simulate and where to write it.
 struct SimulationOptions {
   std::string out_dir;
@@ -64,7 +72,9 @@ Bvh world_mesh(const World& world);
 /// Writes into options.out_dir (created if needed; old scans there are replaced):
 /// velodyne/NNNNNN.bin, calib.txt, times.txt, poses.txt (ground truth, cam0 frame), poses_odometry.txt
 /// (drifting odometry, cam0 frame), world.json and world_surface.ply. Deterministic for given options.
-/// Throws std::exception with a message naming the file on any failure.
+/// Throws std::exception with a message naming the file on any failure, and std::invalid_argument before
+/// anything is written when an option is out of its range (above), the trajectory file is one the run
+/// would overwrite, or out_dir is not a folder.
 SimulationSummary simulate_sequence(const SimulationOptions& options,
                                     const SimulationCallbacks& callbacks = {});
 

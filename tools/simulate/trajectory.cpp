@@ -43,9 +43,9 @@ std::string default_trajectory_path() {
 io::Poses kitti_trajectory(const std::string& path, const Eigen::Isometry3d& T_cam0_velo, std::size_t first,
                            std::size_t frames) {
   const io::Poses T_cam = io::read_kitti_poses(path);
-  if (first + frames > T_cam.size()) {
-    throw std::runtime_error(path + ": has " + std::to_string(T_cam.size()) + " poses, but frames " +
-                             std::to_string(first) + " to " + std::to_string(first + frames - 1) +
+  if (frames == 0 || first > T_cam.size() || frames > T_cam.size() - first) {  // no size_t wrap-around
+    throw std::runtime_error(path + ": has " + std::to_string(T_cam.size()) + " poses, but " +
+                             std::to_string(frames) + " frames from frame " + std::to_string(first) +
                              " were asked for (--first, --frames)");
   }
   const io::Poses T_lidar =
