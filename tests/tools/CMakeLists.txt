@@ -34,3 +34,9 @@ if(TARGET topomap_mapping)
 endif()
 
 topomap_add_test(test_option_checks SOURCES test_option_checks.cpp LIBS CLI11::CLI11)
+
+# export, query and simulate given bad input: clear refusals, no signal, no hang, no file lost.
+if(TARGET topomap_mapping)
+  topomap_add_test(test_cli_trust SOURCES test_cli_trust.cpp LIBS topomap_mapping)
+  add_dependencies(test_cli_trust topomap)
+endif()
