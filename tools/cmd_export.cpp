@@ -132,6 +132,7 @@ std::string render_png(const std::string& svg, const std::string& png) {
       }
     }
   }
+  Pipes::close_end(in[1]);  // a renderer still reading its input now sees the end of it
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
