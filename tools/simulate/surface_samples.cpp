@@ -1,5 +1,7 @@
 #include "tools/simulate/surface_samples.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -80,8 +82,7 @@ SurfaceSamples sample_surface(const World& world, const io::Poses& T_world_lidar
 }
 
 void write_surface_ply(const std::string& path, const SurfaceSamples& samples) {
-  std::ofstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path + ": cannot open for writing");
+  std::ostringstream file;  // written whole, atomically, at the end
   std::ostringstream header;
   header << "ply\nformat binary_little_endian 1.0\n"
          << "comment topomap simulate: world surface samples, world frame = lidar frame of the first pose\n"
@@ -101,7 +102,7 @@ void write_surface_ply(const std::string& path, const SurfaceSamples& samples) {
     record[12] = static_cast<char>(samples.labels[i]);
     file.write(record.data(), static_cast<std::streamsize>(record.size()));
   }
-  if (!file) throw std::runtime_error(path + ": write failed");
+  io::write_file_atomically(path, file.str());
 }
 
 }  // namespace topomap::simulate

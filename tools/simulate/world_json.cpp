@@ -1,5 +1,7 @@
 #include "tools/simulate/world_json.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -122,10 +124,7 @@ void write_world_json(const std::string& path, const World& world, const Sequenc
         {"kitti_segments", d.drift_figures.segments}}},
       {"ground", ground_json(world.ground)},
       {"objects", objects_json(world)}};
-  std::ofstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot open for writing");
-  file << doc.dump(1) << "\n";
-  if (!file) throw std::runtime_error(path + ": write failed");
+  io::write_file_atomically(path, doc.dump(1) + "\n");
 }
 
 }  // namespace topomap::simulate
