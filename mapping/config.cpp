@@ -2,28 +2,88 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
 #include <functional>
+#include <locale>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace topomap::mapping {
 
 namespace {
 
-/// One table of (key, reader, writer) keeps load_config and to_yaml from drifting apart.
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << value;
+  return out.str();
+}
+
+/// One table of (key, reader, writer, range check) keeps load_config, to_yaml and validate from drifting
+/// apart. `check` returns "" or what is wrong, in the user's terms ("must be ...; found ...").
 struct Field {
   std::function<void(MappingConfig&, const YAML::Node&)> read;
   std::function<void(const MappingConfig&, YAML::Emitter&)> write;
+  std::function<std::string(const MappingConfig&)> check;
 };
 
-template <typename T>
-Field scalar(T MappingConfig::*member) {
-  return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<T>(); },
-          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; }};
+/// The check of a real number: finite and in [lo, hi] (with an open end where asked).
+std::string real_check(double value, double lo, double hi, const std::string& unit, bool lo_open = false,
+                       bool hi_open = false) {
+  const bool ok =
+      std::isfinite(value) && (lo_open ? value > lo : value >= lo) && (hi_open ? value < hi : value <= hi);
+  if (ok) return "";
+  return "must be a finite number in " + std::string(lo_open ? "(" : "[") + number_text(lo) + ", " +
+         number_text(hi) + (hi_open ? ")" : "]") + (unit.empty() ? "" : " " + unit) + "; found " +
+         number_text(value);
 }
 
-Field vector3(Eigen::Vector3d MappingConfig::*member) {
+Field real(double MappingConfig::*member, double lo, double hi, const std::string& unit, bool lo_open = false,
+           bool hi_open = false) {
+  return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<double>(); },
+          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; },
+          [=](const MappingConfig& c) { return real_check(c.*member, lo, hi, unit, lo_open, hi_open); }};
+}
+
+Field integer(int MappingConfig::*member, int lo, int hi) {
+  return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<int>(); },
+          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; },
+          [=](const MappingConfig& c) -> std::string {
+            const int v = c.*member;
+            if (v >= lo && v <= hi) return "";
+            return "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]; found " +
+                   std::to_string(v);
+          }};
+}
+
+Field flag(bool MappingConfig::*member) {
+  return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<bool>(); },
+          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; },
+          [](const MappingConfig&) { return std::string(); }};
+}
+
+Field choice(std::string MappingConfig::*member, std::vector<std::string> options) {
+  return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<std::string>(); },
+          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; },
+          [member, options](const MappingConfig& c) -> std::string {
+            std::string list;
+            for (const auto& o : options) {
+              if (c.*member == o) return "";
+              list += (list.empty() ? "" : " | ") + o;
+            }
+            return "must be one of " + list + "; found '" + c.*member + "'";
+          }};
+}
+
+/// Each coordinate of a box corner in [lo, hi] metres (lidar frame); one end open, so that the box
+/// contains the sensor.
+Field corner(Eigen::Vector3d MappingConfig::*member, double lo, double hi, bool lo_open, bool hi_open) {
   return {[member](MappingConfig& c, const YAML::Node& n) {
             if (!n.IsSequence() || n.size() != 3) throw std::invalid_argument("expected a list of 3 numbers");
             for (int k = 0; k < 3; ++k) (c.*member)(k) = n[static_cast<std::size_t>(k)].as<double>();
@@ -31,110 +91,164 @@ Field vector3(Eigen::Vector3d MappingConfig::*member) {
           [member](const MappingConfig& c, YAML::Emitter& e) {
             e << YAML::Flow << YAML::BeginSeq << (c.*member).x() << (c.*member).y() << (c.*member).z()
               << YAML::EndSeq;
+          },
+          [=](const MappingConfig& c) -> std::string {
+            for (int k = 0; k < 3; ++k) {
+              const std::string why = real_check((c.*member)(k), lo, hi, "m", lo_open, hi_open);
+              if (!why.empty()) return std::string("xyz").substr(static_cast<std::size_t>(k), 1) + " " + why;
+            }
+            return "";
           }};
 }
 
+using M = MappingConfig;
+constexpr double kLongest = 1000.0;  // metres: no lidar measures farther; larger boxes overflow nothing but
+                                     // are typos
+
 const std::map<std::string, Field>& fields() {
   static const std::map<std::string, Field> table = {
-      {"voxel_size", scalar(&MappingConfig::voxel_size)},
-      {"box_min", vector3(&MappingConfig::box_min)},
-      {"box_max", vector3(&MappingConfig::box_max)},
-      {"exit_margin", scalar(&MappingConfig::exit_margin)},
-      {"robot_radius", scalar(&MappingConfig::robot_radius)},
-      {"min_point_range", scalar(&MappingConfig::min_point_range)},
-      {"max_point_range", scalar(&MappingConfig::max_point_range)},
-      {"neighbour_keyframes", scalar(&MappingConfig::neighbour_keyframes)},
-      {"polytope_mode", scalar(&MappingConfig::polytope_mode)},
-      {"polytope_radius_factor", scalar(&MappingConfig::polytope_radius_factor)},
-      {"registration", scalar(&MappingConfig::registration)},
-      {"odometry_voxel_size", scalar(&MappingConfig::odometry_voxel_size)},
-      {"loop_closure", scalar(&MappingConfig::loop_closure)},
-      {"loop_search_radius", scalar(&MappingConfig::loop_search_radius)},
-      {"loop_drift_fraction", scalar(&MappingConfig::loop_drift_fraction)},
-      {"loop_min_match_score", scalar(&MappingConfig::loop_min_match_score)},
-      {"loop_min_keyframe_gap", scalar(&MappingConfig::loop_min_keyframe_gap)},
-      {"loop_max_candidates", scalar(&MappingConfig::loop_max_candidates)},
-      {"loop_max_fitness", scalar(&MappingConfig::loop_max_fitness)},
-      {"loop_max_correspondence", scalar(&MappingConfig::loop_max_correspondence)},
-      {"loop_loss", scalar(&MappingConfig::loop_loss)},
-      {"loop_loss_scale", scalar(&MappingConfig::loop_loss_scale)},
-      {"loop_reject_chi2", scalar(&MappingConfig::loop_reject_chi2)},
-      {"odometry_sigma_translation", scalar(&MappingConfig::odometry_sigma_translation)},
-      {"odometry_sigma_rotation", scalar(&MappingConfig::odometry_sigma_rotation)},
-      {"loop_sigma_translation", scalar(&MappingConfig::loop_sigma_translation)},
-      {"loop_sigma_rotation", scalar(&MappingConfig::loop_sigma_rotation)},
-      {"solver_max_iterations", scalar(&MappingConfig::solver_max_iterations)},
-      {"solver_threads", scalar(&MappingConfig::solver_threads)},
-      {"connectivity_min_depth", scalar(&MappingConfig::connectivity_min_depth)},
+      {"voxel_size", real(&M::voxel_size, 0.01, 10.0, "m")},
+      {"box_min", corner(&M::box_min, -kLongest, 0.0, false, true)},
+      {"box_max", corner(&M::box_max, 0.0, kLongest, true, false)},
+      {"exit_margin", real(&M::exit_margin, 0.0, 100.0, "m")},
+      {"robot_radius", real(&M::robot_radius, 0.0, 10.0, "m")},
+      {"min_point_range", real(&M::min_point_range, 0.0, 100.0, "m")},
+      {"max_point_range", real(&M::max_point_range, 0.1, 10000.0, "m")},
+      {"neighbour_keyframes", integer(&M::neighbour_keyframes, 0, 100)},
+      {"polytope_mode", choice(&M::polytope_mode, {"paper", "large"})},
+      {"polytope_radius_factor", real(&M::polytope_radius_factor, 0.5, 100.0, "", true)},
+      {"keyframe_min_points", integer(&M::keyframe_min_points, 0, 10000000)},
+      {"keyframe_min_azimuth_coverage", real(&M::keyframe_min_azimuth_coverage, 0.0, 1.0, "")},
+      {"registration", choice(&M::registration, {"gicp", "icp"})},
+      {"odometry_voxel_size", real(&M::odometry_voxel_size, 0.01, 10.0, "m")},
+      {"loop_closure", flag(&M::loop_closure)},
+      {"loop_search_radius", real(&M::loop_search_radius, 0.1, kLongest, "m")},
+      {"loop_drift_fraction", real(&M::loop_drift_fraction, 0.0, 1.0, "", false, true)},
+      {"loop_min_match_score", real(&M::loop_min_match_score, 0.0, 1.0, "", true)},
+      {"loop_min_keyframe_gap", integer(&M::loop_min_keyframe_gap, 1, 1000000)},
+      {"loop_max_candidates", integer(&M::loop_max_candidates, 1, 100)},
+      {"loop_max_fitness", real(&M::loop_max_fitness, 0.0, 100.0, "m^2", true)},
+      {"loop_max_correspondence", real(&M::loop_max_correspondence, 0.0, 100.0, "m", true)},
+      {"loop_loss", choice(&M::loop_loss, {"cauchy", "huber", "none"})},
+      {"loop_loss_scale", real(&M::loop_loss_scale, 0.0, 1e6, "", true)},
+      {"loop_reject_chi2", real(&M::loop_reject_chi2, 0.0, 1e12, "")},
+      {"odometry_sigma_translation", real(&M::odometry_sigma_translation, 1e-6, 100.0, "m")},
+      {"odometry_sigma_rotation", real(&M::odometry_sigma_rotation, 1e-6, 3.15, "rad")},
+      {"loop_sigma_translation", real(&M::loop_sigma_translation, 1e-6, 100.0, "m")},
+      {"loop_sigma_rotation", real(&M::loop_sigma_rotation, 1e-6, 3.15, "rad")},
+      {"solver_max_iterations", integer(&M::solver_max_iterations, 1, 10000)},
+      {"solver_threads", integer(&M::solver_threads, 1, 256)},
+      {"connectivity_min_depth", real(&M::connectivity_min_depth, 0.0, 10.0, "m")},
   };
   return table;
 }
 
-void require(bool ok, const char* field, const char* rule) {
-  if (!ok) throw std::invalid_argument(std::string("configuration: ") + field + " " + rule);
+/// A rule between keys, blamed on `key` (the one a user would change).
+struct CrossCheck {
+  const char* key;
+  const char* other;
+  std::function<std::string(const MappingConfig&)> check;
+};
+
+const std::vector<CrossCheck>& cross_checks() {
+  static const std::vector<CrossCheck> table = {
+      {"max_point_range", "min_point_range",
+       [](const M& c) -> std::string {
+         if (c.max_point_range > c.min_point_range) return "";
+         return "must exceed min_point_range (" + number_text(c.min_point_range) + " m); found " +
+                number_text(c.max_point_range) + " m";
+       }},
+      // The generator keeps every plane robot_radius away from the sensor: a box face nearer than that
+      // leaves no polytope at all.
+      {"robot_radius", "box_min",
+       [](const M& c) -> std::string {
+         const double room = std::min((-c.box_min).minCoeff(), c.box_max.minCoeff());
+         if (c.robot_radius < room) return "";
+         return "must be less than the distance from the sensor to the nearest box face (" +
+                number_text(room) + " m); found " + number_text(c.robot_radius) + " m";
+       }},
+      // Points nearer than min_point_range are ignored: were the whole box nearer, the polytope would be
+      // the box, drawn on no point at all.
+      {"min_point_range", "box_min",
+       [](const M& c) -> std::string {
+         const double room = std::min((-c.box_min).minCoeff(), c.box_max.minCoeff());
+         if (c.min_point_range < room) return "";
+         return "must be less than the distance from the sensor to the nearest box face (" +
+                number_text(room) + " m); found " + number_text(c.min_point_range) + " m";
+       }},
+  };
+  return table;
+}
+
+/// The first problem of `config` as (key, message), or an empty key.
+std::pair<std::string, std::string> first_problem(const MappingConfig& config) {
+  for (const auto& [key, field] : fields()) {
+    const std::string why = field.check(config);
+    if (!why.empty()) return {key, why};
+  }
+  for (const auto& rule : cross_checks()) {
+    const std::string why = rule.check(config);
+    if (!why.empty()) return {rule.key, why};
+  }
+  return {"", ""};
+}
+
+/// "FILE:LINE: " (or "FILE: " when the YAML library gives no place).
+std::string place(const std::string& path, const YAML::Mark& mark) {
+  if (mark.is_null() || mark.line < 0) return path + ": ";
+  return path + ":" + std::to_string(mark.line + 1) + ": ";
+}
+
+YAML::Node parse_file(const std::string& path) {
+  try {
+    io::require_regular_file(path, "configuration");
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(e.what());
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open the configuration: " + std::strerror(errno));
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(place(path, e.mark) + "not valid YAML: " + e.msg);
+  }
 }
 
 }  // namespace
 
 void MappingConfig::validate() const {
-  require(voxel_size > 0.0, "voxel_size", "must be > 0 m");
-  require((box_max - box_min).minCoeff() > 0.0, "box_max", "must exceed box_min on every axis");
-  require(box_min.maxCoeff() < 0.0 && box_max.minCoeff() > 0.0, "box_min/box_max", "must contain the sensor");
-  require(exit_margin >= 0.0, "exit_margin", "must be >= 0 m");
-  require(robot_radius >= 0.0, "robot_radius", "must be >= 0 m");
-  require(min_point_range >= 0.0 && max_point_range > min_point_range, "max_point_range",
-          "must exceed min_point_range >= 0");
-  require(neighbour_keyframes >= 0, "neighbour_keyframes", "must be >= 0");
-  require(polytope_mode == "paper" || polytope_mode == "large", "polytope_mode", "must be paper or large");
-  require(polytope_radius_factor > 0.5, "polytope_radius_factor", "must exceed 0.5");
-  require(registration == "gicp" || registration == "icp", "registration", "must be gicp or icp");
-  require(odometry_voxel_size > 0.0, "odometry_voxel_size", "must be > 0 m");
-  require(loop_search_radius > 0.0, "loop_search_radius", "must be > 0 m");
-  require(loop_drift_fraction >= 0.0 && loop_drift_fraction < 1.0, "loop_drift_fraction",
-          "must be in [0, 1)");
-  require(loop_min_match_score > 0.0 && loop_min_match_score <= 1.0, "loop_min_match_score",
-          "must be in (0, 1]");
-  require(loop_min_keyframe_gap >= 1, "loop_min_keyframe_gap", "must be >= 1");
-  require(loop_max_candidates >= 1, "loop_max_candidates", "must be >= 1");
-  require(loop_max_fitness > 0.0, "loop_max_fitness", "must be > 0 m^2");
-  require(loop_max_correspondence > 0.0, "loop_max_correspondence", "must be > 0 m");
-  require(loop_loss == "cauchy" || loop_loss == "huber" || loop_loss == "none", "loop_loss",
-          "must be cauchy, huber or none");
-  require(loop_loss_scale > 0.0, "loop_loss_scale", "must be > 0");
-  require(loop_reject_chi2 >= 0.0, "loop_reject_chi2", "must be >= 0");
-  require(odometry_sigma_translation > 0.0 && odometry_sigma_rotation > 0.0, "odometry_sigma_*",
-          "must be > 0");
-  require(loop_sigma_translation > 0.0 && loop_sigma_rotation > 0.0, "loop_sigma_*", "must be > 0");
-  require(solver_max_iterations >= 1, "solver_max_iterations", "must be >= 1");
-  require(solver_threads >= 1, "solver_threads", "must be >= 1");
-  require(connectivity_min_depth >= 0.0, "connectivity_min_depth", "must be >= 0 m");
+  const auto [key, why] = first_problem(*this);
+  if (!key.empty()) throw std::invalid_argument("configuration: " + key + " " + why);
 }
 
 MappingConfig load_config(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+  const YAML::Node root = parse_file(path);
   MappingConfig config;
   if (root.IsNull()) return config;
-  if (!root.IsMap()) throw std::invalid_argument(path + ": expected a map of key: value");
+  if (!root.IsMap()) throw std::invalid_argument(place(path, root.Mark()) + "expected a map of key: value");
+  std::map<std::string, std::string> where_of;  // key -> "FILE:LINE: "
   for (const auto& item : root) {
-    const std::string key = item.first.as<std::string>();
+    const std::string where = place(path, item.first.Mark());
+    if (!item.first.IsScalar()) throw std::invalid_argument(where + "a key must be a plain name");
+    const std::string key = item.first.Scalar();
     const auto field = fields().find(key);
-    const std::string where = path + ":" + std::to_string(item.first.Mark().line + 1) + ": ";
     if (field == fields().end()) throw std::invalid_argument(where + "unknown key '" + key + "'");
+    if (!where_of.emplace(key, where).second)
+      throw std::invalid_argument(where + "'" + key + "' given twice (first at " +
+                                  where_of[key].substr(0, where_of[key].size() - 2) + ")");
     try {
       field->second.read(config, item.second);
     } catch (const std::exception& e) {
       throw std::invalid_argument(where + "bad value for '" + key + "': " + e.what());
     }
+    const std::string why = field->second.check(config);
+    if (!why.empty()) throw std::invalid_argument(where + key + " " + why);
   }
-  try {
-    config.validate();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(path + ": " + e.what());
+  for (const auto& rule : cross_checks()) {
+    const std::string why = rule.check(config);
+    if (why.empty()) continue;
+    const auto at = where_of.count(rule.key) ? where_of.find(rule.key) : where_of.find(rule.other);
+    throw std::invalid_argument((at != where_of.end() ? at->second : path + ": ") + rule.key + " " + why);
   }
   return config;
 }

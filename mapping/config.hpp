@@ -22,6 +22,13 @@ struct MappingConfig {
   /// Sphere-flip radius over the largest point distance. 3.5 measured best on lidar scans (KITTI: 425
   /// against 304 m^3 at 1.5, docs/benchmarks.md); polytope/'s own default of 1.5 suits the synthetic scenes.
   double polytope_radius_factor = 3.5;
+  /// A keyframe needs a scan that observed its surroundings (polytope/observation.hpp): at least this many
+  /// finite points farther than max(0.05 m, min_point_range) from the sensor, spread over at least this
+  /// fraction of the 36 azimuth sectors. Where a scan holds no point the polytope runs out to the box:
+  /// space never measured. The defaults suit a 16-beam lidar (a VLP-16 turn gives about 28,000 points);
+  /// a forward-looking sensor needs a smaller coverage. Frames that fail the rule are skipped and counted.
+  int keyframe_min_points = 1000;
+  double keyframe_min_azimuth_coverage = 0.5;
 
   // Odometry from registration when the sequence has no poses
   std::string registration = "gicp";  ///< gicp | icp
@@ -54,11 +61,14 @@ struct MappingConfig {
   int solver_threads = 1;
   double connectivity_min_depth = 0.05;  ///< overlap depth for an edge between polytopes, m
 
-  /// Throws std::invalid_argument naming the first invalid field.
+  /// Throws std::invalid_argument naming the first invalid key and its valid range ("configuration:
+  /// exit_margin must be a finite number in [0, 100] m; found inf"). Every key has a closed range
+  /// (docs/formats.md, "Configuration"); NaN and Inf are refused everywhere.
   void validate() const;
 };
 
-/// Reads a YAML file; unknown keys and wrong types are errors that name the file and the key.
+/// Reads a YAML file. An unreadable file, a syntax error, an unknown or repeated key, a wrong type and a
+/// value out of its range are errors (std::invalid_argument) that name the file, the line and the key.
 /// Keys missing from the file keep their defaults.
 MappingConfig load_config(const std::string& path);
 /// The configuration as YAML text (every key), as written next to a map.

@@ -57,22 +57,27 @@ TopoMap placed_by_truth(const TopoMap& map, const io::Poses& truth) {
   return copy;
 }
 
-std::size_t points_inside(const TopoMap& map, const io::Poses& truth,
-                          const std::vector<Eigen::Vector3d>& surface, double depth) {
-  if (map.keyframes.empty()) return 0;
+std::optional<std::size_t> points_inside(const TopoMap& map, const io::Poses& truth,
+                                         const std::vector<Eigen::Vector3d>& surface, double depth,
+                                         const StopRequested& stop) {
+  const auto stopped = [&stop] { return stop && stop(); };
+  if (map.keyframes.empty()) return std::size_t{0};
   // The map's world is the estimate's; bring the surface into it once.
   const Eigen::Isometry3d T_estimate_truth = alignment(map, truth, PoseSet::optimised).inverse();
   constexpr double kCell = 4.0;  // metres; a polytope's box spans a few cells
   std::unordered_map<Eigen::Vector3i, std::vector<std::uint32_t>, CellHash> grid;
   std::vector<Eigen::Vector3d> points;
   points.reserve(surface.size());
+  constexpr std::size_t kStopCheckEvery = 65536;  // samples between two looks at `stop`
   for (const auto& s : surface) {
+    if (points.size() % kStopCheckEvery == 0 && stopped()) return std::nullopt;
     points.push_back(T_estimate_truth * s);
     const Eigen::Vector3i c = (points.back() / kCell).array().floor().cast<int>();
     grid[c].push_back(static_cast<std::uint32_t>(points.size() - 1));
   }
   std::vector<char> inside(points.size(), 0);
   for (const auto& polytope : map.polytopes) {
+    if (stopped()) return std::nullopt;
     const Eigen::Vector3i lo = (polytope.aabb_min / kCell).array().floor().cast<int>();
     const Eigen::Vector3i hi = (polytope.aabb_max / kCell).array().floor().cast<int>();
     for (int x = lo.x(); x <= hi.x(); ++x)

@@ -1,13 +1,17 @@
 #include "mapping/keyframe_manager.hpp"
 
 #include <chrono>
+#include <new>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "mapping/connectivity.hpp"
 #include "mapping/loop_closure.hpp"
 #include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
 #include "mapping/voxel_filter.hpp"
+#include "polytope/observation.hpp"
 #include "posegraph/pose_graph.hpp"
 #include "posegraph/solver.hpp"
 
@@ -34,6 +38,16 @@ posegraph::RobustLoss loop_loss(const MappingConfig& config) {
   return posegraph::RobustLoss::none();
 }
 }  // namespace
+
+std::string why_unobserved(const std::vector<Eigen::Vector3d>& scan_local, const MappingConfig& config) {
+  polytope::ObservationRule rule;
+  rule.min_points = static_cast<std::size_t>(std::max(0, config.keyframe_min_points));
+  rule.min_azimuth_coverage = config.keyframe_min_azimuth_coverage;
+  // Points the polytope never sees (vehicle returns nearer than min_point_range) observe nothing either.
+  rule.near_range_m = std::max(rule.near_range_m, config.min_point_range);
+  return polytope::why_unobserved(polytope::observe(scan_local, Eigen::Vector3d::Zero(), rule.near_range_m),
+                                  rule);
+}
 
 KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log)
     : config_(config), log_(std::move(log)), graph_(std::make_unique<posegraph::PoseGraph>()) {
@@ -73,6 +87,14 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
                                     const std::vector<Eigen::Vector3d>& scan_local,
                                     const Eigen::Isometry3d& T_odom_lidar,
                                     const Eigen::Isometry3d& T_world_lidar) {
+  const std::string unobserved = why_unobserved(scan_local, config_);
+  if (!unobserved.empty()) {
+    ++stats_.keyframes_unobserved;
+    ++stats_.skipped["keyframe scan observed too little"];
+    if (log_ && stats_.keyframes_unobserved <= 5)
+      log_("frame " + std::to_string(frame_index) + ": no keyframe: " + unobserved);
+    return;
+  }
   Keyframe kf;
   kf.id = static_cast<KeyframeId>(map_.keyframes.size());
   kf.frame_index = frame_index;
@@ -86,7 +108,16 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
   const auto start = Clock::now();
   MapPolytope polytope;
   PolytopeFailure failure;
-  const bool made = make_polytope(map_, map_.keyframes.back().id, scan_local, config_, polytope, failure);
+  bool made = false;
+  try {
+    made = make_polytope(map_, map_.keyframes.back().id, scan_local, config_, polytope, failure);
+  } catch (const std::bad_alloc&) {
+    // One oversized scan costs its keyframe, not the run (the keyframe is dropped below).
+    failure.reason =
+        "out of memory generating the polytope of " + std::to_string(scan_local.size()) + " points";
+  } catch (const std::length_error& e) {
+    failure.reason = std::string("polytope too large to generate: ") + e.what();
+  }
   stats_.polytope_seconds += seconds_since(start);
   if (!made) {
     // Drop the keyframe: the next frame tries again; the odometry chain stays intact.
@@ -116,7 +147,12 @@ bool KeyframeManager::close_loops(KeyframeId current) {
   for (KeyframeId old : loop_candidates(map_, current, config_)) {
     const auto start = Clock::now();
     double fitness = 0.0;
-    const auto loop = verify_loop(map_, old, current, config_, &fitness);
+    std::optional<LoopClosure> loop;
+    try {
+      loop = verify_loop(map_, old, current, config_, &fitness);
+    } catch (const std::bad_alloc&) {
+      ++stats_.skipped["loop verification out of memory"];  // a candidate lost, the map unchanged
+    }
     stats_.registration_seconds += seconds_since(start);
     if (!loop) {
       ++stats_.loops_rejected;

@@ -26,10 +26,16 @@ struct MappingStats {
   std::size_t loops_rejected_by_solve = 0;  ///< accepted loops the last solve left out as outliers
   double solve_seconds = 0.0, polytope_seconds = 0.0, registration_seconds = 0.0;
   std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
+  std::size_t keyframes_unobserved = 0;        ///< keyframes dropped because the scan observed too little
   std::size_t deformation_points_inside = 0;   ///< see ReprojectStats, before repair
   std::size_t polytopes_repaired = 0;          ///< regenerated after a deformation left points inside
   std::map<std::string, std::size_t> skipped;  ///< reason -> count
 };
+
+/// "" when `scan_local` (lidar frame, metres) observed enough of the sensor's surroundings to make a
+/// keyframe under `config` (keyframe_min_points, keyframe_min_azimuth_coverage; points nearer than
+/// max(0.05 m, min_point_range) do not count); otherwise why not, in the user's terms. Linear in the points.
+std::string why_unobserved(const std::vector<Eigen::Vector3d>& scan_local, const MappingConfig& config);
 
 class KeyframeManager {
  public:
@@ -38,7 +44,9 @@ class KeyframeManager {
   ~KeyframeManager();
 
   /// Processes one frame: `scan_local` in the lidar frame (metres), `T_odom_lidar` its odometry pose,
-  /// `frame_index` and `time` (s) as in the sequence.
+  /// `frame_index` and `time` (s) as in the sequence. A frame that needs a keyframe but whose scan
+  /// observed too little (why_unobserved) makes none: counted in keyframes_unobserved, the next frame
+  /// tries again. So no polytope claims space its scan never measured.
   void add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                  const Eigen::Isometry3d& T_odom_lidar);
 

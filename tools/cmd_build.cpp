@@ -1,69 +1,67 @@
 // `topomap build SEQUENCE_DIR --out OUT_DIR`: replays a KITTI-format sequence and builds the map.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 
-#include "io/cloud_file.hpp"
-#include "io/error.hpp"
 #include "io/kitti_sequence.hpp"
-#include "io/trajectory_file.hpp"
 #include "mapping/config.hpp"
-#include "mapping/evaluation.hpp"
 #include "mapping/keyframe_manager.hpp"
-#include "mapping/map_file.hpp"
 #include "mapping/scan_odometry.hpp"
+#include "tools/build_frames.hpp"
+#include "tools/build_outputs.hpp"
+#include "tools/build_signals.hpp"
 #include "tools/command_registry.hpp"
-#include "tools/progress.hpp"
 
 namespace fs = std::filesystem;
 
 namespace topomap::tools {
 namespace {
 
+constexpr std::size_t kUnset = std::numeric_limits<std::size_t>::max();
+constexpr int kInterruptedExit = 130;  // 128 + SIGINT, as a shell reports a job ended by Ctrl-C
+
 struct BuildOptions {
   std::string sequence, out, poses, config;
-  std::size_t first = 0, last = std::numeric_limits<std::size_t>::max();
+  std::size_t first = 0, last = kUnset;
   bool quiet = false;
 };
 
-std::atomic<bool> g_interrupted{false};
-void on_signal(int) {
-  g_interrupted = true;
+/// The frame range [first, last] the options select; throws std::invalid_argument when it is empty or
+/// outside the sequence, saying how many frames the sequence has.
+std::pair<std::size_t, std::size_t> frame_range(const BuildOptions& opt, const io::KittiSequence& sequence) {
+  const std::size_t n = sequence.size();
+  const std::string has =
+      opt.sequence + " has " + std::to_string(n) + " frames (0.." + std::to_string(n - 1) + ")";
+  if (opt.first >= n) throw std::invalid_argument("--first " + std::to_string(opt.first) + ": " + has);
+  if (opt.last != kUnset && opt.last >= n)
+    throw std::invalid_argument("--last " + std::to_string(opt.last) + ": " + has);
+  const std::size_t last = opt.last == kUnset ? n - 1 : opt.last;
+  if (opt.first > last)
+    throw std::invalid_argument("--first " + std::to_string(opt.first) + " is after --last " +
+                                std::to_string(last) + " (" + has + ")");
+  return {opt.first, last};
 }
 
-/// Per-frame poses after optimisation: each frame follows the correction of the last keyframe before it.
-io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<std::size_t>& frames,
-                                const io::Poses& T_odom) {
-  io::Poses out;
-  std::size_t k = 0;
-  Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) {
-      T_world_odom = map.keyframes[k].T_world_keyframe * map.keyframes[k].T_world_keyframe_odometry.inverse();
-      ++k;
-    }
-    out.push_back(T_world_odom * T_odom[i]);
-  }
-  return out;
-}
-
-void write_trajectory(const std::string& stem, const std::vector<double>& times, const io::Poses& poses,
-                      const std::optional<io::Calibration>& calib) {
-  io::write_tum_trajectory(stem + "_tum.txt", times, poses);
-  // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
-  io::write_kitti_poses(stem + "_kitti.txt",
-                        calib ? io::lidar_to_camera_poses(poses, calib->T_cam0_velo) : poses);
+/// Why a run that made no polytope failed, with the counts and the first reason.
+std::string nothing_made(const BuildOptions& opt, const FrameRun& run, const mapping::MappingStats& stats,
+                         const std::string& first_event) {
+  std::string why = "no polytope was made from " + opt.sequence + ": " + std::to_string(run.frames.size()) +
+                    " frames used, " + std::to_string(run.unreadable) + " unreadable, " +
+                    std::to_string(run.unobserved) + " observed too little, " +
+                    std::to_string(run.out_of_memory) + " too large for memory; " +
+                    std::to_string(stats.polytope_failures) + " polytope generations failed";
+  if (!first_event.empty())
+    why += "; first: " + first_event;
+  else if (!run.first_skip.empty())
+    why += "; first: " + run.first_skip;
+  return why + ". Nothing was written; the previous outputs in " + opt.out + " are unchanged";
 }
 
 int run(const BuildOptions& opt) {
+  install_stop_handlers();  // a signal from here on stops the run at the next check
   const mapping::MappingConfig config =
       opt.config.empty() ? mapping::MappingConfig() : mapping::load_config(opt.config);
   io::SequenceOptions seq_options;
@@ -75,121 +73,62 @@ int run(const BuildOptions& opt) {
   if (!opt.poses.empty() && fs::exists(fs::path(opt.sequence) / "poses.txt")) truth.emplace(opt.sequence);
   if (!sequence.has_poses())
     std::cerr << "note: no poses: odometry from " << config.registration << " registration\n";
+  const auto [first, last] = frame_range(opt, sequence);
+  const BuildOutputs outputs = output_paths(opt.out);
+  prepare_output_folder(outputs);
 
-  const std::size_t first = std::min(opt.first, sequence.size());
-  const std::size_t last = std::min(opt.last, sequence.size() - 1);
-  if (first > last) throw std::invalid_argument("--first " + std::to_string(first) + " is after --last");
-  fs::create_directories(opt.out);
-
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::vector<std::string> events;
+  std::string first_event;
   mapping::KeyframeManager manager(config, [&](const std::string& line) {
-    events.push_back(line);
+    if (first_event.empty()) first_event = line;
     if (!opt.quiet) std::cerr << "\n" << line << "\n";
   });
   mapping::ScanOdometry scan_odometry(config);
-  std::vector<std::size_t> frames;
-  std::vector<double> times;
-  io::Poses T_odom;
-  Progress progress(last - first + 1, opt.quiet);
-  std::size_t unreadable = 0;
-  std::size_t i = first;  // after the loop: the first frame not looked at
-  for (; i <= last && !g_interrupted; ++i) {
-    io::Frame frame;
-    try {
-      frame = sequence.read(i);
-    } catch (const io::IoError& e) {
-      // One bad scan in a long sequence costs that frame, not the run: counted and reported.
-      ++unreadable;
-      std::cerr << "\nskipped frame: " << e.what() << "\n";
-      continue;
-    }
-    const Eigen::Isometry3d T =
-        frame.T_world_lidar ? *frame.T_world_lidar : scan_odometry.add(frame.cloud.points);
-    manager.add_frame(i, frame.time, frame.cloud.points, T);
-    frames.push_back(i);
-    times.push_back(frame.time);
-    T_odom.push_back(T);
-    const auto& map = manager.map();
-    progress.update(i - first + 1, map.keyframes.size(), map.polytopes.size(),
-                    manager.stats().loops_accepted);
-  }
+  const FrameRun run = run_frames(sequence, first, last, config, scan_odometry, manager, opt.quiet);
   manager.finish();
-  progress.done();
-  const double seconds = progress.seconds();
-  // Interrupted means frames were left: a signal after the last frame (while writing, say) changes nothing,
-  // and the exit code, the console and metrics.json agree on it.
-  const bool interrupted = i <= last;
-  if (frames.empty() && interrupted) {  // stopped before the first frame: the previous map stays
-    std::cerr << "interrupted before the first frame: no map written\n";
-    return 130;
+  const mapping::MappingStats& stats = manager.stats();
+  if (run.unreadable + run.unobserved + run.out_of_memory > 0) {
+    std::cerr << "skipped " << run.unreadable + run.unobserved + run.out_of_memory << " of "
+              << last - first + 1 << " frames: " << run.unreadable << " unreadable, " << run.unobserved
+              << " observed too little, " << run.out_of_memory << " too large for memory\n";
   }
-  if (frames.empty()) throw std::runtime_error("no frame of " + opt.sequence + " could be read");
-  if (interrupted)
-    std::cerr << "interrupted: writing the map of the " << frames.size() << " frames processed\n";
-
   mapping::TopoMap& map = manager.map();
+  if (map.polytopes.empty()) {
+    // A map without a single polytope is worth less than the one it would replace.
+    if (run.interrupted) {
+      std::cerr << "interrupted before the first polytope: nothing written, the previous outputs in "
+                << opt.out << " are unchanged\n";
+      return kInterruptedExit;
+    }
+    throw std::runtime_error(nothing_made(opt, run, stats, first_event));
+  }
+  if (run.interrupted)
+    std::cerr << "interrupted: writing the map of the " << run.frames.size() << " frames processed\n";
+
   map.source = fs::absolute(opt.sequence).string();
   map.configuration_yaml = mapping::to_yaml(config);
-  const std::string map_path =
-      (fs::path(opt.out) / ("map" + std::string(mapping::kMapFileExtension))).string();
-  mapping::save_map(map_path, map);
-  std::ofstream(fs::path(opt.out) / "config.yaml") << map.configuration_yaml;
-  write_trajectory((fs::path(opt.out) / "trajectory_odometry").string(), times, T_odom,
-                   sequence.calibration());
-  write_trajectory((fs::path(opt.out) / "trajectory_optimized").string(), times,
-                   corrected_frame_poses(map, frames, T_odom), sequence.calibration());
-
-  const mapping::MappingStats& stats = manager.stats();
-  nlohmann::json metrics;
-  metrics["frames"] = frames.size();
-  metrics["keyframes"] = map.keyframes.size();
-  metrics["polytopes"] = map.polytopes.size();
-  metrics["loops"] = stats.loops_accepted;
-  metrics["loops_rejected"] = stats.loops_rejected;
-  metrics["loops_rejected_by_solve"] = stats.loops_rejected_by_solve;
-  metrics["edges"] = map.edges.size();
-  metrics["seconds"] = seconds;
-  metrics["unreadable_frames"] = unreadable;
-  metrics["frames_per_second"] = static_cast<double>(frames.size()) / std::max(seconds, 1e-9);
-  metrics["polytope_seconds"] = stats.polytope_seconds;
-  metrics["solve_seconds"] = stats.solve_seconds;
-  metrics["registration_seconds"] = stats.registration_seconds;
-  metrics["polytope_failures"] = stats.polytope_failures;
-  metrics["deformation_points_inside"] = stats.deformation_points_inside;
-  metrics["polytopes_repaired"] = stats.polytopes_repaired;
-  metrics["skipped"] = stats.skipped;
-  metrics["interrupted"] = interrupted;
-  double volume = 0.0;
-  for (const auto& p : map.polytopes) volume += p.volume_m3;
-  metrics["total_volume_m3"] = volume;
+  write_map_and_trajectories(outputs, map, run, sequence.calibration());
+  nlohmann::json metrics = run_metrics(map, stats, run);
+  bool interrupted = run.interrupted;
   if (truth && truth->has_poses()) {
-    const io::Poses& gt = truth->lidar_poses();
-    metrics["ate_odometry_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::odometry);
-    metrics["ate_optimized_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::optimised);
-    const fs::path surface_path = fs::path(opt.sequence) / "world_surface.ply";
-    if (fs::exists(surface_path)) {
-      const std::vector<Eigen::Vector3d> surface = io::read_cloud(surface_path.string()).points;
-      constexpr double kDepth = 0.1;  // metres, as the issue defines the metric
-      metrics["gt_points_inside_before"] =
-          mapping::points_inside(mapping::placed_by_odometry(map), gt, surface, kDepth);
-      metrics["gt_points_inside_after"] = mapping::points_inside(map, gt, surface, kDepth);
-      metrics["gt_points_inside_true_poses"] =
-          mapping::points_inside(mapping::placed_by_truth(map, gt), gt, surface, kDepth);
-      metrics["gt_surface_points"] = surface.size();
+    if (interrupted) {
+      std::cerr << "ground-truth evaluation skipped: interrupted\n";
+    } else if (!add_ground_truth_metrics(metrics, map, *truth, opt.sequence)) {
+      std::cerr << "interrupted: ground-truth evaluation stopped; its figures are left out of metrics.json\n";
+      interrupted = true;
+      metrics["interrupted"] = true;
     }
   }
-  std::ofstream(fs::path(opt.out) / "metrics.json") << metrics.dump(2) << "\n";
-  std::cout << "frames " << frames.size() << ", keyframes " << map.keyframes.size() << ", polytopes "
+  write_metrics(outputs, metrics);
+  std::cout << "frames " << run.frames.size() << ", keyframes " << map.keyframes.size() << ", polytopes "
             << map.polytopes.size() << ", loops " << stats.loops_accepted << ", edges " << map.edges.size()
-            << ", " << seconds << " s\n";
+            << ", " << run.seconds << " s\n";
   for (const char* key :
        {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }
-  std::cout << "wrote " << map_path << ", trajectories, config.yaml and metrics.json in " << opt.out << "\n";
-  return interrupted ? 130 : 0;
+  std::cout << "wrote " << outputs.map << ", trajectories, config.yaml and metrics.json in " << opt.out
+            << "\n";
+  return interrupted ? kInterruptedExit : 0;
 }
 
 const bool registered = register_command(
@@ -202,10 +141,12 @@ const bool registered = register_command(
        sub.add_option("--out", opt->out, "output folder")->required();
        sub.add_option("--poses", opt->poses, "KITTI-format poses file to use as odometry (cam0 frame)")
            ->check(CLI::ExistingFile);
-       sub.add_option("--config", opt->config, "YAML configuration (see config.yaml in an output folder)")
+       sub.add_option("--config", opt->config,
+                      "YAML configuration (see config.yaml in an output folder; keys and ranges in "
+                      "docs/formats.md)")
            ->check(CLI::ExistingFile);
        sub.add_option("--first", opt->first, "first frame (position in the sequence, 0-based)");
-       sub.add_option("--last", opt->last, "last frame, inclusive");
+       sub.add_option("--last", opt->last, "last frame, inclusive (default: the sequence's last)");
        sub.add_flag("--quiet", opt->quiet, "no progress line");
        return std::function<int()>([opt] { return run(*opt); });
      }});

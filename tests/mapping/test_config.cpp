@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
+#include <sstream>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -50,11 +52,89 @@ TEST(Config, UnknownKeyWrongTypeAndInvalidValueAreErrors) {
   const std::string type = dir.write("t.yaml", "exit_margin: [1, 2]\n");
   EXPECT_NE(error_of(type).find("bad value for 'exit_margin'"), std::string::npos) << error_of(type);
   const std::string invalid = dir.write("i.yaml", "voxel_size: -1\n");
-  EXPECT_NE(error_of(invalid).find("voxel_size must be > 0"), std::string::npos) << error_of(invalid);
+  EXPECT_NE(
+      error_of(invalid).find(invalid + ":1: voxel_size must be a finite number in [0.01, 10] m; found -1"),
+      std::string::npos)
+      << error_of(invalid);
   const std::string box = dir.write("b.yaml", "box_min: [1, 2]\n");
   EXPECT_NE(error_of(box).find("box_min"), std::string::npos);
   const std::string syntax = dir.write("s.yaml", "a: [1, 2\n");
   EXPECT_NE(error_of(syntax).find(syntax + ":"), std::string::npos);
+}
+
+/// The keys of the configuration, as to_yaml writes them (one "key: value" line each).
+std::vector<std::string> every_key() {
+  std::istringstream yaml(to_yaml(MappingConfig()));
+  std::vector<std::string> keys;
+  for (std::string line; std::getline(yaml, line);)
+    if (const auto colon = line.find(':'); colon != std::string::npos) keys.push_back(line.substr(0, colon));
+  return keys;
+}
+
+TEST(Config, EveryKeyRefusesNanInfinityAndHugeValuesNamingFileLineAndKey) {
+  testing::TempDir dir;
+  const std::vector<std::string> keys = every_key();
+  ASSERT_GE(keys.size(), 30u);
+  for (const std::string& key : keys) {
+    for (const char* value : {".nan", ".inf", "-.inf", "1e300", "-1e300"}) {
+      const std::string path = dir.write("k.yaml", "voxel_size: 0.3\n" + key + ": " + value + "\n");
+      const std::string error = error_of(path);
+      EXPECT_EQ(error.rfind(path + ":2: ", 0), 0u) << key << ": " << value << ": " << error;
+      EXPECT_NE(error.find(key), std::string::npos) << key << ": " << value << ": " << error;
+    }
+  }
+}
+
+TEST(Config, TheRangeIsInTheMessage) {
+  testing::TempDir dir;
+  const std::string margin = dir.write("m.yaml", "exit_margin: .inf\n");
+  EXPECT_EQ(error_of(margin), margin + ":1: exit_margin must be a finite number in [0, 100] m; found inf");
+  const std::string factor = dir.write("f.yaml", "polytope_radius_factor: 1e300\n");
+  EXPECT_EQ(error_of(factor),
+            factor + ":1: polytope_radius_factor must be a finite number in (0.5, 100]; found 1e+300");
+  const std::string points = dir.write("p.yaml", "keyframe_min_points: -1\n");
+  EXPECT_EQ(error_of(points),
+            points + ":1: keyframe_min_points must be an integer in [0, 10000000]; found -1");
+  // A rule between keys names the key to change and the other's value.
+  const std::string ranges = dir.write("r.yaml", "min_point_range: 2\nmax_point_range: 1\n");
+  EXPECT_EQ(error_of(ranges), ranges + ":2: max_point_range must exceed min_point_range (2 m); found 1 m");
+  const std::string radius = dir.write("rr.yaml", "box_min: [-10, -10, -1]\nrobot_radius: 1\n");
+  EXPECT_NE(error_of(radius).find(radius + ":2: robot_radius must be less than the distance from the sensor "
+                                           "to the nearest box face (1 m)"),
+            std::string::npos)
+      << error_of(radius);
+  // Points nearer than min_point_range are ignored: a range beyond the box would leave a polytope on none.
+  const std::string near = dir.write("n.yaml", "min_point_range: 20\n");
+  EXPECT_EQ(error_of(near), near +
+                                ":1: min_point_range must be less than the distance from the sensor to the "
+                                "nearest box face (1.5 m); found 20 m");
+  const std::string twice = dir.write("t.yaml", "voxel_size: 0.3\nvoxel_size: 0.4\n");
+  EXPECT_EQ(error_of(twice), twice + ":2: 'voxel_size' given twice (first at " + twice + ":1)");
+}
+
+TEST(Config, ValidateChecksAConfigurationMadeInCode) {
+  MappingConfig c;
+  EXPECT_NO_THROW(c.validate());
+  c.exit_margin = std::numeric_limits<double>::infinity();
+  try {
+    c.validate();
+    ADD_FAILURE() << "an infinite exit_margin was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "configuration: exit_margin must be a finite number in [0, 100] m; found inf");
+  }
+  c = MappingConfig();
+  c.keyframe_min_azimuth_coverage = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
+TEST(Config, AFileThatCannotBeReadSaysWhyWithoutALineZero) {
+  testing::TempDir dir;
+  for (const std::string& path : {dir.path().string(), dir.file("missing.yaml")}) {
+    const std::string error = error_of(path);
+    EXPECT_NE(error.find(path), std::string::npos) << error;
+    EXPECT_EQ(error.find(":0:"), std::string::npos) << error;
+    EXPECT_EQ(error.find("bad file"), std::string::npos) << error;
+  }
 }
 
 }  // namespace

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/support/temp_dir.hpp"
 
 #include "mapping/connectivity.hpp"
+#include "mapping/evaluation.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
@@ -179,6 +182,74 @@ TEST(KeyframeManager, NonRigidDeformationIsFoundAndRepaired) {
         ASSERT_FALSE(polytope.contains(kf.T_world_keyframe * p, -1e-9)) << "polytope " << polytope.id;
     }
   }
+}
+
+/// The scan of the corridor from `T` (lidar frame), as CorridorRun makes it.
+std::vector<Eigen::Vector3d> corridor_scan(const std::vector<Eigen::Vector3d>& world,
+                                           const Eigen::Isometry3d& T) {
+  std::vector<Eigen::Vector3d> scan;
+  for (const auto& p : world)
+    if ((p - T.translation()).norm() < 40.0) scan.push_back(T.inverse() * p);
+  return scan;
+}
+
+TEST(KeyframeManager, ScansThatObservedTooLittleMakeNoKeyframe) {
+  const std::vector<Eigen::Vector3d> world = corridor_world();
+  MappingConfig config;
+  config.loop_closure = false;
+  KeyframeManager manager(config);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Eigen::Vector3d> one_wall;  // only the wall at y = +4: half the azimuth sectors at most
+  for (const auto& p : corridor_scan(world, Eigen::Isometry3d::Identity()))
+    if (p.y() > 0.0 && std::abs(p.x()) < 10.0) one_wall.push_back(p);
+  ASSERT_GE(one_wall.size(), 1000u);
+  const std::vector<std::vector<Eigen::Vector3d>> nothing = {
+      {},                                                           // an empty scan
+      std::vector<Eigen::Vector3d>(5000, Eigen::Vector3d::Zero()),  // a file of zeros
+      std::vector<Eigen::Vector3d>(5000, Eigen::Vector3d(nan, 0, 0)),
+      one_wall,
+  };
+  for (std::size_t i = 0; i < nothing.size(); ++i) {
+    EXPECT_NE(why_unobserved(nothing[i], config), "") << "scan " << i;
+    manager.add_frame(i, 0.1 * static_cast<double>(i), nothing[i], Eigen::Isometry3d::Identity());
+  }
+  EXPECT_TRUE(manager.map().keyframes.empty());
+  EXPECT_TRUE(manager.map().polytopes.empty());
+  EXPECT_EQ(manager.stats().keyframes_unobserved, nothing.size());
+  EXPECT_EQ(manager.stats().polytope_failures, 0u);
+  // The first frame that observed its surroundings makes the first keyframe.
+  const std::vector<Eigen::Vector3d> scan = corridor_scan(world, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(why_unobserved(scan, config), "");
+  manager.add_frame(nothing.size(), 1.0, scan, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(manager.map().keyframes.size(), 1u);
+  EXPECT_EQ(manager.map().keyframes[0].frame_index, nothing.size());
+  // The rule is the configuration's: a lower minimum accepts the one-wall scan.
+  MappingConfig narrow = config;
+  narrow.keyframe_min_azimuth_coverage = 0.1;
+  EXPECT_EQ(why_unobserved(one_wall, narrow), "");
+}
+
+TEST(KeyframeManager, TheGroundTruthEvaluationStopsWhenAsked) {
+  CorridorRun run;
+  const TopoMap& map = run.manager->map();
+  io::Poses truth;
+  for (int i = 0; i <= 100; ++i) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(i, 0.3 * std::sin(0.1 * i), 0.0);
+    truth.push_back(T);
+  }
+  std::vector<Eigen::Vector3d> surface = run.world;
+  surface.emplace_back(0.0, 0.0, 0.0);  // the sensor's first position: deep inside the first polytope
+  const auto all = points_inside(map, truth, surface, 0.1);
+  ASSERT_TRUE(all.has_value());
+  EXPECT_EQ(*all, 1u);
+  std::size_t asked = 0;
+  EXPECT_EQ(points_inside(map, truth, surface, 0.1, [&] { return ++asked, false; }), all);
+  EXPECT_GE(asked, map.polytopes.size());
+  // Asked to stop after the third question: abandoned, no partial count.
+  std::size_t questions = 0;
+  EXPECT_FALSE(points_inside(map, truth, surface, 0.1, [&] { return ++questions > 3; }).has_value());
+  EXPECT_EQ(questions, 4u);
 }
 
 }  // namespace

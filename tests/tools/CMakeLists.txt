@@ -34,3 +34,13 @@ if(TARGET topomap_mapping)
 endif()
 
 topomap_add_test(test_option_checks SOURCES test_option_checks.cpp LIBS CLI11::CLI11)
+
+# `topomap build` on bad input, out-of-range configurations, unwritable outputs and signals: small
+# hand-made sequences, each run in a few seconds (no fixture).
+if(TARGET topomap_mapping)
+  topomap_add_test(test_build_trust SOURCES test_build_trust.cpp LIBS topomap_io nlohmann_json::nlohmann_json)
+  add_dependencies(test_build_trust topomap)
+  topomap_add_test(test_build_signals SOURCES test_build_signals.cpp ${PROJECT_SOURCE_DIR}/tools/build_signals.cpp
+                   LIBS topomap_io nlohmann_json::nlohmann_json)
+  add_dependencies(test_build_signals topomap)
+endif()

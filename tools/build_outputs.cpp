@@ -1,0 +1,156 @@
+#include "tools/build_outputs.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+#include "io/cloud_file.hpp"
+#include "io/trajectory_file.hpp"
+#include "mapping/config.hpp"
+#include "mapping/evaluation.hpp"
+#include "mapping/map_file.hpp"
+#include "tools/build_signals.hpp"
+
+namespace fs = std::filesystem;
+
+namespace topomap::tools {
+
+std::vector<std::string> BuildOutputs::all() const {
+  std::vector<std::string> out = {map, config, metrics};
+  out.insert(out.end(), trajectories.begin(), trajectories.end());
+  return out;
+}
+
+BuildOutputs output_paths(const std::string& folder) {
+  const fs::path f(folder);
+  BuildOutputs out;
+  out.folder = folder;
+  out.map = (f / ("map" + std::string(mapping::kMapFileExtension))).string();
+  out.config = (f / "config.yaml").string();
+  out.metrics = (f / "metrics.json").string();
+  for (const char* poses : {"odometry", "optimized"})
+    for (const char* format : {"kitti", "tum"})
+      out.trajectories.push_back((f / ("trajectory_" + std::string(poses) + "_" + format + ".txt")).string());
+  return out;
+}
+
+void prepare_output_folder(const BuildOutputs& outputs) {
+  std::error_code error;
+  if (fs::exists(outputs.folder, error) && !fs::is_directory(outputs.folder, error))
+    throw std::invalid_argument("--out " + outputs.folder + " exists and is not a folder");
+  fs::create_directories(outputs.folder, error);
+  if (error) throw std::invalid_argument("--out " + outputs.folder + ": cannot create: " + error.message());
+  if (::access(outputs.folder.c_str(), W_OK | X_OK) != 0)
+    throw std::invalid_argument("--out " + outputs.folder + ": cannot write there: " + std::strerror(errno));
+  for (const std::string& path : outputs.all()) {
+    const fs::file_status status = fs::status(path, error);
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+      throw std::invalid_argument(path + " exists and is not a regular file (" +
+                                  (fs::is_directory(status) ? "a directory" : "a special file") +
+                                  "): the output cannot replace it; remove it or choose another --out");
+    }
+  }
+}
+
+namespace {
+
+/// Per-frame poses after optimisation: each frame follows the correction of the last keyframe before it.
+io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<std::size_t>& frames,
+                                const io::Poses& T_odom) {
+  io::Poses out;
+  std::size_t k = 0;
+  Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) {
+      T_world_odom = map.keyframes[k].T_world_keyframe * map.keyframes[k].T_world_keyframe_odometry.inverse();
+      ++k;
+    }
+    out.push_back(T_world_odom * T_odom[i]);
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::TopoMap& map, const FrameRun& run,
+                                const std::optional<io::Calibration>& calibration) {
+  mapping::save_map(outputs.map, map);
+  io::write_file_atomically(outputs.config, map.configuration_yaml);
+  const io::Poses optimised = corrected_frame_poses(map, run.frames, run.T_odom);
+  const io::Poses* poses[] = {&run.T_odom, &optimised};
+  for (std::size_t k = 0; k < 2; ++k) {
+    // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
+    io::write_kitti_poses(
+        outputs.trajectories[2 * k],
+        calibration ? io::lidar_to_camera_poses(*poses[k], calibration->T_cam0_velo) : *poses[k]);
+    io::write_tum_trajectory(outputs.trajectories[2 * k + 1], run.times, *poses[k]);
+  }
+}
+
+nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingStats& stats,
+                           const FrameRun& run) {
+  nlohmann::json metrics;
+  metrics["frames"] = run.frames.size();
+  metrics["keyframes"] = map.keyframes.size();
+  metrics["polytopes"] = map.polytopes.size();
+  metrics["loops"] = stats.loops_accepted;
+  metrics["loops_rejected"] = stats.loops_rejected;
+  metrics["loops_rejected_by_solve"] = stats.loops_rejected_by_solve;
+  metrics["edges"] = map.edges.size();
+  metrics["seconds"] = run.seconds;
+  metrics["unreadable_frames"] = run.unreadable;
+  metrics["frames_out_of_memory"] = run.out_of_memory;
+  metrics["frames_unobserved"] = run.unobserved;
+  metrics["keyframes_unobserved"] = stats.keyframes_unobserved;
+  metrics["dropped_nonfinite_points"] = run.dropped_nonfinite;
+  metrics["frames_per_second"] = static_cast<double>(run.frames.size()) / std::max(run.seconds, 1e-9);
+  metrics["polytope_seconds"] = stats.polytope_seconds;
+  metrics["solve_seconds"] = stats.solve_seconds;
+  metrics["registration_seconds"] = stats.registration_seconds;
+  metrics["polytope_failures"] = stats.polytope_failures;
+  metrics["deformation_points_inside"] = stats.deformation_points_inside;
+  metrics["polytopes_repaired"] = stats.polytopes_repaired;
+  metrics["skipped"] = stats.skipped;
+  metrics["interrupted"] = run.interrupted;
+  double volume = 0.0;
+  for (const auto& p : map.polytopes) volume += p.volume_m3;
+  metrics["total_volume_m3"] = volume;
+  return metrics;
+}
+
+bool add_ground_truth_metrics(nlohmann::json& metrics, const mapping::TopoMap& map,
+                              const io::KittiSequence& truth, const std::string& sequence_dir) {
+  const io::Poses& gt = truth.lidar_poses();
+  metrics["ate_odometry_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::odometry);
+  metrics["ate_optimized_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::optimised);
+  const fs::path surface_path = fs::path(sequence_dir) / "world_surface.ply";
+  if (!fs::exists(surface_path)) return true;
+  if (stop_requested()) return false;
+  const std::vector<Eigen::Vector3d> surface = io::read_cloud(surface_path.string()).points;
+  constexpr double kDepth = 0.1;  // metres, as the issue defines the metric
+  const mapping::StopRequested stop = [] { return stop_requested(); };
+  // Each count is abandoned at the next polytope once a signal came; the figures are then left out.
+  if (stop_requested()) return false;
+  const auto before = mapping::points_inside(mapping::placed_by_odometry(map), gt, surface, kDepth, stop);
+  if (!before || stop_requested()) return false;
+  const auto after = mapping::points_inside(map, gt, surface, kDepth, stop);
+  if (!after || stop_requested()) return false;
+  const auto true_poses =
+      mapping::points_inside(mapping::placed_by_truth(map, gt), gt, surface, kDepth, stop);
+  if (!true_poses) return false;
+  metrics["gt_points_inside_before"] = *before;
+  metrics["gt_points_inside_after"] = *after;
+  metrics["gt_points_inside_true_poses"] = *true_poses;
+  metrics["gt_surface_points"] = surface.size();
+  return true;
+}
+
+void write_metrics(const BuildOutputs& outputs, const nlohmann::json& metrics) {
+  io::write_file_atomically(outputs.metrics, metrics.dump(2) + "\n");
+}
+
+}  // namespace topomap::tools
