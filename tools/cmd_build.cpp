@@ -29,6 +29,18 @@ struct BuildOptions {
   bool quiet = false;
 };
 
+/// A frame position: plain decimal digits, at most 9 of them. CLI11 would turn "-1" into 2^64 - 1 and
+/// "1e30" into a conversion error without saying what a frame number is.
+CLI::Validator frame_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+          return "'" + text + "' is not a frame number (0 to 999999999, a position in the sequence)";
+        return "";
+      },
+      "FRAME");
+}
+
 /// The frame range [first, last] the options select; throws std::invalid_argument when it is empty or
 /// outside the sequence, saying how many frames the sequence has.
 std::pair<std::size_t, std::size_t> frame_range(const BuildOptions& opt, const io::KittiSequence& sequence) {
@@ -145,8 +157,10 @@ const bool registered = register_command(
                       "YAML configuration (see config.yaml in an output folder; keys and ranges in "
                       "docs/formats.md)")
            ->check(CLI::ExistingFile);
-       sub.add_option("--first", opt->first, "first frame (position in the sequence, 0-based)");
-       sub.add_option("--last", opt->last, "last frame, inclusive (default: the sequence's last)");
+       sub.add_option("--first", opt->first, "first frame (position in the sequence, 0-based)")
+           ->check(frame_number());
+       sub.add_option("--last", opt->last, "last frame, inclusive (default: the sequence's last)")
+           ->check(frame_number());
        sub.add_flag("--quiet", opt->quiet, "no progress line");
        return std::function<int()>([opt] { return run(*opt); });
      }});

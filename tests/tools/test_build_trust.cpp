@@ -167,6 +167,14 @@ TEST_F(BuildTrust, FrameRangesOutsideTheSequenceSayHowManyFramesItHas) {
                  "--last 3: " + seq + " has 3 frames (0..2)");
   expect_refused(run({"build", seq, "--out", out(), "--first", "2", "--last", "1", "--quiet"}, dir_),
                  "--first 2 is after --last 1");
+  // Not a frame number at all: refused while parsing, before anything is read.
+  for (const char* bad : {"-1", "1e30", "99999999999999999999", "3.5", "nan"}) {
+    const Outcome o = run({"build", seq, "--out", out(), "--first", bad, "--quiet"}, dir_);
+    EXPECT_FALSE(o.exited(0)) << o.describe();
+    EXPECT_NE(o.output.find(std::string("'") + bad + "' is not a frame number"), std::string::npos)
+        << o.describe();
+    EXPECT_TRUE(snapshot(out()) == previous_);
+  }
 }
 
 /// An output path that cannot be replaced is found before any frame is read, not after a long run.
