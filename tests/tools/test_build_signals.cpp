@@ -59,7 +59,7 @@ Outcome interrupt_when(const std::vector<std::string>& args, const testing::Temp
 using BuildInterrupt = WithPreviousOutputs;
 
 TEST_F(BuildInterrupt, BeforeTheFirstPolytopeThePreviousOutputsStay) {
-  write_sequence(dir_.path() / "late", with_empty_tail({}, 4000));
+  write_sequence(dir_.path() / "late", with_empty_tail({}, 2500));
   double after = 0.0;
   const Outcome o = interrupt_when({"build", dir_.file("late"), "--out", out(), "--quiet"}, dir_,
                                    "skipped frame 1 ", &after);
@@ -94,7 +94,7 @@ TEST_F(BuildInterrupt, AfterAPolytopeTheMapIsWrittenAndTheEvaluationSkipped) {
   ASSERT_TRUE(evaluated.contains("ate_odometry_m") && evaluated.contains("gt_points_inside_after"))
       << evaluated.dump();
 
-  write_evaluated_sequence(dir_.path() / "long", 4000);
+  write_evaluated_sequence(dir_.path() / "long", 2500);
   const std::string seq = dir_.file("long");
   double after = 0.0;
   const Outcome o = interrupt_when({"build", seq, "--poses", seq + "/poses.txt", "--out", out(), "--quiet"},
@@ -109,7 +109,7 @@ TEST_F(BuildInterrupt, AfterAPolytopeTheMapIsWrittenAndTheEvaluationSkipped) {
   EXPECT_EQ(m["polytopes"], 1);
   EXPECT_FALSE(m.contains("ate_odometry_m"));
   EXPECT_FALSE(m.contains("gt_points_inside_after"));
-  EXPECT_LT(m["frames_unobserved"].get<int>(), 4000);  // it stopped inside the empty stretch
+  EXPECT_LT(m["frames_unobserved"].get<int>(), 2500);  // it stopped inside the empty stretch
 }
 
 }  // namespace
