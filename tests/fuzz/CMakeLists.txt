@@ -46,9 +46,7 @@ function(topomap_add_fuzzer name)
 endfunction()
 
 topomap_add_fuzzer(map_file LIBS topomap_fuzz_map_file)
-if(TARGET topomap_posegraph)  # TOPOMAP_MODULES may leave posegraph out
-  topomap_add_fuzzer(g2o LIBS topomap_posegraph)
-endif()
+topomap_add_fuzzer(g2o LIBS topomap_posegraph)
 topomap_add_fuzzer(kitti_bin LIBS topomap_io)
 topomap_add_fuzzer(kitti_text LIBS topomap_io)
 
@@ -56,9 +54,8 @@ topomap_add_fuzzer(kitti_text LIBS topomap_io)
 add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp
   ${PROJECT_SOURCE_DIR}/mapping/synthetic_map.cpp
   ${PROJECT_SOURCE_DIR}/mapping/connectivity.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/connectivity_lp.cpp
   ${PROJECT_SOURCE_DIR}/mapping/map_geometry.cpp
   ${PROJECT_SOURCE_DIR}/mapping/map_geometry_mesh.cpp
   ${PROJECT_SOURCE_DIR}/mapping/topo_map.cpp)
-target_link_libraries(make_map_seeds PRIVATE topomap_warnings topomap_fuzz_map_file)
+target_link_libraries(make_map_seeds PRIVATE topomap_warnings topomap_fuzz_map_file topomap_polytope)
 set_target_properties(make_map_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
