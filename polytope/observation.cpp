@@ -10,6 +10,7 @@ namespace topomap::polytope {
 Observation observe(const std::vector<Eigen::Vector3d>& points_input, const Eigen::Vector3d& query,
                     double near_range_m) {
   std::array<bool, kAzimuthSectors> seen{};
+  int covered = 0;
   Observation out;
   const double near_squared = near_range_m * near_range_m;
   constexpr double kTwoPi = 6.283185307179586;
@@ -18,13 +19,15 @@ Observation observe(const std::vector<Eigen::Vector3d>& points_input, const Eige
     const Eigen::Vector3d d = p - query;
     if (d.squaredNorm() <= near_squared) continue;
     ++out.points;
-    if (d.x() == 0.0 && d.y() == 0.0) continue;  // straight above or below: no azimuth
-    const double turns = (std::atan2(d.y(), d.x()) + kTwoPi / 2) / kTwoPi;  // in [0, 1]
+    // Once every sector holds a point the rest only count: a scan in sweep order covers them all within
+    // its first turn, so atan2 runs on a few thousand points, not on every one.
+    if (covered == kAzimuthSectors || (d.x() == 0.0 && d.y() == 0.0)) continue;  // above/below: no azimuth
+    const double turns = (std::atan2(d.y(), d.x()) + kTwoPi / 2) / kTwoPi;       // in [0, 1]
     const int sector = std::min(kAzimuthSectors - 1, static_cast<int>(turns * kAzimuthSectors));
-    seen[static_cast<std::size_t>(sector)] = true;
+    bool& sector_seen = seen[static_cast<std::size_t>(sector)];
+    covered += sector_seen ? 0 : 1;
+    sector_seen = true;
   }
-  int covered = 0;
-  for (bool s : seen) covered += s ? 1 : 0;
   out.azimuth_coverage = static_cast<double>(covered) / kAzimuthSectors;
   return out;
 }
