@@ -7,6 +7,10 @@ add_library(topomap_io STATIC
   text_parsing.cpp
   cloud_file.cpp
   cloud_file_pcl.cpp
+  cloud_file_pcl_fields.cpp
+  cloud_header.cpp
+  cloud_header_pcd.cpp
+  cloud_header_ply.cpp
   kitti_files.cpp
   kitti_sequence.cpp
   trajectory_file.cpp)

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// Internal to io/: the checks made on a PCD or PLY header before PCL reads the file. PCL trusts its
+/// input: a header that claims 2^31 points makes it allocate gigabytes (or throw std::bad_alloc), and a
+/// field type it cannot convert reads as zeros. So the header is parsed here first, every count is checked
+/// against the bytes the file really holds, and every type against the ones the converter reads.
+
+#include <cstdint>
+#include <string>
+
+namespace topomap::io::detail {
+
+/// What the header says, as far as the point reader needs it.
+struct CloudHeader {
+  std::uint64_t points = 0;        ///< PCD: POINTS; PLY: the count of `element vertex`
+  std::uint64_t header_bytes = 0;  ///< offset of the first data byte
+  bool binary = false;             ///< PCD DATA binary / binary_compressed; PLY binary_*_endian
+};
+
+/// Bytes a PLY binary record or ascii value needs at the very least; an ascii value is one character and
+/// one separator (the last value of the file may lack its separator).
+constexpr std::uint64_t kMinAsciiBytesPerValue = 2;
+/// LZF (PCD binary_compressed) turns 3 bytes into at most 264: a stream can expand at most ~88 times.
+constexpr std::uint64_t kMaxLzfExpansion = 100;
+/// Header lines longer than this are not a PCD or PLY header (real ones are below 200 characters).
+constexpr std::size_t kMaxHeaderLineChars = 4096;
+constexpr std::size_t kMaxHeaderLines = 200;
+
+/// Parses and checks the header of `path` (a PCD, or a PLY when `is_ply`). Throws IoError naming the
+/// file and the header line: unknown keyword values, field lists of different lengths, a type the reader
+/// cannot convert, a missing x/y/z, or a count of points the file is too short to hold (the message gives
+/// the claim, the bytes it needs and the file's size).
+CloudHeader check_cloud_header(const std::string& path, bool is_ply);
+
+}  // namespace topomap::io::detail
