@@ -8,6 +8,7 @@ add_library(topomap_io STATIC
   cloud_file.cpp
   cloud_file_pcl.cpp
   cloud_file_pcl_fields.cpp
+  cloud_ascii.cpp
   cloud_header.cpp
   cloud_header_pcd.cpp
   cloud_header_ply.cpp

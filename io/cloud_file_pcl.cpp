@@ -1,5 +1,6 @@
-// .pcd and .ply through PCL: the header is checked here first (io/cloud_header.hpp), PCL parses the body
-// into its blob, and the blob's fields are converted by their own types (io/cloud_file_pcl_fields.hpp).
+// .pcd and .ply: the header is checked here first (io/cloud_header.hpp); an ascii body is read by
+// io/cloud_ascii.cpp, a binary one by PCL into its blob, whose fields are then converted by their own types
+// (io/cloud_file_pcl_fields.hpp).
 // PCL's I/O headers are heavy: they are included in these files only.
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -10,6 +11,7 @@
 #include <new>
 
 #include "io/atomic_file.hpp"
+#include "io/cloud_ascii.hpp"
 #include "io/cloud_file.hpp"
 #include "io/cloud_file_pcl_fields.hpp"
 #include "io/cloud_header.hpp"
@@ -23,6 +25,7 @@ PointCloud read_with_pcl(const std::string& path, bool is_ply) {
   require_regular_file(path, is_ply ? "PLY cloud" : "PCD cloud");
   // Before PCL allocates anything: every count in the header against the bytes the file holds.
   const detail::CloudHeader header = detail::check_cloud_header(path, is_ply);
+  if (!header.binary) return detail::read_ascii_cloud(path, header);
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // its messages would repeat ours, less clearly
   pcl::PCLPointCloud2 blob;
   int status = -1;
@@ -31,15 +34,14 @@ PointCloud read_with_pcl(const std::string& path, bool is_ply) {
   } catch (const std::bad_alloc&) {
     throw IoError(path, "out of memory while reading " + std::to_string(header.points) + " points");
   } catch (const std::exception& e) {
-    throw IoError(path, std::string("malformed ") + (header.binary ? "binary" : "ascii") +
-                            " data after the header (byte " + std::to_string(header.header_bytes) +
-                            " on): the points do not match the header (" + e.what() + ")");
+    throw IoError(path, "malformed binary data after the header (byte " +
+                            std::to_string(header.header_bytes) +
+                            " on): the records do not match the header (" + e.what() + ")");
   }
   if (status < 0) {
-    throw IoError(path, std::string("malformed ") + (header.binary ? "binary" : "ascii") +
-                            " data after the header (byte " + std::to_string(header.header_bytes) +
-                            " on): a value is not a number of its declared type, or the file ends before " +
-                            std::to_string(header.points) + " points");
+    throw IoError(path, "malformed binary data after the header (byte " +
+                            std::to_string(header.header_bytes) +
+                            " on): a list is longer than the file, or a compressed block does not unpack");
   }
   const std::uint64_t parsed = static_cast<std::uint64_t>(blob.width) * blob.height;
   if (parsed != header.points) {

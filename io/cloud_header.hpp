@@ -7,14 +7,40 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace topomap::io::detail {
+
+/// A number type of the file: 'F' float, 'I' signed or 'U' unsigned integer, of `bytes` bytes.
+struct ScalarType {
+  char kind = 'F';
+  std::uint8_t bytes = 4;
+};
+
+/// One value of a record (a PCD field of COUNT n is n properties of the same name), or a PLY list.
+struct Property {
+  std::string name;
+  ScalarType type;  ///< of the value, or of a list's items
+  bool list = false;
+  ScalarType count_type;  ///< of a list's length
+};
+
+/// A PLY element, or the one record kind of a PCD ("point").
+struct Element {
+  std::string name;
+  std::uint64_t count = 0;
+  std::size_t line = 0;  ///< the header line that declares it (PCD: POINTS)
+  std::vector<Property> properties;
+};
 
 /// What the header says, as far as the point reader needs it.
 struct CloudHeader {
   std::uint64_t points = 0;        ///< PCD: POINTS; PLY: the count of `element vertex`
   std::uint64_t header_bytes = 0;  ///< offset of the first data byte
+  std::size_t header_lines = 0;    ///< lines up to and including DATA / end_header
   bool binary = false;             ///< PCD DATA binary / binary_compressed; PLY binary_*_endian
+  std::vector<Element> elements;   ///< in file order
+  std::size_t points_element = 0;  ///< index of the points' element (PLY `vertex`; PCD's only one)
 };
 
 /// Bytes a PLY binary record or ascii value needs at the very least; an ascii value is one character and

@@ -11,6 +11,9 @@ namespace topomap::io::detail {
 
 namespace {
 
+/// Values one PCD field may hold per point (PCL's own descriptors have at most a few hundred).
+constexpr std::uint64_t kMaxPcdCount = 4096;
+
 struct PcdHeader {
   std::map<std::string, std::size_t> line_of;  ///< keyword -> its line
   std::vector<std::string> fields;
@@ -163,7 +166,14 @@ CloudHeader check_pcd_header(std::istream& in, const std::string& path, std::uin
       }
       const DataSpan data{file_size - std::min(file_size, line.end_offset), file_size};
       check_data_size(in, path, h, data);
-      return CloudHeader{h.points, line.end_offset, h.data != "ascii"};
+      CloudHeader out{h.points, line.end_offset, line.number, h.data != "ascii", {}, 0};
+      out.elements.push_back({"point", h.points, h.line_of.at("POINTS"), {}});
+      for (std::size_t k = 0; k < h.fields.size(); ++k) {
+        const ScalarType type{h.types[k][0], static_cast<std::uint8_t>(h.sizes[k])};
+        for (std::uint64_t c = 0; c < h.counts[k]; ++c)
+          out.elements[0].properties.push_back({h.fields[k], type, false, {}});
+      }
+      return out;
     }
   }
   throw IoError(
