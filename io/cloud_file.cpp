@@ -16,6 +16,10 @@ namespace topomap::io {
 
 namespace {
 constexpr std::size_t kKittiRecordBytes = 16;  // float32 x, y, z, reflectance
+/// The largest scan read: 256 MiB, 16.7 million points. A real HDL-64E scan is ~2 MB (~120,000 points) and
+/// no spinning lidar gives 100 times that in one revolution; a larger file is not a scan (or a sparse or
+/// corrupt one), and reading it whole would take gigabytes.
+constexpr std::uint64_t kMaxKittiScanBytes = std::uint64_t{256} << 20;
 
 void append_if_finite(PointCloud& cloud, const Eigen::Vector3d& p, float intensity, bool keep_intensity) {
   if (!p.allFinite()) {
@@ -28,10 +32,16 @@ void append_if_finite(PointCloud& cloud, const Eigen::Vector3d& p, float intensi
 }  // namespace
 
 PointCloud read_kitti_bin(const std::string& path) {
-  std::ifstream in = detail::open_for_reading(path, true);
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0, std::ios::beg);
+  std::ifstream in = detail::open_for_reading(path, true);  // refuses directories, FIFOs, devices
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw IoError(path, "cannot read the file size: " + ec.message());
+  if (size > kMaxKittiScanBytes) {
+    throw IoError(path, "file size " + std::to_string(size) + " bytes is more than any lidar scan (at most " +
+                            std::to_string(kMaxKittiScanBytes) +
+                            " bytes = " + std::to_string(kMaxKittiScanBytes / kKittiRecordBytes) +
+                            " points of 16 bytes; a KITTI scan is ~2 MB): not a velodyne scan");
+  }
   if (size % kKittiRecordBytes != 0) {
     throw IoError::at_byte(
         path, size - size % kKittiRecordBytes,

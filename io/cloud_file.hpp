@@ -9,8 +9,9 @@
 namespace topomap::io {
 
 /// Reads a KITTI velodyne scan: float32 x, y, z, reflectance per point (16 bytes).
-/// Throws IoError when the file is missing or its size is not a multiple of 16 (naming the byte offset
-/// of the incomplete record). Non-finite points are dropped and counted.
+/// Throws IoError when the file is missing or not a regular file, larger than 256 MiB (16.7 million points,
+/// 100 times a real scan: refused before anything is allocated), or its size is not a multiple of 16
+/// (naming the byte offset of the incomplete record). Non-finite points are dropped and counted.
 PointCloud read_kitti_bin(const std::string& path);
 
 /// Writes a KITTI velodyne scan (float32; intensity 0 where the cloud has none).

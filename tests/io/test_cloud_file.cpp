@@ -3,7 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 
@@ -56,6 +61,46 @@ TEST(KittiBin, NonFinitePointsAreDroppedAndCounted) {
   EXPECT_EQ(cloud.points[1], Eigen::Vector3d(4, 5, 6));
 }
 
+TEST(KittiBin, FilesLargerThanAnyScanAreRefusedBeforeAllocating) {
+  TempDir dir;
+  // Sparse files: no disk space used, but a reader that trusted the size would allocate all of it.
+  for (const std::uint64_t size :
+       {(std::uint64_t{256} << 20) + 16, std::uint64_t{16} << 30, std::uint64_t{1} << 40}) {
+    const std::string path = dir.file("000000.bin");
+    { std::ofstream(path, std::ios::binary); }
+    std::filesystem::resize_file(path, size);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = error_of([&] { read_kitti_bin(path); });
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+    EXPECT_NE(
+        message.find(path + ": file size " + std::to_string(size) + " bytes is more than any lidar scan"),
+        std::string::npos)
+        << message;
+  }
+  // A size within the bound still reads (a sparse file reads as zeros: 1000 points at the origin).
+  const std::string path = dir.file("000001.bin");
+  { std::ofstream(path, std::ios::binary); }
+  std::filesystem::resize_file(path, 16 * 1000);
+  EXPECT_EQ(read_kitti_bin(path).points.size(), 1000u);
+}
+
+TEST(KittiBin, DirectoriesAndFifosNamedLikeScansAreRefusedByKind) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "000003.bin");
+  const std::string message = error_of([&] { read_kitti_bin(dir.file("000003.bin")); });
+  EXPECT_NE(message.find(dir.file("000003.bin")), std::string::npos) << message;
+  EXPECT_NE(message.find("directory"), std::string::npos) << message;
+  EXPECT_EQ(message.find("9223372036854775807"), std::string::npos) << message;
+  ASSERT_EQ(::mkfifo(dir.file("000004.bin").c_str(), 0600), 0);
+  EXPECT_NE(error_of([&] { read_kitti_bin(dir.file("000004.bin")); }).find("FIFO"), std::string::npos);
+}
+
+TEST(MissingFile, EveryReaderNamesIt) {
+  for (const std::string path : {"/nonexistent/a.xyz", "/nonexistent/a.pcd", "/nonexistent/a.ply"}) {
+    EXPECT_NE(error_of([&] { read_cloud(path); }).find(path), std::string::npos) << path;
+  }
+}
+
 TEST(KittiBin, MissingFileIsAnErrorNamingIt) {
   const std::string message = error_of([] { read_kitti_bin("/nonexistent/000000.bin"); });
   EXPECT_NE(message.find("/nonexistent/000000.bin"), std::string::npos) << message;
@@ -84,6 +129,12 @@ TEST(Xyz, NonFiniteDroppedAndCounted) {
   const PointCloud cloud = read_xyz(dir.write("n.xyz", "1 2 3\nnan 0 0\n0 inf 0\n"));
   EXPECT_EQ(cloud.points.size(), 1u);
   EXPECT_EQ(cloud.dropped_nonfinite, 2u);
+  // Every spelling from_chars takes, with and without intensity, and a line of three NaNs.
+  const PointCloud more = read_cloud(
+      dir.write("m.txt", "NaN 0 0 1\n0 -nan 0 1\n0 0 +inf 1\n-Infinity 0 0 1\nnan nan nan 1\n7 8 9 1\n"));
+  ASSERT_EQ(more.points.size(), 1u);
+  EXPECT_EQ(more.dropped_nonfinite, 5u);
+  EXPECT_EQ(more.intensity.size(), 1u);
 }
 
 TEST(Pcl, ReadsAsciiPcdWithIntensity) {
