@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -20,16 +21,35 @@ Eigen::Matrix<double, 3, 4> to_3x4(const std::vector<double>& v, std::size_t fir
   return m;
 }
 
+/// The largest translation a pose or Tr may have: 10,000 km. A vehicle's trajectory in a local frame
+/// stays far below it (a KITTI drive is a few km); a larger value is a corrupt file, and the geometry built
+/// from it (hulls of points 1e30 m away) fails far from the file that caused it.
+constexpr double kMaxTranslationMetres = 1e7;
+/// KITTI prints 6 significant digits: its rotations are orthonormal to ~1e-6.
+constexpr double kMaxOrthogonalityError = 1e-4;
+
 /// A 3x4 [R | t] as an isometry; R is re-orthonormalised only if it is within 1e-4 of a rotation,
-/// which KITTI's printed 6-digit matrices are, and rejected otherwise.
+/// which KITTI's printed 6-digit matrices are, and rejected otherwise (a reflection too: det R = -1).
 Eigen::Isometry3d to_isometry(const Eigen::Matrix<double, 3, 4>& m, const std::string& path,
                               std::size_t line) {
   const Eigen::Matrix3d R = m.leftCols<3>();
   const double orthogonality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
-  if (orthogonality_error > 1e-4 || R.determinant() < 0.0) {
-    throw IoError(
-        path, line,
-        "the 3x3 block is not a rotation (|R^T R - I| = " + std::to_string(orthogonality_error) + ")");
+  const double det = R.determinant();
+  if (orthogonality_error > kMaxOrthogonalityError || det < 0.0) {
+    throw IoError(path, line,
+                  "the 3x3 block is not a rotation: |R^T R - I| = " + std::to_string(orthogonality_error) +
+                      " (at most " + std::to_string(kMaxOrthogonalityError) +
+                      "), det R = " + std::to_string(det) + " (expected +1" +
+                      (det < 0.0 ? "; a negative one is a reflection)" : ")"));
+  }
+  const double distance = m.col(3).stableNorm();  // no overflow to inf for 1e308
+  if (!(distance <= kMaxTranslationMetres)) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", distance);
+    throw IoError(path, line,
+                  "translation of " + std::string(value) + " m: expected at most " +
+                      std::to_string(static_cast<long>(kMaxTranslationMetres)) +
+                      " m (10,000 km; a drive is a few km)");
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
@@ -77,6 +97,7 @@ Calibration read_kitti_calib(const std::string& path) {
   Calibration calib;
   for (auto& P : calib.P) P.setZero();
   bool has_tr = false;
+  std::map<std::string, std::size_t> line_of;  // key -> the line that set it
   std::string text;
   std::vector<double> numbers;
   for (std::size_t line = 1; std::getline(in, text); ++line) {
@@ -84,6 +105,14 @@ Calibration read_kitti_calib(const std::string& path) {
     const auto colon = text.find(':');
     if (colon == std::string::npos) throw IoError(path, line, "expected 'KEY: 12 numbers'");
     const std::string key = text.substr(0, colon);
+    // Tr_velo_to_cam is Tr's name in KITTI's raw data: the same matrix.
+    const std::string same = key == "Tr_velo_to_cam" ? "Tr" : key;
+    const auto [first, fresh] = line_of.emplace(same, line);
+    if (!fresh) {
+      throw IoError(path, line,
+                    "a second '" + key + ":' line (the first is line " + std::to_string(first->second) +
+                        "): which one is meant is not clear");
+    }
     detail::parse_numbers_or_throw(path, line, std::string_view(text).substr(colon + 1), numbers);
     if (key == "Tr" || key == "Tr_velo_to_cam") {
       detail::require_finite_count(path, line, numbers, 12, key);

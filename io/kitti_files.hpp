@@ -13,7 +13,8 @@ using Poses = std::vector<Eigen::Isometry3d>;
 
 /// Reads a KITTI poses file: one pose per line, the top 3x4 of a 4x4 matrix, row-major.
 /// Each pose is T_0_i (frame i to frame 0) in whatever frame the file uses (KITTI ground truth: cam0).
-/// Throws IoError naming the line for a line without exactly 12 finite numbers.
+/// Throws IoError naming the line for a line without exactly 12 finite numbers, a 3x3 block that is not a
+/// rotation (orthonormal within 1e-4, det +1), or a translation beyond 1e7 m (10,000 km).
 Poses read_kitti_poses(const std::string& path);
 
 /// Writes poses in the same format, one line each, 9 significant digits or more.
@@ -26,7 +27,8 @@ struct Calibration {
 };
 
 /// Reads calib.txt (`P0: 12 numbers` ... `Tr: 12 numbers`). Missing `Tr` is an error; missing P* are
-/// left at zero.
+/// left at zero. A key given twice (`Tr:` and `Tr_velo_to_cam:` count as one) is an error naming both
+/// lines; Tr is checked as a pose is.
 Calibration read_kitti_calib(const std::string& path);
 void write_kitti_calib(const std::string& path, const Calibration& calib);
 

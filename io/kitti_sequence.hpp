@@ -15,7 +15,7 @@ namespace topomap::io {
 /// One frame of a sequence.
 struct Frame {
   std::size_t index = 0;  ///< frame number (the NNNNNN of velodyne/NNNNNN.bin)
-  double time = 0.0;      ///< seconds, from times.txt (or index / 10 Hz)
+  double time = 0.0;      ///< seconds, from times.txt (or number / 10 Hz)
   std::optional<Eigen::Isometry3d>
       T_world_lidar;  ///< pose of the lidar; world = lidar frame of frame 0's pose
   PointCloud cloud;   ///< points in the lidar frame, metres
@@ -31,6 +31,10 @@ struct SequenceOptions {
 /// A KITTI layout: `velodyne/NNNNNN.bin`, optional `poses.txt`, `calib.txt`, `times.txt`.
 /// Opening reads the small text files and lists the scans, checking that the counts agree; scans are read
 /// only by `read(i)`, so a sequence is never held in memory whole.
+/// KITTI's numbering: scan NNNNNN.bin is entry NNNNNN (0-based) of poses.txt and times.txt. The files must
+/// have exactly one entry per number up to the last scan's; with gaps in the numbering, scans are paired
+/// by number (and a note says so), never by position. Two names of one number (1.bin, 000001.bin), a
+/// number beyond 64 bits, or a scan name that is a folder or FIFO is an error.
 /// Without `calib.txt`, poses are taken as lidar poses; without `times.txt`, 10 Hz is assumed.
 /// Both facts are reported through `notes()` so that a program can print them once.
 class KittiSequence {
@@ -42,11 +46,13 @@ class KittiSequence {
   bool has_poses() const { return !T_world_lidar_.empty(); }
   const std::string& directory() const { return directory_; }
   /// Poses of the lidar, one per scan, or empty when the sequence has none.
+  /// lidar_poses()[i] and times()[i] belong to scan i of the sorted list (scan number scan_number(i)).
   const Poses& lidar_poses() const { return T_world_lidar_; }
   const std::vector<double>& times() const { return times_; }
   const std::optional<Calibration>& calibration() const { return calib_; }
   const std::vector<std::string>& notes() const { return notes_; }
   const std::string& scan_path(std::size_t i) const { return scan_paths_.at(i); }
+  std::size_t scan_number(std::size_t i) const { return scan_numbers_.at(i); }
 
   /// Reads frame i (0-based position in the sorted scan list).
   Frame read(std::size_t i) const;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <functional>
 
 #include "io/error.hpp"
@@ -51,6 +52,62 @@ TEST(Poses, NonFiniteAndNonRotationAreErrors) {
   EXPECT_NE(error_of([&] { read_kitti_poses(nan_path); }).find(":1:"), std::string::npos);
   const std::string scaled = dir.write("s.txt", "2 0 0 0 0 1 0 0 0 0 1 0\n");
   EXPECT_NE(error_of([&] { read_kitti_poses(scaled); }).find("not a rotation"), std::string::npos);
+}
+
+TEST(Poses, AbsurdTranslationsAreRefusedAtTheLine) {
+  TempDir dir;
+  for (const std::string t : {"1e30", "-1e8", "1.0000001e7", "1e308"}) {
+    const std::string path =
+        dir.write("far.txt", std::string(kIdentityLine) + "1 0 0 " + t + " 0 1 0 0 0 0 1 0\n");
+    const std::string message = error_of([&] { read_kitti_poses(path); });
+    EXPECT_NE(message.find(path + ":2: translation of "), std::string::npos) << message;
+    EXPECT_NE(message.find("expected at most 10000000 m"), std::string::npos) << message;
+    EXPECT_EQ(message.find(" inf m"), std::string::npos) << message;
+  }
+  // Within the bound: 9,000 km is still a pose.
+  EXPECT_EQ(read_kitti_poses(dir.write("ok.txt", "1 0 0 9e6 0 1 0 0 0 0 1 -1e6\n")).size(), 1u);
+}
+
+TEST(Poses, AReflectionIsRefusedSayingItsDeterminant) {
+  TempDir dir;
+  // Orthonormal, |R^T R - I| = 0, but det = -1: a mirror, not a rotation.
+  for (const std::string line : {"-1 0 0 0 0 1 0 0 0 0 1 0", "0 1 0 0 1 0 0 0 0 0 1 0"}) {
+    const std::string path = dir.write("mirror.txt", line + "\n");
+    const std::string message = error_of([&] { read_kitti_poses(path); });
+    EXPECT_NE(message.find(path + ":1: the 3x3 block is not a rotation"), std::string::npos) << message;
+    EXPECT_NE(message.find("det R = -1.000000"), std::string::npos) << message;
+    EXPECT_NE(message.find("reflection"), std::string::npos) << message;
+  }
+}
+
+TEST(Calib, ASecondTrOrPLineIsAnErrorNamingBothLines) {
+  TempDir dir;
+  const std::string tr = "Tr: 1 0 0 0 0 1 0 0 0 0 1 0\n";
+  const std::string p0 = "P0: 1 0 0 0 0 1 0 0 0 0 1 0\n";
+  for (const std::string& text : {p0 + tr + "Tr: 1 0 0 5 0 1 0 0 0 0 1 0\n",
+                                  p0 + tr + "Tr_velo_to_cam: 1 0 0 5 0 1 0 0 0 0 1 0\n", p0 + tr + p0}) {
+    const std::string path = dir.write("calib.txt", text);
+    const std::string message = error_of([&] { read_kitti_calib(path); });
+    EXPECT_NE(message.find(path + ":3: a second '"), std::string::npos) << message;
+    EXPECT_NE(message.find("(the first is line "), std::string::npos) << message;
+  }
+  const std::string far = dir.write("far.txt", "Tr: 1 0 0 1e30 0 1 0 0 0 0 1 0\n");
+  EXPECT_NE(error_of([&] { read_kitti_calib(far); }).find(far + ":1: translation of 1e+30 m"),
+            std::string::npos);
+}
+
+TEST(TextFiles, AFolderInPlaceOfAFileIsRefusedByKind) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "poses.txt");
+  std::filesystem::create_directories(dir.path() / "calib.txt");
+  std::filesystem::create_directories(dir.path() / "times.txt");
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { read_kitti_poses(dir.file("poses.txt")); }, [&] { read_kitti_calib(dir.file("calib.txt")); },
+           [&] { read_kitti_times(dir.file("times.txt")); }}) {
+    const std::string message = error_of(read);
+    EXPECT_NE(message.find(dir.path().string()), std::string::npos) << message;
+    EXPECT_NE(message.find("directory"), std::string::npos) << message;
+  }
 }
 
 TEST(Calib, MissingTrIsAnError) {

@@ -102,6 +102,96 @@ TEST(KittiSequence, BadPoseLineNamesTheLine) {
             std::string::npos);
 }
 
+/// Removes scans, leaving a numbering with gaps.
+void remove_scans(const TempDir& dir, std::initializer_list<std::size_t> numbers) {
+  for (std::size_t n : numbers) std::filesystem::remove(scan_path(dir.path().string(), n));
+}
+
+TEST(KittiNumbering, GapsArePairedByNumberNeverByPosition) {
+  TempDir dir;
+  make_sequence(dir, 5, 5, false, true);  // pose i: 1 m along z per frame; time 5 + 0.1 i
+  remove_scans(dir, {1, 3});
+  const KittiSequence seq(dir.path().string());
+  ASSERT_EQ(seq.size(), 3u);
+  ASSERT_EQ(seq.notes().size(), 2u);  // the gap, and no calib.txt
+  EXPECT_NE(seq.notes()[0].find("has no 000001.bin"), std::string::npos) << seq.notes()[0];
+  const std::size_t numbers[] = {0, 2, 4};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Frame f = seq.read(i);
+    EXPECT_EQ(f.index, numbers[i]);
+    EXPECT_EQ(seq.scan_number(i), numbers[i]);
+    EXPECT_NEAR(f.time, 5.0 + 0.1 * static_cast<double>(numbers[i]), 1e-9);
+    EXPECT_TRUE(
+        f.T_world_lidar->translation().isApprox(Eigen::Vector3d(0, 0, static_cast<double>(numbers[i]))));
+    EXPECT_EQ(f.cloud.points.size(), numbers[i] + 1);  // scan n holds n + 1 points
+    EXPECT_TRUE(seq.lidar_poses()[i].isApprox(*f.T_world_lidar));
+  }
+  // Without times.txt the 10 Hz clock follows the number too.
+  std::filesystem::remove(dir.file("times.txt"));
+  EXPECT_NEAR(KittiSequence(dir.path().string()).read(2).time, 0.4, 1e-12);
+}
+
+TEST(KittiNumbering, AFileTooShortForTheLastScanNumberIsAnError) {
+  TempDir dir;
+  make_sequence(dir, 5, 4, true, true);  // 5 scans, 4 poses: scan 4 has no pose
+  remove_scans(dir, {1});                // 4 scans and 4 poses: counts agree, numbers do not
+  const std::string message = error_of([&] { KittiSequence seq(dir.path().string()); });
+  EXPECT_NE(message.find("poses.txt: has 4 poses but velodyne/ has scan 000004.bin, which is entry 5"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("fewer poses than scans"), std::string::npos) << message;
+  // times.txt too: 6 timestamps for scans 0..4 is one too many.
+  make_sequence(dir, 5, 5, true, false);
+  remove_scans(dir, {1});
+  dir.write("times.txt", "0\n0.1\n0.2\n0.3\n0.4\n0.5\n");
+  EXPECT_NE(error_of([&] {
+              KittiSequence seq(dir.path().string());
+            }).find("times.txt: has 6 timestamps but the last scan in velodyne/ is 000004.bin, entry 5"),
+            std::string::npos);
+}
+
+TEST(KittiNumbering, TwoNamesOfOneNumberAreAnError) {
+  TempDir dir;
+  make_sequence(dir, 3, 3, true, true);
+  std::filesystem::copy_file(scan_path(dir.path().string(), 1), dir.file("velodyne/1.bin"));
+  const std::string message = error_of([&] { KittiSequence seq(dir.path().string()); });
+  EXPECT_NE(message.find("velodyne"), std::string::npos) << message;
+  EXPECT_NE(message.find("are both scan 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("000001.bin"), std::string::npos) << message;
+  EXPECT_NE(message.find(" 1.bin"), std::string::npos) << message;
+}
+
+TEST(KittiNumbering, ANumberBeyond64BitsIsAnErrorNamingTheFile) {
+  TempDir dir;
+  make_sequence(dir, 2, 2, true, true);
+  const std::string big = dir.write("velodyne/99999999999999999999999.bin", std::string(16, '\0'));
+  const std::string message = error_of([&] { KittiSequence seq(dir.path().string()); });
+  EXPECT_NE(message.find(big + ": scan number 99999999999999999999999 is larger than"), std::string::npos)
+      << message;
+}
+
+TEST(KittiNumbering, FoldersNamedLikeScansOrTextFilesAreRefusedAtOpening) {
+  TempDir dir;
+  make_sequence(dir, 3, 3, true, true);
+  std::filesystem::create_directories(dir.path() / "velodyne" / "000003.bin");
+  std::string message = error_of([&] { KittiSequence seq(dir.path().string()); });
+  EXPECT_NE(message.find("000003.bin"), std::string::npos) << message;
+  EXPECT_NE(message.find("directory"), std::string::npos) << message;
+  std::filesystem::remove(dir.path() / "velodyne" / "000003.bin");
+  for (const char* name : {"poses.txt", "calib.txt", "times.txt"}) {
+    const std::filesystem::path file = dir.path() / name;
+    const std::filesystem::path aside = dir.path() / (std::string(name) + ".aside");
+    std::filesystem::rename(file, aside);
+    std::filesystem::create_directories(file);
+    message = error_of([&] { KittiSequence seq(dir.path().string()); });
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("directory"), std::string::npos) << message;
+    std::filesystem::remove(file);
+    std::filesystem::rename(aside, file);
+  }
+  EXPECT_EQ(KittiSequence(dir.path().string()).size(), 3u);
+}
+
 TEST(KittiSequence, RealScansWithoutPoses) {
   TOPOMAP_REQUIRE_SHARED(dir, "data/kitti/scans_6frames");
   const KittiSequence seq(dir);
