@@ -6,8 +6,8 @@ add_library(topomap_io STATIC
   atomic_file.cpp
   text_parsing.cpp
   cloud_file.cpp
-  cloud_file_pcl.cpp
-  cloud_file_pcl_fields.cpp
+  cloud_file_pcd_ply.cpp
+  cloud_binary.cpp
   cloud_ascii.cpp
   cloud_header.cpp
   cloud_header_pcd.cpp
@@ -17,6 +17,6 @@ add_library(topomap_io STATIC
   trajectory_file.cpp)
 target_include_directories(topomap_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(topomap_io PUBLIC Eigen3::Eigen PRIVATE topomap_warnings)
-# PCL stays private: only cloud_file_pcl.cpp sees its headers.
+# PCL stays private: only cloud_binary.cpp sees its headers (for LZF, PCD binary_compressed).
 target_include_directories(topomap_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(topomap_io PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -83,27 +83,6 @@ class Lines {
   std::size_t number_;
 };
 
-/// Where x, y, z and intensity are among a record's values (-1: absent).
-struct Columns {
-  long axis[3] = {-1, -1, -1};
-  long intensity = -1;
-};
-
-Columns find_columns(const Element& e) {
-  Columns c;
-  long k = 0;
-  for (const Property& p : e.properties) {
-    if (!p.list) {
-      for (int a = 0; a < 3; ++a) {
-        if (p.name == std::string(1, static_cast<char>('x' + a)) && c.axis[a] < 0) c.axis[a] = k;
-      }
-      if (p.name == "intensity" && c.intensity < 0) c.intensity = k;
-    }
-    ++k;
-  }
-  return c;
-}
-
 }  // namespace
 
 PointCloud read_ascii_cloud(const std::string& path, const CloudHeader& header) {
@@ -114,7 +93,7 @@ PointCloud read_ascii_cloud(const std::string& path, const CloudHeader& header) 
   for (std::size_t index = 0; index < header.elements.size(); ++index) {
     const Element& e = header.elements[index];
     const bool points = index == header.points_element;
-    const Columns columns = find_columns(e);
+    const PointColumns columns = find_point_columns(e);
     for (std::uint64_t r = 0; r < e.count; ++r) {
       const std::string record = e.name + " " + std::to_string(r + 1) + " of " + std::to_string(e.count);
       if (!lines.next(tokens)) {

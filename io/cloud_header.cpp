@@ -80,6 +80,21 @@ std::string too_short_message(const std::string& claim, std::uint64_t needed, co
          " bytes): the header claims more points than the file holds";
 }
 
+PointColumns find_point_columns(const Element& e) {
+  PointColumns c;
+  long k = 0;
+  for (const Property& p : e.properties) {
+    if (!p.list) {
+      for (int a = 0; a < 3; ++a) {
+        if (p.name.size() == 1 && p.name[0] == 'x' + a && c.axis[a] < 0) c.axis[a] = k;
+      }
+      if (p.name == "intensity" && c.intensity < 0) c.intensity = k;
+    }
+    ++k;
+  }
+  return c;
+}
+
 CloudHeader check_cloud_header(const std::string& path, bool is_ply) {
   std::error_code ec;
   const std::uint64_t file_size = std::filesystem::file_size(path, ec);

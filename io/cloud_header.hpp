@@ -22,7 +22,9 @@ struct Property {
   std::string name;
   ScalarType type;  ///< of the value, or of a list's items
   bool list = false;
-  ScalarType count_type;  ///< of a list's length
+  ScalarType count_type;    ///< of a list's length
+  std::uint64_t slot = 0;   ///< PCD: which of its field's COUNT values this is
+  std::uint64_t slots = 1;  ///< PCD: its field's COUNT
 };
 
 /// A PLY element, or the one record kind of a PCD ("point").
@@ -39,9 +41,19 @@ struct CloudHeader {
   std::uint64_t header_bytes = 0;  ///< offset of the first data byte
   std::size_t header_lines = 0;    ///< lines up to and including DATA / end_header
   bool binary = false;             ///< PCD DATA binary / binary_compressed; PLY binary_*_endian
+  bool big_endian = false;         ///< PLY binary_big_endian
+  bool compressed = false;         ///< PCD binary_compressed
+  bool ply = false;                ///< a PLY (else a PCD)
   std::vector<Element> elements;   ///< in file order
   std::size_t points_element = 0;  ///< index of the points' element (PLY `vertex`; PCD's only one)
 };
+
+/// Where x, y, z and intensity are among a record's properties (-1: absent; the first of each name).
+struct PointColumns {
+  long axis[3] = {-1, -1, -1};
+  long intensity = -1;
+};
+PointColumns find_point_columns(const Element& e);
 
 /// Bytes a PLY binary record or ascii value needs at the very least; an ascii value is one character and
 /// one separator (the last value of the file may lack its separator).

@@ -45,9 +45,11 @@ void check_lists(const std::string& path, const PcdHeader& h) {
                     "field '" + h.fields[k] + "' has TYPE " + t + " and SIZE " + std::to_string(s) +
                         ": expected TYPE F with SIZE 4 or 8, or TYPE I or U with SIZE 1, 2, 4 or 8");
     }
-    if (h.counts[k] == 0)
+    if (h.counts[k] == 0 || h.counts[k] > kMaxPcdCount) {
       throw IoError(path, h.line_of.at("COUNT"),
-                    "field '" + h.fields[k] + "' has COUNT 0: expected 1 or more");
+                    "field '" + h.fields[k] + "' has COUNT " + std::to_string(h.counts[k]) +
+                        ": expected 1 to " + std::to_string(kMaxPcdCount));
+    }
   }
   for (const char* axis : {"x", "y", "z"}) {
     const auto uses = std::count(h.fields.begin(), h.fields.end(), axis);
@@ -166,12 +168,17 @@ CloudHeader check_pcd_header(std::istream& in, const std::string& path, std::uin
       }
       const DataSpan data{file_size - std::min(file_size, line.end_offset), file_size};
       check_data_size(in, path, h, data);
-      CloudHeader out{h.points, line.end_offset, line.number, h.data != "ascii", {}, 0};
+      CloudHeader out;
+      out.points = h.points;
+      out.header_bytes = line.end_offset;
+      out.header_lines = line.number;
+      out.binary = h.data != "ascii";
+      out.compressed = h.data == "binary_compressed";
       out.elements.push_back({"point", h.points, h.line_of.at("POINTS"), {}});
       for (std::size_t k = 0; k < h.fields.size(); ++k) {
         const ScalarType type{h.types[k][0], static_cast<std::uint8_t>(h.sizes[k])};
         for (std::uint64_t c = 0; c < h.counts[k]; ++c)
-          out.elements[0].properties.push_back({h.fields[k], type, false, {}});
+          out.elements[0].properties.push_back({h.fields[k], type, false, {}, c, h.counts[k]});
       }
       return out;
     }

@@ -131,8 +131,16 @@ CloudHeader check_ply_header(std::istream& in, const std::string& path, std::uin
       const DataSpan data{file_size - std::min(file_size, line.end_offset), file_size};
       check_data_size(elements, format != "ascii", path, data);
       const auto index = static_cast<std::size_t>(vertex - elements.begin());
-      return CloudHeader{vertex->count,     line.end_offset,     line.number,
-                         format != "ascii", std::move(elements), index};
+      CloudHeader out;
+      out.points = vertex->count;
+      out.header_bytes = line.end_offset;
+      out.header_lines = line.number;
+      out.binary = format != "ascii";
+      out.big_endian = format == "binary_big_endian";
+      out.ply = true;
+      out.elements = std::move(elements);
+      out.points_element = index;
+      return out;
     } else {
       throw IoError(path, line.number,
                     "unknown header keyword '" + key.substr(0, 40) +

@@ -34,6 +34,7 @@ max_len_of() {
   case "$1" in
     map_file) echo 16384 ;;  # seeds are 2-5 KB
     kitti_bin) echo 4096 ;;  # 256 points
+    ply | pcd) echo 4096 ;;  # seeds are 100-600 B: a header and a few points
     *) echo 4096 ;;          # text files: a few dozen lines
   esac
 }

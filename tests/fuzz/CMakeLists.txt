@@ -1,6 +1,7 @@
 # libFuzzer targets for the readers (docs/reliability.md, "Fuzzing"): bin/fuzz_map_file, fuzz_g2o,
-# fuzz_kitti_bin, fuzz_kitti_text. Configure with clang, -DTOPOMAP_BUILD_FUZZERS=ON and -DTOPOMAP_SANITIZE=ON
-# for -fsanitize=fuzzer,address,undefined (the libraries get -fsanitize=fuzzer-no-link from the top level).
+# fuzz_kitti_bin, fuzz_kitti_text, fuzz_ply, fuzz_pcd. Configure with clang, -DTOPOMAP_BUILD_FUZZERS=ON and
+# -DTOPOMAP_SANITIZE=ON for -fsanitize=fuzzer,address,undefined (the libraries get -fsanitize=fuzzer-no-link
+# from the top level).
 # tools/fuzz.sh fuzzes them; ctest replays their seed corpora and kept crash inputs.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(STATUS "TOPOMAP_BUILD_FUZZERS: libFuzzer needs clang, the compiler is ${CMAKE_CXX_COMPILER_ID}: "
@@ -51,6 +52,8 @@ if(TARGET topomap_posegraph)  # TOPOMAP_MODULES may leave posegraph out
 endif()
 topomap_add_fuzzer(kitti_bin LIBS topomap_io)
 topomap_add_fuzzer(kitti_text LIBS topomap_io)
+topomap_add_fuzzer(ply LIBS topomap_io)
+topomap_add_fuzzer(pcd LIBS topomap_io)
 
 # The program that made corpus/map_file (built on request only: ninja make_map_seeds).
 add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp

@@ -121,6 +121,12 @@ TEST(CloudHeaderShape, InconsistentPcdHeadersNameTheLineAndWhatWasExpected) {
   expect_has(read_error(header("x y w", "4 4 4", "F F F", "1 1 1")), ":1: FIELDS names 'z' 0 times");
   expect_has(read_error(header("x y z x", "4 4 4 4", "F F F F", "1 1 1 1")), "names 'x' 2 times");
   expect_has(read_error(header("x y z", "4 4 4", "F F F", "3 1 1")), ":4: field 'x' has COUNT 3");
+  // A COUNT that would make the record table itself enormous, with POINTS 0 so no size check applies.
+  expect_has(read_error(dir.write("n.pcd",
+                                  "FIELDS x y z w\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 "
+                                  "1000000000000\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n")),
+             ":4: field 'w' has COUNT 1000000000000: expected 1 to 4096");
+  expect_has(read_error(header("x y z", "4 4 4", "F F F", "1 0 1")), ":4: field 'y' has COUNT 0");
   const std::string wh =
       "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 2\nPOINTS 2\n"
       "DATA ascii\n1 2 3\n4 5 6\n";
@@ -204,12 +210,73 @@ TEST(CloudBody, AsciiValuesThatAreNotNumbersOfTheirTypeNameTheLineAndTheProperty
                                   "element vertex 1\nproperty float x\nproperty float y\n"
                                   "property float z\nend_header\n3 0 1\n1 2 3\n")),
              ":10: face 1 of 1: the line ends before item of list 'v'");
-  // Binary faces after the vertices, cut in the middle of a list: the header's minimum allows it.
-  const std::string faces = kTwoFloatPoints + std::string(1, '\3');
-  expect_has(read_error(dir.write("faces.ply",
-                                  ply("binary_little_endian", "2",
-                                      "element face 1\nproperty list uchar int vertex_indices\n", faces))),
-             "malformed binary data");
+  // Binary faces before the vertices with a list longer than the file: the header's minimum (an empty
+  // list) allows it, the reader finds it at its byte.
+  const std::string faces = std::string(1, '\xc8') + kTwoFloatPoints;
+  const std::string path =
+      dir.write("faces.ply",
+                "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uchar int v\n"
+                "element vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n" +
+                    faces);
+  const std::string header_bytes = std::to_string(std::filesystem::file_size(path) - faces.size());
+  expect_has(read_error(path),
+             path + ": byte " + std::to_string(std::stoul(header_bytes) + 1) +
+                 ": face 1 of 1, list 'v' of 200 items needs 800 bytes, the file has 24 left");
+}
+
+/// `bytes` as an LZF stream of literal runs only (a control byte below 32 is a run of that + 1 bytes), as
+/// lzf_compress may write incompressible data: enough for the PCD reader, whose unpacker takes any stream.
+std::string lzf_literals(const std::string& bytes) {
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 32) {
+    const std::string run = bytes.substr(i, 32);
+    out += static_cast<char>(run.size() - 1);
+    out += run;
+  }
+  return out;
+}
+
+template <typename T>
+std::string raw(std::initializer_list<T> values) {
+  std::string s;
+  for (T v : values) s.append(reinterpret_cast<const char*>(&v), sizeof v);
+  return s;
+}
+
+std::string compressed_block(const std::string& stream, std::uint32_t unpacked) {
+  std::string sizes(8, '\0');
+  const auto packed = static_cast<std::uint32_t>(stream.size());
+  std::memcpy(sizes.data(), &packed, 4);
+  std::memcpy(sizes.data() + 4, &unpacked, 4);
+  return sizes + stream;
+}
+
+TEST(CloudBinary, CompressedPcdIsFieldMajorWithCountsAndIntensity) {
+  TempDir dir;
+  // Fields n (COUNT 2, uint8), x, y, z (float64), intensity (float32), two points; unpacked field-major:
+  // all n values, then all x, all y, all z, all intensities.
+  const std::string unpacked = raw<std::uint8_t>({1, 2, 3, 4}) + raw<double>({1.5, -4.0}) +
+                               raw<double>({2.25, 5.0}) + raw<double>({3.0, 1e-3}) + raw<float>({0.5f, 7.0f});
+  const std::string header =
+      "FIELDS n x y z intensity\nSIZE 1 8 8 8 4\nTYPE U F F F F\nCOUNT 2 1 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+      "POINTS 2\nDATA binary_compressed\n";
+  const PointCloud cloud =
+      read_cloud(dir.write("z.pcd", header + compressed_block(lzf_literals(unpacked),
+                                                              static_cast<std::uint32_t>(unpacked.size()))));
+  ASSERT_EQ(cloud.points.size(), 2u);
+  EXPECT_EQ(cloud.points[0], Eigen::Vector3d(1.5, 2.25, 3.0));
+  EXPECT_EQ(cloud.points[1], Eigen::Vector3d(-4.0, 5.0, 1e-3));
+  ASSERT_EQ(cloud.intensity.size(), 2u);
+  EXPECT_EQ(cloud.intensity[1], 7.0f);
+  // A stream that does not unpack (a back-reference before its start; one run too short) is an error.
+  for (const std::string& stream :
+       {std::string("\x20\x40") + unpacked, lzf_literals(unpacked.substr(0, 40))}) {
+    const std::string path =
+        dir.write("bad.pcd", header + compressed_block(stream, static_cast<std::uint32_t>(unpacked.size())));
+    const std::string message = read_error(path);
+    expect_has(message, "the compressed block unpacks to");
+    expect_has(message, "not the 60 of POINTS 2");
+  }
 }
 
 TEST(CloudNonFinite, EveryPclFormatCountsTheNonFinitePointsItDrops) {
