@@ -95,43 +95,51 @@ PointCloud read_ascii_cloud(const std::string& path, const CloudHeader& header) 
     const bool points = index == header.points_element;
     const PointColumns columns = find_point_columns(e);
     for (std::uint64_t r = 0; r < e.count; ++r) {
-      const std::string record = e.name + " " + std::to_string(r + 1) + " of " + std::to_string(e.count);
+      // Messages are made only when thrown: a cloud has millions of values.
+      const auto record = [&] {
+        return e.name + " " + std::to_string(r + 1) + " of " + std::to_string(e.count);
+      };
       if (!lines.next(tokens)) {
         throw IoError(path, lines.number(),
-                      "the file ends before " + record + " (element declared on line " +
+                      "the file ends before " + record() + " (element declared on line " +
                           std::to_string(e.line) + "): the header claims more records than the file holds");
       }
       values.clear();
       std::size_t t = 0;
       for (const Property& p : e.properties) {
-        const auto take = [&](const ScalarType& type, const std::string& what) {
+        // part: 0 the property's value, 1 a list's length, 2 a list's item.
+        const auto take = [&](const ScalarType& type, int part) {
+          const auto what = [&] {
+            const char* kinds[] = {"property '", "the length of list '", "item of list '"};
+            return kinds[part] + p.name + "'";
+          };
           if (t >= tokens.size()) {
             throw IoError(path, lines.number(),
-                          record + ": the line ends before " + what + " (found " +
+                          record() + ": the line ends before " + what() + " (found " +
                               std::to_string(tokens.size()) + " values)");
           }
           double v = 0.0;
           if (!parse_value(tokens[t], type, v)) {
             throw IoError(path, lines.number(),
-                          record + ", " + what + ": '" + std::string(tokens[t].substr(0, 40)) +
+                          record() + ", " + what() + ": '" + std::string(tokens[t].substr(0, 40)) +
                               "' is not a " + type_name(type) + (type.kind == 'F' ? "" : " in its range"));
           }
           ++t;
           return v;
         };
         if (!p.list) {
-          values.push_back(take(p.type, "property '" + p.name + "'"));
+          values.push_back(take(p.type, 0));
           continue;
         }
-        const double n = take(p.count_type, "the length of list '" + p.name + "'");
+        const double n = take(p.count_type, 1);
         if (n < 0)
-          throw IoError(path, lines.number(), record + ": list '" + p.name + "' has a negative length");
-        for (double k = 0; k < n; ++k) take(p.type, "item of list '" + p.name + "'");
+          throw IoError(path, lines.number(), record() + ": list '" + p.name + "' has a negative length");
+        for (double k = 0; k < n; ++k) take(p.type, 2);
         values.push_back(n);
       }
       if (t != tokens.size()) {
         throw IoError(path, lines.number(),
-                      record + ": " + std::to_string(tokens.size()) + " values where the header declares " +
+                      record() + ": " + std::to_string(tokens.size()) + " values where the header declares " +
                           std::to_string(t) + " (one record per line)");
       }
       if (!points) continue;
@@ -147,7 +155,7 @@ PointCloud read_ascii_cloud(const std::string& path, const CloudHeader& header) 
         cloud.intensity.push_back(static_cast<float>(values[static_cast<std::size_t>(columns.intensity)]));
     }
     if (!points) continue;
-    if (header.elements.size() == 1 && lines.next(tokens)) {  // a PCD: nothing follows its points
+    if (!header.ply && lines.next(tokens)) {  // a PCD: nothing follows its points
       throw IoError(path, lines.number(),
                     "a data line after the " + std::to_string(e.count) +
                         " points the header declares (POINTS, line " + std::to_string(e.line) + ")");

@@ -75,38 +75,44 @@ PointCloud read_ply(const std::string& path, const CloudHeader& header, const st
   PointCloud cloud;
   std::size_t at = 0;
   std::vector<double> values;
-  const auto need = [&](std::uint64_t bytes, const std::string& what) {
-    if (bytes > data.size() - at) {
-      throw IoError::at_byte(path, header.header_bytes + at,
-                             what + " needs " + std::to_string(bytes) + " bytes, the file has " +
-                                 std::to_string(data.size() - at) + " left");
-    }
-  };
   for (std::size_t index = 0; index <= header.points_element; ++index) {
     const Element& e = header.elements[index];
     const bool points = index == header.points_element;
     const PointColumns columns = find_point_columns(e);
     if (points) cloud.points.reserve(static_cast<std::size_t>(e.count));
     for (std::uint64_t r = 0; r < e.count; ++r) {
-      const std::string record = e.name + " " + std::to_string(r + 1) + " of " + std::to_string(e.count);
       values.clear();
       for (const Property& p : e.properties) {
+        // The message is made only when thrown: a cloud has millions of values. part: 0 the property's
+        // value, 1 a list's length, 2 a list's items.
+        const auto need = [&](std::uint64_t bytes, int part, std::uint64_t items) {
+          if (bytes <= data.size() - at) return;
+          const std::string record = e.name + " " + std::to_string(r + 1) + " of " + std::to_string(e.count);
+          const std::string what = part == 0 ? ", property '" + p.name + "'"
+                                   : part == 1
+                                       ? ", the length of list '" + p.name + "'"
+                                       : ", list '" + p.name + "' of " + std::to_string(items) + " items";
+          throw IoError::at_byte(path, header.header_bytes + at,
+                                 record + what + " needs " + std::to_string(bytes) + " bytes, the file has " +
+                                     std::to_string(data.size() - at) + " left");
+        };
         if (!p.list) {
-          need(p.type.bytes, record + ", property '" + p.name + "'");
+          need(p.type.bytes, 0, 0);
           values.push_back(load(data.data() + at, p.type, header.big_endian));
           at += p.type.bytes;
           continue;
         }
-        need(p.count_type.bytes, record + ", the length of list '" + p.name + "'");
+        need(p.count_type.bytes, 1, 0);
         const double n = load(data.data() + at, p.count_type, header.big_endian);
-        if (n < 0)
-          throw IoError::at_byte(path, header.header_bytes + at,
-                                 record + ": list '" + p.name + "' has a negative length");
+        if (n < 0) {
+          throw IoError::at_byte(
+              path, header.header_bytes + at,
+              e.name + " " + std::to_string(r + 1) + ": list '" + p.name + "' has a negative length");
+        }
         at += p.count_type.bytes;
-        need(static_cast<std::uint64_t>(n) * p.type.bytes, record + ", list '" + p.name + "' of " +
-                                                               std::to_string(static_cast<std::uint64_t>(n)) +
-                                                               " items");
-        at += static_cast<std::size_t>(n) * p.type.bytes;
+        const auto items = static_cast<std::uint64_t>(n);
+        need(items * p.type.bytes, 2, items);
+        at += static_cast<std::size_t>(items * p.type.bytes);
         values.push_back(n);
       }
       if (!points) continue;
@@ -131,7 +137,10 @@ PointCloud read_pcd(const std::string& path, const CloudHeader& header, const st
   const std::string* data = &raw;
   if (header.compressed) {
     std::uint32_t packed = 0;
-    std::memcpy(&packed, raw.data(), 4);  // the header check read both sizes and the 8 bytes exist
+    if (raw.size() >= 8) std::memcpy(&packed, raw.data(), 4);
+    // Checked by the header check already; again here in case the file changed since.
+    if (raw.size() < 8 || packed > raw.size() - 8)
+      throw IoError::at_byte(path, header.header_bytes, "the file ends inside the compressed block");
     unpacked.resize(static_cast<std::size_t>(total));
     const unsigned got = total == 0 ? 0
                                     : pcl::lzfDecompress(raw.data() + 8, packed, unpacked.data(),

@@ -21,10 +21,6 @@ Eigen::Matrix<double, 3, 4> to_3x4(const std::vector<double>& v, std::size_t fir
   return m;
 }
 
-/// The largest translation a pose or Tr may have: 10,000 km. A vehicle's trajectory in a local frame
-/// stays far below it (a KITTI drive is a few km); a larger value is a corrupt file, and the geometry built
-/// from it (hulls of points 1e30 m away) fails far from the file that caused it.
-constexpr double kMaxTranslationMetres = 1e7;
 /// KITTI prints 6 significant digits: its rotations are orthonormal to ~1e-6.
 constexpr double kMaxOrthogonalityError = 1e-4;
 
@@ -42,15 +38,7 @@ Eigen::Isometry3d to_isometry(const Eigen::Matrix<double, 3, 4>& m, const std::s
                       "), det R = " + std::to_string(det) + " (expected +1" +
                       (det < 0.0 ? "; a negative one is a reflection)" : ")"));
   }
-  const double distance = m.col(3).stableNorm();  // no overflow to inf for 1e308
-  if (!(distance <= kMaxTranslationMetres)) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.6g", distance);
-    throw IoError(path, line,
-                  "translation of " + std::string(value) + " m: expected at most " +
-                      std::to_string(static_cast<long>(kMaxTranslationMetres)) +
-                      " m (10,000 km; a drive is a few km)");
-  }
+  detail::require_plausible_translation(path, line, m.col(3));
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
   T.translation() = m.col(3);

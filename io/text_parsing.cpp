@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
@@ -78,6 +79,17 @@ void require_finite_count(const std::string& path, std::size_t line, const std::
       throw IoError(path, line, std::string(what) + ": value " + std::to_string(k + 1) + " is not finite");
     }
   }
+}
+
+void require_plausible_translation(const std::string& path, std::size_t line, const Eigen::Vector3d& t) {
+  const double distance = t.stableNorm();  // no overflow to inf for 1e308
+  if (distance <= kMaxTranslationMetres) return;
+  char value[32];
+  std::snprintf(value, sizeof value, "%.6g", distance);
+  throw IoError(path, line,
+                "translation of " + std::string(value) + " m: expected at most " +
+                    std::to_string(static_cast<long>(kMaxTranslationMetres)) +
+                    " m (10,000 km; a drive is a few km)");
 }
 
 }  // namespace topomap::io::detail

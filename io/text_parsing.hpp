@@ -2,6 +2,7 @@
 /// \file
 /// Internal helpers of io/: reading text files line by line with numbers checked.
 
+#include <Eigen/Core>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -28,5 +29,13 @@ bool is_blank_or_comment(std::string_view line);
 /// Throws IoError(path, line, ...) unless `numbers` holds exactly `expected` finite values.
 void require_finite_count(const std::string& path, std::size_t line, const std::vector<double>& numbers,
                           std::size_t expected, std::string_view what);
+
+/// The largest translation a pose file may give: 10,000 km (1e7 m). A vehicle's trajectory in a local frame
+/// stays far below it (a KITTI drive is a few km); a larger value is a corrupt file, and the geometry built
+/// from it (hulls of points 1e30 m away) would fail far from the file that caused it.
+constexpr double kMaxTranslationMetres = 1e7;
+
+/// Throws IoError(path, line, "translation of D m: expected at most 10000000 m ...") when |t| > 1e7 m.
+void require_plausible_translation(const std::string& path, std::size_t line, const Eigen::Vector3d& t);
 
 }  // namespace topomap::io::detail

@@ -38,6 +38,7 @@ Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {
     detail::require_finite_count(path, line, v, 8, "TUM pose (time tx ty tz qx qy qz qw)");
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (q.norm() < 1e-6) throw IoError(path, line, "quaternion has zero length");
+    detail::require_plausible_translation(path, line, Eigen::Vector3d(v[1], v[2], v[3]));
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = q.normalized().toRotationMatrix();
     T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);

@@ -12,7 +12,8 @@ namespace topomap::io {
 
 /// Writes `time tx ty tz qx qy qz qw` per pose (TUM RGB-D format; evo and rpg tools read it).
 void write_tum_trajectory(const std::string& path, const std::vector<double>& times, const Poses& poses);
-/// Reads a TUM trajectory; throws IoError naming the line for a line without 8 finite numbers.
+/// Reads a TUM trajectory; throws IoError naming the line for a line without 8 finite numbers, a zero
+/// quaternion or a translation beyond 1e7 m.
 Poses read_tum_trajectory(const std::string& path, std::vector<double>* times = nullptr);
 
 }  // namespace topomap::io

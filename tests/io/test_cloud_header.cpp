@@ -3,6 +3,7 @@
 // of what the header claims, never a crash, never points made of zeros.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -279,16 +280,24 @@ TEST(CloudBinary, CompressedPcdIsFieldMajorWithCountsAndIntensity) {
   }
 }
 
-TEST(CloudNonFinite, EveryPclFormatCountsTheNonFinitePointsItDrops) {
+/// The same 4-byte values with each one's bytes reversed.
+std::string big_endian(std::string bytes) {
+  for (std::size_t i = 0; i + 4 <= bytes.size(); i += 4)
+    std::reverse(bytes.begin() + i, bytes.begin() + i + 4);
+  return bytes;
+}
+
+TEST(CloudNonFinite, EveryPcdAndPlyEncodingCountsTheNonFinitePointsItDrops) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  const float raw[] = {1, 2, 3, nan, 0, 0, 0, inf, 0, 4, 5, 6, 0, 0, -inf};
-  const std::string binary(reinterpret_cast<const char*>(raw), sizeof raw);
+  const std::string binary = raw<float>({1, 2, 3, nan, 0, 0, 0, inf, 0, 4, 5, 6, 0, 0, -inf});
   for (const std::string& path :
        {dir.write("n.pcd", pcd("5", "binary", binary)),
         dir.write("n.ply", ply("binary_little_endian", "5", "", binary)),
-        dir.write("a.pcd", pcd("5", "ascii", "1 2 3\nnan 0 0\n0 nan 0\n4 5 6\n0 0 nan\n"))}) {
+        dir.write("a.pcd", pcd("5", "ascii", "1 2 3\nnan 0 0\n0 nan 0\n4 5 6\n0 0 nan\n")),
+        dir.write("a.ply", ply("ascii", "5", "", "1 2 3\nNaN 0 0\n0 inf 0\n4 5 6\n0 0 -nan\n")),
+        dir.write("b.ply", ply("binary_big_endian", "5", "", big_endian(binary)))}) {
     const PointCloud cloud = read_cloud(path);
     ASSERT_EQ(cloud.points.size(), 2u) << path;
     EXPECT_EQ(cloud.dropped_nonfinite, 3u) << path;

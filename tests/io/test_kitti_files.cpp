@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "io/error.hpp"
+#include "io/trajectory_file.hpp"
 #include "tests/support/error_of.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -66,6 +67,21 @@ TEST(Poses, AbsurdTranslationsAreRefusedAtTheLine) {
   }
   // Within the bound: 9,000 km is still a pose.
   EXPECT_EQ(read_kitti_poses(dir.write("ok.txt", "1 0 0 9e6 0 1 0 0 0 0 1 -1e6\n")).size(), 1u);
+}
+
+TEST(Tum, RoundTripAndAbsurdTranslationsRefusedAtTheLine) {
+  TempDir dir;
+  Poses poses(2, Eigen::Isometry3d::Identity());
+  poses[1].translation() = Eigen::Vector3d(3.0, -1.0, 0.5);
+  write_tum_trajectory(dir.file("t.txt"), {0.0, 0.1}, poses);
+  std::vector<double> times;
+  const Poses back = read_tum_trajectory(dir.file("t.txt"), &times);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_TRUE(back[1].isApprox(poses[1], 1e-9));
+  const std::string path = dir.write("far.txt", "0 0 0 0 0 0 0 1\n0.1 1e30 0 0 0 0 0 1\n");
+  const std::string message = error_of([&] { read_tum_trajectory(path); });
+  EXPECT_NE(message.find(path + ":2: translation of 1e+30 m: expected at most 10000000 m"), std::string::npos)
+      << message;
 }
 
 TEST(Poses, AReflectionIsRefusedSayingItsDeterminant) {
