@@ -15,6 +15,8 @@ add_library(topomap_posegraph STATIC
   g2o_reader.cpp
   g2o_writer.cpp
   false_loops.cpp
-  compare.cpp)
+  compare.cpp
+  components.cpp
+  loop_gate.cpp)
 target_include_directories(topomap_posegraph PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_warnings)
+target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_io topomap_warnings)

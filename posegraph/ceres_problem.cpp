@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "posegraph/components.hpp"
 #include "posegraph/residuals.hpp"
 #include "posegraph/se2.hpp"
 
@@ -21,8 +22,11 @@ CeresProblem::CeresProblem(const PoseGraph& graph, const std::vector<bool>& use_
   for (std::size_t k = 0; k < graph.edges().size(); ++k) {
     if (use_edge.empty() || use_edge[k]) add_residual(graph.edges()[k], with_losses);
   }
+  // One held node per connected component of the edges used (posegraph/components.hpp): a part that
+  // only rejected loops joined to the rest is held where the first solve left it.
+  const std::vector<bool> held = gauge_nodes(graph, use_edge);
   for (std::size_t i = 0; i < states_.size(); ++i) {
-    if (graph.is_held(i)) hold(i);
+    if (held[i]) hold(i);
   }
 }
 

@@ -16,8 +16,8 @@ class Manifold;
 namespace topomap::posegraph::internal {
 
 /// Parameter blocks per node (SE(3): position and quaternion on EigenQuaternionManifold; SE(2):
-/// x, y, yaw), one residual block per used edge, the held nodes constant. Poses are copied in on
-/// construction and out with write_back().
+/// x, y, yaw), one residual block per used edge, the gauge nodes (gauge_nodes()) constant. Poses are copied
+/// in on construction and out with write_back().
 class CeresProblem {
  public:
   /// `use_edge[k]` says whether graph.edges()[k] is part of the problem; empty means all. Without

@@ -22,16 +22,44 @@ Eigen::Isometry3d align_positions(const PoseGraph& a, const PoseGraph& b, const 
   return Eigen::Isometry3d(Eigen::umeyama(from, to, false));
 }
 
+const char* dimension_name(const PoseGraph& graph) {
+  return graph.dimension() == Dimension::kSE2 ? "SE(2)" : "SE(3)";
+}
+
+/// A node of `a` that `b` lacks, if any.
+const Node* first_missing(const PoseGraph& a, const PoseGraph& b) {
+  for (const Node& node : a.nodes()) {
+    if (!b.has_node(node.id)) return &node;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
+std::string comparability_problem(const PoseGraph& a, const PoseGraph& b, const std::string& name_a,
+                                  const std::string& name_b) {
+  if (a.dimension() != b.dimension()) {
+    return name_a + " is an " + dimension_name(a) + " graph and " + name_b + " an " + dimension_name(b) +
+           " graph";
+  }
+  const std::string counts = " (" + name_a + " has " + std::to_string(a.nodes().size()) + " nodes, " +
+                             name_b + " " + std::to_string(b.nodes().size()) + ")";
+  if (const Node* missing = first_missing(a, b)) {
+    return "node " + std::to_string(missing->id) + " of " + name_a + " is not in " + name_b + counts;
+  }
+  if (const Node* missing = first_missing(b, a)) {
+    return "node " + std::to_string(missing->id) + " of " + name_b + " is not in " + name_a + counts;
+  }
+  if (a.nodes().empty()) return "both graphs are empty";
+  return "";
+}
+
 PoseDistance pose_distance(const PoseGraph& a, const PoseGraph& b, bool align) {
+  const std::string problem = comparability_problem(a, b);
+  if (!problem.empty()) throw std::invalid_argument("cannot compare the graphs: " + problem);
   std::vector<NodeId> shared;
-  for (const Node& node : a.nodes()) {
-    if (b.has_node(node.id)) shared.push_back(node.id);
-  }
-  if (shared.empty() || (align && shared.size() < 3)) {
-    throw std::invalid_argument("the two graphs share too few nodes to compare");
-  }
+  for (const Node& node : a.nodes()) shared.push_back(node.id);
+  if (align && shared.size() < 3) throw std::invalid_argument("aligning two graphs needs 3 nodes or more");
   const Eigen::Isometry3d T_a_b = align ? align_positions(a, b, shared) : Eigen::Isometry3d::Identity();
   PoseDistance distance;
   distance.aligned = align;

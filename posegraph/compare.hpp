@@ -3,6 +3,7 @@
 /// How far apart two solutions of the same graph are.
 
 #include <cstddef>
+#include <string>
 
 #include "posegraph/pose_graph.hpp"
 
@@ -18,12 +19,19 @@ struct PoseDistance {
   double max_rotation = 0.0;     ///< radians
 };
 
+/// Why two graphs cannot be compared node by node: they differ in dimension (SE(2) against SE(3)) or in
+/// their node ids (the message names a node one has and the other lacks, and both counts). Empty when
+/// they can. `name_a` and `name_b` stand for the graphs in the message.
+std::string comparability_problem(const PoseGraph& a, const PoseGraph& b, const std::string& name_a = "a",
+                                  const std::string& name_b = "b");
+
 /// Without `align`, poses are compared in the world frame as they are: this includes any difference of
 /// gauge, and holding one node fixed leaves a near-free rigid rotation about it when that node's edges
 /// carry little rotational information. With `align`, b is first moved by the rigid transform that best
 /// fits its node positions onto a's (least squares, Umeyama's method without scale), as for an absolute
 /// trajectory error, so that what remains is the difference in shape.
-/// Throws std::invalid_argument when the graphs share no node (or fewer than 3 when aligning).
+/// Throws std::invalid_argument when comparability_problem() names one, or when aligning fewer than 3
+/// nodes.
 PoseDistance pose_distance(const PoseGraph& a, const PoseGraph& b, bool align = false);
 
 /// g2o chi2 of `graph`'s edges evaluated at the poses `poses` holds for the same node ids (nodes it

@@ -42,6 +42,26 @@ Eigen::Isometry3d random_measurement(const PoseGraph& graph, double range, std::
   return T;
 }
 
+/// Half-widths of kNearIdentity's measurement: translation per component as a fraction of the median
+/// edge length, rotation angle in radians.
+constexpr double kNearIdentityTranslation = 0.05;
+constexpr double kNearIdentityAngle = 0.05;
+
+Eigen::Isometry3d near_identity_measurement(const PoseGraph& graph, double median, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> offset(-kNearIdentityTranslation * median,
+                                                kNearIdentityTranslation * median);
+  std::uniform_real_distribution<double> angle(-kNearIdentityAngle, kNearIdentityAngle);
+  const double x = offset(random), y = offset(random), z = offset(random), a = angle(random);
+  if (graph.dimension() == Dimension::kSE2) return planar_pose(x, y, a);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::Vector3d axis(normal(random), normal(random), normal(random));
+  if (!(axis.norm() > 0.0)) axis = Eigen::Vector3d::UnitZ();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(a, axis.normalized()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
 }  // namespace
 
 std::size_t add_false_loops(PoseGraph& graph, const FalseLoopOptions& options) {
@@ -57,8 +77,8 @@ std::size_t add_false_loops(PoseGraph& graph, const FalseLoopOptions& options) {
     const std::size_t i = graph.index_of(edge.from), j = graph.index_of(edge.to);
     joined.insert({std::min(i, j), std::max(i, j)});
   }
-  const double range =
-      options.translation_range > 0.0 ? options.translation_range : median_translation(graph);
+  const double median = median_translation(graph);
+  const double range = options.translation_range > 0.0 ? options.translation_range : median;
   const std::size_t edge_count = graph.edges().size();
   const auto wanted =
       static_cast<std::size_t>(std::lround(options.fraction * static_cast<double>(edge_count)));
@@ -72,8 +92,10 @@ std::size_t add_false_loops(PoseGraph& graph, const FalseLoopOptions& options) {
     const std::size_t i = pick_node(random), j = pick_node(random);
     if (i == j || !joined.insert({std::min(i, j), std::max(i, j)}).second) continue;
     const Matrix6d information = graph.edges()[pick_edge(random)].information;
-    graph.add_loop_edge(graph.nodes()[i].id, graph.nodes()[j].id, random_measurement(graph, range, random),
-                        information, options.loss);
+    const Eigen::Isometry3d measurement = options.kind == FalseLoopKind::kNearIdentity
+                                              ? near_identity_measurement(graph, median, random)
+                                              : random_measurement(graph, range, random);
+    graph.add_loop_edge(graph.nodes()[i].id, graph.nodes()[j].id, measurement, information, options.loss);
     ++added;
   }
   return added;

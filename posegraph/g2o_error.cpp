@@ -8,4 +8,7 @@ G2oError::G2oError(const std::string& file, const std::string& message)
 G2oError::G2oError(const std::string& file, std::size_t line, const std::string& message)
     : std::runtime_error(file + ":" + std::to_string(line) + ": " + message), file_(file), line_(line) {}
 
+G2oError::G2oError(const std::string& file, const std::runtime_error& cause)
+    : std::runtime_error(cause.what()), file_(file) {}
+
 }  // namespace topomap::posegraph

@@ -15,6 +15,9 @@ class G2oError : public std::runtime_error {
   G2oError(const std::string& file, const std::string& message);
   /// \param line 1-based line number.
   G2oError(const std::string& file, std::size_t line, const std::string& message);
+  /// The same error as `cause` (an io::IoError from the file checks or the atomic writer, whose message
+  /// names the file already), so that posegraph's file functions throw one type.
+  G2oError(const std::string& file, const std::runtime_error& cause);
 
   const std::string& file() const { return file_; }
   std::size_t line() const { return line_; }  ///< 0 when the error is not on one line

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 #include "posegraph/se2.hpp"
 
@@ -12,6 +13,14 @@ namespace {
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
+
+/// Limits on a g2o line's numbers, far beyond any real graph and well inside double's range: a value
+/// past them is a corrupt file, and would lose all precision or overflow in the solver (cos(1e30) says
+/// nothing of an angle, and chi2 squares the errors).
+constexpr double kMaxCoordinate = 1e9;    ///< metres: positions and translations (6.5 times the Sun)
+constexpr double kMaxAngle = 1e4;         ///< radians: SE(2) headings (about 1600 turns)
+constexpr double kMaxQuaternion = 10.0;   ///< a quaternion component (the norm is checked as well)
+constexpr double kMaxInformation = 1e18;  ///< an information entry (sigma of 1e-9 m or rad)
 
 }  // namespace
 
@@ -47,30 +56,44 @@ NodeId G2oLine::id(std::size_t k) const {
   return id;
 }
 
-double G2oLine::value(std::size_t k) const {
+double G2oLine::value(std::size_t k, double limit, const char* what) const {
   const std::string_view field = fields_.at(k);
   double value = 0.0;
   const auto [end, status] = std::from_chars(field.data(), field.data() + field.size(), value);
   if (status != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
     throw error("field " + std::to_string(k + 1) + " '" + std::string(field) + "' is not a finite number");
   }
+  if (std::abs(value) > limit) {
+    std::ostringstream bound;
+    bound << limit;
+    throw error("field " + std::to_string(k + 1) + " '" + std::string(field) + "': " + what +
+                " out of range (magnitude at most " + bound.str() + ")");
+  }
   return value;
 }
 
+double G2oLine::information_entry(std::size_t k) const {
+  return value(k, kMaxInformation, "information entry");
+}
+
 Eigen::Isometry3d G2oLine::se3_pose(std::size_t k) const {
-  Eigen::Quaterniond q(value(k + 6), value(k + 3), value(k + 4), value(k + 5));
+  const auto component = [this](std::size_t i) { return value(i, kMaxQuaternion, "quaternion component"); };
+  Eigen::Quaterniond q(component(k + 6), component(k + 3), component(k + 4), component(k + 5));
   const double norm = q.norm();
   if (std::abs(norm - 1.0) > 1e-2) {
     throw error("quaternion has norm " + std::to_string(norm) + ", not 1 (expected qx qy qz qw)");
   }
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = q.normalized().toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(value(k), value(k + 1), value(k + 2));
+  pose.translation() =
+      Eigen::Vector3d(value(k, kMaxCoordinate, "position (m)"), value(k + 1, kMaxCoordinate, "position (m)"),
+                      value(k + 2, kMaxCoordinate, "position (m)"));
   return pose;
 }
 
 Eigen::Isometry3d G2oLine::se2_pose(std::size_t k) const {
-  return planar_pose(value(k), value(k + 1), value(k + 2));
+  return planar_pose(value(k, kMaxCoordinate, "position (m)"), value(k + 1, kMaxCoordinate, "position (m)"),
+                     value(k + 2, kMaxAngle, "angle (rad)"));
 }
 
 }  // namespace topomap::posegraph

@@ -30,8 +30,11 @@ class G2oLine {
   void expect_values(std::size_t count) const;
   /// Field k (0 is the tag) as a vertex id (an integer).
   NodeId id(std::size_t k) const;
-  /// Field k as a finite number.
-  double value(std::size_t k) const;
+  /// Field k as a finite number of magnitude at most `limit` (the unit and what it is for are in
+  /// g2o_line.cpp's limits, named in the message).
+  double value(std::size_t k, double limit, const char* what) const;
+  /// Field k as an information-matrix entry (|value| <= 1e18: a standard deviation of a nanometre).
+  double information_entry(std::size_t k) const;
   /// Fields k.. k+6: x y z qx qy qz qw; the quaternion is normalised, one far from unit is an error.
   Eigen::Isometry3d se3_pose(std::size_t k) const;
   /// Fields k.. k+2: x y theta (metres, radians).
@@ -41,7 +44,7 @@ class G2oLine {
   Eigen::Matrix<double, N, N> upper_triangle(std::size_t k) const {
     Eigen::Matrix<double, N, N> m;
     for (int r = 0; r < N; ++r) {
-      for (int c = r; c < N; ++c) m(r, c) = m(c, r) = value(k++);
+      for (int c = r; c < N; ++c) m(r, c) = m(c, r) = information_entry(k++);
     }
     return m;
   }

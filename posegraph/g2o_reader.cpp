@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "io/atomic_file.hpp"
+#include "io/error.hpp"
 #include "posegraph/g2o_error.hpp"
 #include "posegraph/g2o_line.hpp"
 #include "posegraph/information.hpp"
@@ -116,10 +118,19 @@ PoseGraph parse_g2o(std::istream& in, const std::string& name, const G2oReadOpti
     if (!line.empty()) read_line(line, options, records);
   }
   if (in.bad()) throw G2oError(name, "read error");
+  if (records.vertices.empty() && records.edges.empty()) {
+    throw G2oError(name, "no vertex or edge lines: the file holds no pose graph");
+  }
   return build_graph(records, name);
 }
 
 PoseGraph read_g2o(const std::string& path, const G2oReadOptions& options) {
+  // By stat, before open: opening a FIFO for reading would block until a writer comes.
+  try {
+    io::require_regular_file(path, "pose graph");
+  } catch (const io::IoError& e) {
+    throw G2oError(path, e);
+  }
   std::ifstream in(path);
   if (!in) throw G2oError(path, "cannot open for reading");
   return parse_g2o(in, path, options);

@@ -25,7 +25,10 @@ struct G2oReadOptions {
 /// (posegraph/initialise.hpp). Without FIX lines the first vertex is the gauge.
 /// Throws G2oError naming the file and line for anything malformed: an unknown tag, a wrong count of
 /// values, a value that is not a finite number, a zero quaternion, a bad information matrix, a
-/// duplicate vertex, an edge or FIX naming a missing vertex, SE(2) and SE(3) lines mixed.
+/// duplicate vertex, an edge or FIX naming a missing vertex, SE(2) and SE(3) lines mixed, a number past
+/// the limits of g2o_line.cpp (|position| <= 1e9 m, |angle| <= 1e4 rad, |information| <= 1e18), and a file
+/// with no vertex or edge line at all. A path that is not a regular file (a FIFO, a directory, a device)
+/// is a G2oError too, found by stat() without opening it (a FIFO would block the open).
 PoseGraph read_g2o(const std::string& path, const G2oReadOptions& options = {});
 
 /// The same from a stream; `name` stands for the file in error messages.

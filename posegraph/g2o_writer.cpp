@@ -1,8 +1,11 @@
 #include "posegraph/g2o_writer.hpp"
 
-#include <fstream>
 #include <limits>
+#include <sstream>
 
+#include "io/atomic_file.hpp"
+#include "io/error.hpp"
+#include "posegraph/components.hpp"
 #include "posegraph/g2o_error.hpp"
 #include "posegraph/information.hpp"
 #include "posegraph/se2.hpp"
@@ -39,8 +42,10 @@ void write_g2o(std::ostream& out, const PoseGraph& graph) {
     is_se2 ? write_se2_pose(out, node.T_world_node) : write_se3_pose(out, node.T_world_node);
     out << '\n';
   }
+  // The solver's gauge (one held node per connected component), so that the file solves the same way.
+  const std::vector<bool> held = gauge_nodes(graph);
   for (std::size_t i = 0; i < graph.nodes().size(); ++i) {
-    if (graph.is_held(i)) out << "FIX " << graph.nodes()[i].id << '\n';
+    if (held[i]) out << "FIX " << graph.nodes()[i].id << '\n';
   }
   for (const Edge& edge : graph.edges()) {
     out << (is_se2 ? "EDGE_SE2 " : "EDGE_SE3:QUAT ") << edge.from << ' ' << edge.to << ' ';
@@ -56,11 +61,13 @@ void write_g2o(std::ostream& out, const PoseGraph& graph) {
 }
 
 void write_g2o(const std::string& path, const PoseGraph& graph) {
-  std::ofstream out(path);
-  if (!out) throw G2oError(path, "cannot open for writing");
-  write_g2o(out, graph);
-  out.flush();
-  if (!out) throw G2oError(path, "write failed");
+  std::ostringstream text;
+  write_g2o(text, graph);
+  try {
+    io::write_file_atomically(path, text.str());
+  } catch (const io::IoError& e) {
+    throw G2oError(path, e);
+  }
 }
 
 }  // namespace topomap::posegraph

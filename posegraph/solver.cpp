@@ -3,13 +3,16 @@
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
 #include <vector>
 
 #include "posegraph/ceres_problem.hpp"
+#include "posegraph/components.hpp"
 #include "posegraph/edge_error.hpp"
+#include "posegraph/loop_gate.hpp"
 
 namespace topomap::posegraph {
 
@@ -17,9 +20,11 @@ namespace {
 
 ceres::Solver::Options ceres_options(const SolverOptions& options) {
   if (options.max_iterations < 0 || options.num_threads < 1 || !(options.max_seconds > 0.0) ||
-      !(options.initial_trust_region_radius > 0.0)) {
+      !(options.initial_trust_region_radius > 0.0) || !(options.initial_trust_region_radius <= 1e16) ||
+      !(options.function_tolerance >= 0.0 && options.function_tolerance < 1.0)) {
     throw std::invalid_argument(
-        "solver options: need iterations >= 0, threads >= 1, time limit > 0, radius > 0");
+        "solver options: need iterations >= 0, threads >= 1, time limit > 0, radius in (0, 1e16], "
+        "function tolerance in [0, 1)");
   }
   ceres::Solver::Options ceres;
   ceres.minimizer_type = ceres::TRUST_REGION;
@@ -35,6 +40,10 @@ ceres::Solver::Options ceres_options(const SolverOptions& options) {
   ceres.function_tolerance = options.function_tolerance;
   ceres.minimizer_progress_to_stdout = options.verbose;
   ceres.logging_type = options.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
+  // Ceres checks its options again inside Solve() and only logs what it refuses; ask it first, so that a
+  // bad option is an exception in the caller's terms rather than a line of Ceres' log.
+  std::string problem;
+  if (!ceres.IsValid(&problem)) throw std::invalid_argument("solver options: " + problem);
   return ceres;
 }
 
@@ -50,46 +59,63 @@ void solve_once(PoseGraph& graph, const std::vector<bool>& use_edge, bool with_l
   summary.iterations += static_cast<int>(ceres_summary.iterations.size()) - 1;
   summary.seconds += ceres_summary.total_time_in_seconds;
   summary.usable = ceres_summary.IsSolutionUsable();
+  summary.converged = summary.converged && ceres_summary.termination_type == ceres::CONVERGENCE;
   summary.message = ceres_summary.message;
 }
 
-/// Marks as unused the loop edges whose chi2 exceeds the threshold; returns their indices.
-std::vector<std::size_t> reject_loops(const PoseGraph& graph, double threshold, std::vector<bool>& use_edge) {
-  std::vector<std::size_t> rejected;
-  for (std::size_t k = 0; k < graph.edges().size(); ++k) {
-    const Edge& edge = graph.edges()[k];
-    if (edge.kind == EdgeKind::kLoop && edge_chi2(graph, edge) > threshold) {
-      use_edge[k] = false;
-      rejected.push_back(k);
-    }
+/// Rounds of gate and least-squares solve at most (the gate is then at a fixed point in practice: the
+/// benchmark graphs need 2 or 3).
+constexpr int kMaxGateRounds = 6;
+
+/// The gate, iterated to a fixed point (max-mixture style, with hard choices): every loop is tested at
+/// the current solution, those rejected are left out, the rest solved by least squares from there, and
+/// the test repeated at that solution -- rejected loops included, so a true loop rejected at a solution
+/// bent by false ones comes back, and a false loop that passed at the bent solution is caught once the
+/// others are gone. Stops when a round rejects the same loops as the one before.
+void gate_and_solve(PoseGraph& graph, const LoopGate& gate, const ceres::Solver::Options& solver_options,
+                    std::vector<bool>& use_edge, SolveSummary& summary) {
+  std::vector<std::size_t> previous;
+  for (int round = 0; round < kMaxGateRounds && summary.usable; ++round) {
+    const std::vector<std::size_t> rejected = gate_loops(graph, gate, use_edge);
+    if (rejected == previous) break;  // the first round: nothing rejected, the robust solution stays
+    std::fill(use_edge.begin(), use_edge.end(), true);
+    for (const std::size_t k : rejected) use_edge[k] = false;
+    ++summary.gate_rounds;
+    // The kept loops passed the chi2 gate: they are inliers, weighted fully by least squares.
+    solve_once(graph, use_edge, false, solver_options, summary);
+    previous = rejected;
   }
-  return rejected;
+  summary.rejected_edges = previous;
 }
 
 }  // namespace
 
 SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
   const ceres::Solver::Options solver_options = ceres_options(options);
-  if (options.reject_loop_chi2 < 0.0) throw std::invalid_argument("solver options: reject_loop_chi2 < 0");
+  const LoopGate gate{options.reject_loop_chi2, options.reject_loop_calibrated};
+  if (!(gate.chi2 >= 0.0 && std::isfinite(gate.chi2) && gate.calibrated >= 0.0 &&
+        std::isfinite(gate.calibrated))) {
+    throw std::invalid_argument(
+        "solver options: reject_loop_chi2 and reject_loop_calibrated must be finite and >= 0");
+  }
   SolveSummary summary;
   summary.chi2_initial = chi2(graph);
   summary.objective_initial = robust_objective(graph);
-  summary.usable = true;
-  summary.message = "no edges: nothing to optimise";
+  summary.components = connected_components(graph).count();
+  summary.usable = !graph.nodes().empty();
+  summary.converged = summary.usable;
+  summary.message = graph.nodes().empty() ? "empty graph: no nodes" : "no edges: nothing to optimise";
   std::vector<bool> use_edge(graph.edges().size(), true);
   if (!graph.edges().empty()) {
     solve_once(graph, use_edge, true, solver_options, summary);
-    if (options.reject_loop_chi2 > 0.0 && summary.usable) {
-      summary.rejected_edges = reject_loops(graph, options.reject_loop_chi2, use_edge);
-      // The kept loops passed the chi2 gate: they are inliers, weighted fully by least squares.
-      if (!summary.rejected_edges.empty()) solve_once(graph, use_edge, false, solver_options, summary);
-    }
+    if (gate.active()) gate_and_solve(graph, gate, solver_options, use_edge, summary);
   }
   summary.chi2_final = chi2(graph);
   summary.objective_final = robust_objective(graph);
   for (std::size_t k = 0; k < graph.edges().size(); ++k) {
     if (use_edge[k]) summary.chi2_final_kept += edge_chi2(graph, graph.edges()[k]);
   }
+  summary.residual_level = residual_level(graph, use_edge);
   summary.usable = summary.usable && std::isfinite(summary.chi2_final);
   return summary;
 }

@@ -2,7 +2,8 @@
 /// \file
 /// Optimising a pose graph: Levenberg-Marquardt on Ceres with a sparse Cholesky solver, quaternions on
 /// Ceres' EigenQuaternionManifold (SE(3)) or (x, y, yaw) parameters (SE(2)), the gauge held by the
-/// graph's held nodes (PoseGraph::is_held).
+/// graph's gauge nodes: the fixed ones, and the first node of each connected component that has none
+/// (posegraph/components.hpp).
 
 #include <string>
 #include <vector>
@@ -12,7 +13,11 @@
 namespace topomap::posegraph {
 
 struct SolverOptions {
-  int max_iterations = 100;          ///< Levenberg-Marquardt iterations
+  /// Levenberg-Marquardt iterations per solve. The benchmark graphs converge in 2-17 from their own
+  /// vertices or from chained odometry, torus3D in 68; robust solves with many false loops take
+  /// hundreds, and other solvers are known to need ~150 (MIT-like 2D) to ~600 (Intel-like) on such
+  /// graphs. A solve that reaches the cap is reported as not converged.
+  int max_iterations = 1000;
   int num_threads = 1;               ///< threads for residual and Jacobian evaluation
   double max_seconds = 1.0e6;        ///< wall-clock limit of the solve, seconds
   double function_tolerance = 1e-6;  ///< stop when the relative cost decrease falls below this
@@ -21,8 +26,15 @@ struct SolverOptions {
   double initial_trust_region_radius = 1e12;
   /// When > 0: after the solve, loop edges whose chi2 (e^T Omega e) exceeds this are rejected and the
   /// graph is solved again without them, from the first solution, by plain least squares (the kept
-  /// loops passed the gate). 0 keeps every edge and the robust solution.
+  /// loops passed the gate); then the gate is tested again at that solution. 0 (and
+  /// reject_loop_calibrated 0) keeps every edge and the robust solution.
   double reject_loop_chi2 = 0.0;
+  /// When > 0: the gate also rejects loop edges whose chi2 exceeds this many times the graph's own
+  /// residual level (posegraph/loop_gate.hpp: the median odometry chi2 over that of a chi-squared
+  /// variable), i.e. a threshold in units of the noise the graph really has rather than the one its
+  /// information matrices state. With either threshold set, the gate is repeated after each
+  /// least-squares solve until it rejects the same loops twice (docs/algorithm.md).
+  double reject_loop_calibrated = 0.0;
   bool verbose = false;  ///< print Ceres' iterations and full report to stdout
 };
 
@@ -33,11 +45,19 @@ struct SolveSummary {
   double objective_final = 0.0;    ///< and after
   int iterations = 0;              ///< Levenberg-Marquardt steps tried, both solves together
   double seconds = 0.0;            ///< wall-clock time of the solve(s), seconds
-  /// Indices into graph.edges() of the loop edges rejected (SolverOptions::reject_loop_chi2).
+  /// Indices into graph.edges() of the loop edges rejected by the last round of the gate, increasing.
   std::vector<std::size_t> rejected_edges;
+  int gate_rounds = 0;           ///< least-squares solves after a gate (0: the gate rejected nothing)
+  double residual_level = 0.0;   ///< posegraph/loop_gate.hpp's residual_level at the final poses
   double chi2_final_kept = 0.0;  ///< chi2 after, over the edges not rejected
-  bool usable = false;           ///< Ceres returned a usable solution and the cost is finite
-  std::string message;           ///< Ceres' termination reason
+  /// Ceres returned a usable solution (the poses were written back) and the chi2 is finite. False for
+  /// a graph without nodes.
+  bool usable = false;
+  /// Every solve stopped on a convergence test (function, gradient or parameter tolerance), not on the
+  /// iteration cap or the time limit. A graph with nodes but no edges is converged (nothing to do).
+  bool converged = false;
+  std::size_t components = 0;  ///< connected components of the graph (each gets its own gauge)
+  std::string message;         ///< Ceres' termination reason
 };
 
 /// Optimises the poses of `graph` in place and reports. A graph without edges is left as it is.

@@ -1,4 +1,6 @@
 // `topomap pgo IN.g2o --out OUT.g2o [--json]`: optimises a g2o pose graph and reports g2o's chi2.
+// Exit status: 0 converged, 1 error (nothing written), 3 no usable solution, 4 stopped on the iteration cap
+// or the time limit before converging (3 and 4 write no --out unless --keep-unconverged).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -12,13 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "posegraph/compare.hpp"
+#include "posegraph/components.hpp"
 #include "posegraph/edge_error.hpp"
 #include "posegraph/false_loops.hpp"
 #include "posegraph/g2o_reader.hpp"
 #include "posegraph/g2o_writer.hpp"
 #include "posegraph/solver.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/option_checks.hpp"
 
 namespace {
 
@@ -32,18 +37,47 @@ struct Options {
   std::string loss = "none";
   double loss_scale = 1.0;
   double false_loops = 0.0;
+  std::string false_loop_kind = "random";
   std::uint64_t seed = 1;
   std::string compare;
+  bool keep_unconverged = false;
 };
 
-pg::RobustLoss parse_loss(const std::string& name, double scale) {
-  const std::map<std::string, pg::RobustLoss::Type> types = {{"none", pg::RobustLoss::Type::kNone},
+/// Exit statuses besides 0 (converged) and 1 (an error, from tools/main.cpp).
+constexpr int kExitNotUsable = 3;
+constexpr int kExitNotConverged = 4;
+
+// The option's allowed names; CLI11's IsMember refuses others before the command runs.
+const std::map<std::string, pg::RobustLoss::Type> kLosses = {{"none", pg::RobustLoss::Type::kNone},
                                                              {"huber", pg::RobustLoss::Type::kHuber},
                                                              {"cauchy", pg::RobustLoss::Type::kCauchy}};
-  const auto found = types.find(name);
-  if (found == types.end()) throw std::invalid_argument("--loss must be none, huber or cauchy, not " + name);
-  if (!(scale > 0.0)) throw std::invalid_argument("--loss-scale must be positive");
-  return {found->second, scale};
+const std::map<std::string, pg::FalseLoopKind> kFalseLoopKinds = {
+    {"random", pg::FalseLoopKind::kRandom}, {"near-identity", pg::FalseLoopKind::kNearIdentity}};
+
+/// Before anything is read: --out must not be the input graph or the --compare graph.
+void check_paths(const Options& options) {
+  std::vector<topomap::io::NamedPath> inputs = {{"input graph", options.input}};
+  if (!options.compare.empty()) inputs.push_back({"--compare", options.compare});
+  std::vector<topomap::io::NamedPath> outputs;
+  if (!options.output.empty()) outputs.push_back({"--out", options.output});
+  topomap::io::require_distinct_paths(inputs, outputs);
+}
+
+/// Before solving: the --compare graph (none when not comparing), which must have the input's dimension
+/// and node ids; read_g2o refuses a path that is not a regular file.
+std::optional<pg::PoseGraph> read_reference(const Options& options, const pg::PoseGraph& graph) {
+  if (options.compare.empty()) return std::nullopt;
+  pg::PoseGraph reference = pg::read_g2o(options.compare);
+  const std::string problem = pg::comparability_problem(graph, reference, options.input, options.compare);
+  if (!problem.empty()) throw std::invalid_argument("--compare: " + problem);
+  return reference;
+}
+
+std::string component_sizes(const pg::Components& components) {
+  std::string sizes;
+  const std::size_t shown = std::min<std::size_t>(components.count(), 5);
+  for (std::size_t c = 0; c < shown; ++c) sizes += (c ? ", " : "") + std::to_string(components.sizes[c]);
+  return sizes + (shown < components.count() ? ", ..." : "");
 }
 
 std::size_t count_loops(const pg::PoseGraph& graph) {
@@ -73,10 +107,11 @@ void print_text(const nlohmann::json& r) {
             << r["chi2_final"].get<double>() << "  (rejected loops " << r["rejected_loops"]
             << ", of them false " << r["rejected_false_loops"] << ", chi2 over the kept edges "
             << r["chi2_final_kept"].get<double>() << ")\n"
-            << "iterations " << r["iterations"] << "  seconds " << r["seconds"].get<double>() << "  usable "
+            << "iterations " << r["iterations"] << "  seconds " << r["seconds"].get<double>()
+            << "  converged " << (r["converged"].get<bool>() ? "yes" : "no") << "  usable "
             << (r["usable"].get<bool>() ? "yes" : "no") << " (" << r["message"].get<std::string>() << ")\n";
   for (const char* key : {"distance", "distance_aligned"}) {
-    if (!r.contains(key)) continue;
+    if (!r.contains(key)) continue;  // distance_aligned needs 3 nodes
     const nlohmann::json& d = r[key];
     std::cout << key << " to " << r["compare"].get<std::string>() << " over " << d["nodes"]
               << " nodes: translation rms " << d["rms_translation_m"].get<double>() << " m, max "
@@ -94,26 +129,44 @@ void print_text(const nlohmann::json& r) {
 int run(const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   pg::G2oReadOptions read_options;
-  read_options.loop_loss = parse_loss(options.loss, options.loss_scale);
+  read_options.loop_loss = {kLosses.at(options.loss), options.loss_scale};
+  check_paths(options);
   pg::PoseGraph graph = pg::read_g2o(options.input, read_options);
+  const std::optional<pg::PoseGraph> reference = read_reference(options, graph);
+  const pg::Components components = pg::connected_components(graph);
+  if (components.count() > 1) {
+    std::cerr << "topomap pgo: warning: " << options.input << " has " << components.count()
+              << " connected components (nodes: " << component_sizes(components)
+              << "); each is held at its first node, so where they lie relative to each other is not "
+                 "measured\n";
+  }
   std::size_t false_loops = 0;
   const std::size_t true_edges = graph.edges().size();  // false loops are appended after these
   if (options.false_loops > 0.0) {
     pg::FalseLoopOptions corrupt;
+    corrupt.kind = kFalseLoopKinds.at(options.false_loop_kind);
     corrupt.fraction = options.false_loops;
     corrupt.seed = options.seed;
     corrupt.loss = read_options.loop_loss;
     false_loops = pg::add_false_loops(graph, corrupt);
   }
   const pg::SolveSummary summary = pg::solve(graph, options.solver);
-  if (!options.output.empty()) pg::write_g2o(options.output, graph);
+  const int status = !summary.usable ? kExitNotUsable : !summary.converged ? kExitNotConverged : 0;
+  const bool write = !options.output.empty() && summary.usable && (status == 0 || options.keep_unconverged);
+  if (write) pg::write_g2o(options.output, graph);
+  if (!options.output.empty() && !write) {
+    std::cerr << "topomap pgo: " << (summary.usable ? "not converged" : "no usable solution") << " ("
+              << summary.message << "): " << options.output << " not written\n";
+  }
 
   nlohmann::json report = {{"file", options.input},
                            {"dimension", graph.dimension() == pg::Dimension::kSE2 ? "SE2" : "SE3"},
                            {"nodes", graph.nodes().size()},
                            {"edges", graph.edges().size()},
+                           {"components", summary.components},
                            {"loop_edges", count_loops(graph)},
                            {"false_loops_added", false_loops},
+                           {"false_loop_kind", options.false_loop_kind},
                            {"loss", options.loss},
                            {"chi2_initial", summary.chi2_initial},
                            {"chi2_final", summary.chi2_final},
@@ -123,16 +176,21 @@ int run(const Options& options) {
                            {"rejected_loops", summary.rejected_edges.size()},
                            {"rejected_false_loops", count_at_or_after(summary.rejected_edges, true_edges)},
                            {"chi2_final_kept", summary.chi2_final_kept},
+                           {"gate_rounds", summary.gate_rounds},
+                           {"residual_level", summary.residual_level},
                            {"seconds", summary.seconds},
-                           {"usable", summary.usable},
+                           {"converged", summary.converged},
+                           {"usable", summary.usable && summary.converged},
+                           {"written", write},
                            {"message", summary.message}};
-  if (!options.compare.empty()) {
+  if (reference) {
     report["compare"] = options.compare;
-    const pg::PoseGraph reference = pg::read_g2o(options.compare);
-    report["distance"] = distance_json(pg::pose_distance(reference, graph));
-    report["distance_aligned"] = distance_json(pg::pose_distance(reference, graph, true));
-    report["compare_chi2_at_result"] = pg::chi2_with_poses_of(reference, graph);
-    report["compare_chi2"] = pg::chi2(reference);
+    report["distance"] = distance_json(pg::pose_distance(*reference, graph));
+    if (reference->nodes().size() >= 3) {
+      report["distance_aligned"] = distance_json(pg::pose_distance(*reference, graph, true));
+    }
+    report["compare_chi2_at_result"] = pg::chi2_with_poses_of(*reference, graph);
+    report["compare_chi2"] = pg::chi2(*reference);
   }
   report["total_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
@@ -140,38 +198,73 @@ int run(const Options& options) {
   } else {
     print_text(report);
   }
-  return summary.usable ? 0 : 3;
+  return status;
 }
+
+const char* const kFooter =
+    "Exit status: 0 converged; 1 error (bad option or file; nothing written); 3 no usable solution; "
+    "4 stopped on --iterations or --time-limit before converging. On 3 and 4 --out is not written "
+    "(4: unless --keep-unconverged). JSON: \"converged\" says whether the solver stopped on a "
+    "convergence test, \"usable\" is true only for a converged, finite solution, \"components\" counts "
+    "the connected components (more than one: a warning, and each component held at its first node).";
 
 const bool registered = topomap::tools::register_command(
     {"pgo", "optimise a g2o pose graph (SE(3) or SE(2)) and report g2o's chi2", 60, [](CLI::App& sub) {
+       using topomap::tools::finite_in;
+       sub.footer(kFooter);
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input, "g2o file to optimise")->required()->check(CLI::ExistingFile);
-       sub.add_option("--out", opt->output, "write the optimised graph here (g2o)");
+       sub.add_option("--out", opt->output, "write the optimised graph here (g2o; replaced atomically)");
        sub.add_flag("--json", opt->json, "print one JSON object instead of text");
-       sub.add_option("--iterations", opt->solver.max_iterations, "maximum solver iterations")
+       sub.add_option("--iterations", opt->solver.max_iterations,
+                      "iteration cap of each Levenberg-Marquardt solve; reaching it is exit status 4")
+           ->check(finite_in(1, 1e6))
            ->capture_default_str();
-       sub.add_option("--threads", opt->solver.num_threads, "solver threads")->capture_default_str();
-       sub.add_option("--time-limit", opt->solver.max_seconds, "solver time limit, seconds");
+       sub.add_option("--threads", opt->solver.num_threads, "solver threads")
+           ->check(finite_in(1, 256))
+           ->capture_default_str();
+       sub.add_option("--time-limit", opt->solver.max_seconds,
+                      "solver time limit; reaching it is exit status 4")
+           ->check(finite_in(1e-3, 1e6, "s"));
        sub.add_option("--function-tolerance", opt->solver.function_tolerance,
                       "stop when the relative cost decrease of a step falls below this")
+           ->check(finite_in(0, 0.1))
            ->capture_default_str();
        sub.add_option("--initial-radius", opt->solver.initial_trust_region_radius,
-                      "first Levenberg-Marquardt trust-region radius (large: near Gauss-Newton)");
+                      "first Levenberg-Marquardt trust-region radius (large: near Gauss-Newton)")
+           ->check(finite_in(1e-6, 1e16));
        sub.add_option("--loss", opt->loss,
                       "robust loss on loop edges (edges i -> j, j != i + 1): "
                       "none, huber or cauchy")
+           ->check(CLI::IsMember({"none", "huber", "cauchy"}))
            ->capture_default_str();
        sub.add_option("--loss-scale", opt->loss_scale, "loss scale, whitened error units")
+           ->check(finite_in(1e-9, 1e9))
            ->capture_default_str();
        sub.add_option("--reject-chi2", opt->solver.reject_loop_chi2,
-                      "after solving, drop loop edges with chi2 above this and solve again (0: never)");
+                      "after solving, drop loop edges with chi2 above this and solve again (0: never)")
+           ->check(finite_in(0, 1e12));
+       sub.add_option("--reject-calibrated", opt->solver.reject_loop_calibrated,
+                      "also drop loop edges with chi2 above this many times the graph's own residual level "
+                      "(median odometry chi2 / that of a chi-squared variable; 0: never)")
+           ->check(finite_in(0, 1e12));
        sub.add_option("--false-loops", opt->false_loops,
-                      "experiment: first add this fraction (of the edge count) of random false loop edges");
-       sub.add_option("--seed", opt->seed, "seed for --false-loops")->capture_default_str();
+                      "experiment: first add this fraction (of the edge count) of false loop edges")
+           ->check(finite_in(0, 1));
+       sub.add_option("--false-loop-kind", opt->false_loop_kind,
+                      "random (random relative pose) or near-identity (perceptual aliasing: "
+                      "'the same place' between two random nodes)")
+           ->check(CLI::IsMember({"random", "near-identity"}))
+           ->capture_default_str();
+       sub.add_option("--seed", opt->seed, "seed for --false-loops")
+           ->check(finite_in(0, 1e18))
+           ->capture_default_str();
        sub.add_option("--compare", opt->compare,
-                      "g2o file whose vertices the result is compared with, as is and rigidly aligned")
+                      "g2o file with the same dimension and node ids whose vertices the result is "
+                      "compared with, as is and rigidly aligned")
            ->check(CLI::ExistingFile);
+       sub.add_flag("--keep-unconverged", opt->keep_unconverged,
+                    "write --out even when the solve stopped before converging (exit status still 4)");
        sub.add_flag("--verbose", opt->solver.verbose, "print the solver's iterations");
        return std::function<int()>([opt] { return run(*opt); });
      }});
