@@ -9,3 +9,6 @@ topomap_add_test(test_posegraph_g2o_writer SOURCES test_g2o_writer.cpp LIBS topo
 topomap_add_test(test_posegraph_false_loops SOURCES test_false_loops.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_compare SOURCES test_compare.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_real_graphs SOURCES test_real_graphs.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_pgo_command SOURCES test_pgo_command.cpp LIBS nlohmann_json::nlohmann_json)
+topomap_add_test(test_posegraph_components SOURCES test_components.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_loop_gate SOURCES test_loop_gate.cpp LIBS topomap_posegraph)

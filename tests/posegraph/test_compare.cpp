@@ -61,3 +61,24 @@ TEST(Chi2WithPosesOf, EvaluatesOneGraphsEdgesAtAnothersPoses) {
 
 }  // namespace
 }  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12: --compare of graphs that are not the same graph is refused, not a partial comparison.
+TEST(PoseDistance, RefusesAnotherDimensionOrOtherNodes) {
+  const PoseGraph a = line(5);
+  PoseGraph planar(Dimension::kSE2);
+  for (int i = 0; i < 5; ++i) planar.add_node(i, a.pose(i));
+  EXPECT_EQ(comparability_problem(a, planar, "A", "B"), "A is an SE(3) graph and B an SE(2) graph");
+  EXPECT_THROW(pose_distance(a, planar), std::invalid_argument);
+  const PoseGraph shorter = line(4);
+  EXPECT_EQ(comparability_problem(a, shorter, "A", "B"), "node 4 of A is not in B (A has 5 nodes, B 4)");
+  EXPECT_EQ(comparability_problem(shorter, a, "A", "B"), "node 4 of B is not in A (A has 4 nodes, B 5)");
+  EXPECT_THROW(pose_distance(a, shorter), std::invalid_argument);
+  EXPECT_THROW(pose_distance(shorter, a, true), std::invalid_argument);
+  EXPECT_EQ(comparability_problem(a, line(5)), "");
+}
+
+}  // namespace
+}  // namespace topomap::posegraph

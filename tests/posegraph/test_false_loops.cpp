@@ -63,3 +63,32 @@ TEST(FalseLoops, RejectsTinyGraphsAndBadFractions) {
 
 }  // namespace
 }  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12: perceptual aliasing, "the same place" between two random nodes.
+TEST(FalseLoops, NearIdentityLoopsMeasureAlmostNoMotion) {
+  PoseGraph graph = chain(101);
+  FalseLoopOptions options;
+  options.kind = FalseLoopKind::kNearIdentity;
+  options.fraction = 0.2;
+  ASSERT_EQ(add_false_loops(graph, options), 20u);
+  for (std::size_t k = 100; k < graph.edges().size(); ++k) {
+    const Edge& edge = graph.edges()[k];
+    EXPECT_EQ(edge.kind, EdgeKind::kLoop);
+    EXPECT_LE(edge.T_from_to.translation().cwiseAbs().maxCoeff(), 0.05 + 1e-12);  // 5 % of the median, 1 m
+    EXPECT_LE(Eigen::AngleAxisd(edge.T_from_to.linear()).angle(), 0.05 + 1e-12);
+    EXPECT_GT(std::abs(edge.to - edge.from), 1);
+  }
+  // The random kind with the same seed still draws what it drew before (the benchmarks' loops).
+  PoseGraph random_kind = chain(101);
+  options.kind = FalseLoopKind::kRandom;
+  add_false_loops(random_kind, options);
+  EXPECT_GT(random_kind.edges().back().T_from_to.translation().norm() +
+                Eigen::AngleAxisd(random_kind.edges().back().T_from_to.linear()).angle(),
+            0.1);
+}
+
+}  // namespace
+}  // namespace topomap::posegraph

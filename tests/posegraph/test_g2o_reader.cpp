@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,6 +167,64 @@ TEST(G2oReader, LargestIdsDoNotOverflowTheOdometryTest) {
   ASSERT_EQ(graph.edges().size(), 2u);
   EXPECT_EQ(graph.edges()[0].kind, EdgeKind::kOdometry);
   EXPECT_EQ(graph.edges()[1].kind, EdgeKind::kLoop);
+}
+
+}  // namespace
+}  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12: numbers no real graph has are a corrupt file, not a pose: each names its line and field.
+TEST(G2oReader, AbsurdMagnitudesAreErrorsNamingLineAndField) {
+  const std::string vertex = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\n";
+  EXPECT_NE(
+      error_of(vertex + "VERTEX_SE3:QUAT 1 1e30 0 0 0 0 0 1\n", 2).find("field 3 '1e30': position (m) out"),
+      std::string::npos);
+  EXPECT_NE(error_of("VERTEX_SE2 0 0 0 1e30\n", 1).find("field 5 '1e30': angle (rad) out"),
+            std::string::npos);
+  EXPECT_NE(error_of("VERTEX_SE2 0 0 -2e9 0\n", 1).find("field 4"), std::string::npos);
+  EXPECT_NE(error_of(vertex + "VERTEX_SE3:QUAT 1 0 0 0 0 0 1e30 1e30\n", 2).find("quaternion component"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(vertex + "VERTEX_SE3:QUAT 1 0 0 0 0 0 0 1\nEDGE_SE3:QUAT 0 1 0 0 0 0 0 0 1 1e30 0 0 0 0 0 1 0 "
+                        "0 0 0 1 0 0 0 1 0 0 1 0 1\n",
+               3)
+          .find("field 11 '1e30': information entry out"),
+      std::string::npos);
+  EXPECT_NE(error_of("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1e12 0 0 1 0 0 1 0 1\n", 3)
+                .find("field 4"),
+            std::string::npos);
+  // The limits leave real magnitudes alone: a UTM northing and a heading of a few turns read.
+  const PoseGraph graph = parse("VERTEX_SE2 0 500000 5300000 12.5\n");
+  EXPECT_NEAR(graph.pose(0).translation().y(), 5300000.0, 1e-6);
+}
+
+TEST(G2oReader, FileWithoutVerticesOrEdgesIsAnErrorNamingIt) {
+  try {
+    parse("# only a comment\n\n   \n");
+    ADD_FAILURE() << "no error";
+  } catch (const G2oError& e) {
+    EXPECT_NE(std::string(e.what()).find("test.g2o: no vertex or edge lines"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse(""), G2oError);
+}
+
+TEST(G2oReader, FifoOrDirectoryIsRefusedWithoutOpening) {
+  const std::string fifo =
+      std::filesystem::temp_directory_path() / ("topomap_g2o_fifo_" + std::to_string(::getpid()));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // Opening a FIFO for reading would block here until a writer came.
+  try {
+    read_g2o(fifo);
+    ADD_FAILURE() << "no error";
+  } catch (const G2oError& e) {
+    EXPECT_NE(std::string(e.what()).find(fifo + ": cannot read the pose graph: it is a FIFO"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(fifo);
+  EXPECT_THROW(read_g2o(std::filesystem::temp_directory_path().string()), G2oError);
 }
 
 }  // namespace

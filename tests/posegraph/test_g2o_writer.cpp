@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "posegraph/g2o_error.hpp"
@@ -67,6 +71,48 @@ TEST(G2oWriter, Se2RoundTripsAndWritesSe2Lines) {
 
 TEST(G2oWriter, UnwritablePathIsAnError) {
   EXPECT_THROW(write_g2o("/nonexistent/dir/out.g2o", PoseGraph()), G2oError);
+}
+
+}  // namespace
+}  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12: a failed write leaves the previous file byte-identical (the writer goes through
+// io::write_file_atomically). The failure here: the target is a directory, so the final rename fails
+// after the whole text has been written to the temporary file.
+TEST(G2oWriter, FailedWriteLeavesThePreviousFileAndNoTemporary) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("topomap_g2o_writer_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "taken" / "inside");
+  PoseGraph graph;
+  graph.add_node(0, Eigen::Isometry3d::Identity());
+  EXPECT_THROW(write_g2o((dir / "taken").string(), graph), G2oError);
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "taken" / "inside"));
+  const std::string previous = (dir / "previous.g2o").string();
+  std::ofstream(previous) << "previous\n";
+  EXPECT_THROW(write_g2o((dir / "missing" / "out.g2o").string(), graph), G2oError);
+  write_g2o(previous, graph);  // a successful write replaces it whole
+  std::ifstream in(previous);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first.rfind("VERTEX_SE3:QUAT 0 ", 0), 0u);
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) entries += entry.exists() ? 1 : 0;
+  EXPECT_EQ(entries, 2u) << "a temporary file was left behind";
+  std::filesystem::remove_all(dir);
+}
+
+// Each connected component's gauge is written as FIX, so that the file solves with the same gauge.
+TEST(G2oWriter, WritesTheGaugeOfEachComponent) {
+  PoseGraph graph(Dimension::kSE2);
+  for (int i = 0; i < 4; ++i) graph.add_node(i, planar_pose(i, 0, 0));
+  graph.add_odometry_edge(0, 1, planar_pose(1, 0, 0), Matrix6d::Identity());
+  graph.add_odometry_edge(2, 3, planar_pose(1, 0, 0), Matrix6d::Identity());
+  std::stringstream text;
+  write_g2o(text, graph);
+  EXPECT_NE(text.str().find("FIX 0\nFIX 2\n"), std::string::npos) << text.str();
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include "posegraph/edge_error.hpp"
 #include "posegraph/information.hpp"
@@ -239,6 +241,45 @@ TEST(Solver, SolvesAgainAfterNodesAndLoopsAreAdded) {
       EXPECT_LE(summary.objective_final, summary.objective_initial);
       EXPECT_LT((graph.pose(i).translation() - truth[i].translation()).norm(), 0.05);
     }
+  }
+}
+
+}  // namespace
+}  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12: stopping on the iteration cap is not convergence; a converged solve says so.
+TEST(Solver, IterationCapIsReportedAsNotConverged) {
+  std::mt19937 random(9);
+  PoseGraph capped = noisy_helix_graph(40, random);
+  PoseGraph free_run = capped;
+  SolverOptions options;
+  options.max_iterations = 1;
+  const SolveSummary stopped = solve(capped, options);
+  EXPECT_TRUE(stopped.usable);
+  EXPECT_FALSE(stopped.converged) << stopped.message;
+  EXPECT_NE(stopped.message.find("iterations"), std::string::npos) << stopped.message;
+  const SolveSummary done = solve(free_run);
+  EXPECT_TRUE(done.converged) << done.message;
+  EXPECT_EQ(SolverOptions().max_iterations, 1000);
+}
+
+// Options Ceres would refuse only in its log are an exception in the caller's terms.
+TEST(Solver, OptionsCeresRefusesAreExceptionsNotLogLines) {
+  std::mt19937 random(10);
+  PoseGraph graph = noisy_helix_graph(10, random);
+  for (const auto& change : std::vector<std::function<void(SolverOptions&)>>{
+           [](SolverOptions& o) { o.initial_trust_region_radius = 1e20; },
+           [](SolverOptions& o) { o.function_tolerance = std::nan(""); },
+           [](SolverOptions& o) { o.function_tolerance = -1.0; },
+           [](SolverOptions& o) { o.reject_loop_chi2 = std::nan(""); },
+           [](SolverOptions& o) { o.reject_loop_calibrated = -1.0; },
+       }) {
+    SolverOptions options;
+    change(options);
+    EXPECT_THROW(solve(graph, options), std::invalid_argument);
   }
 }
 
