@@ -1,37 +1,49 @@
 #!/usr/bin/env python3
-"""The robustness experiment of docs/benchmarks.md: 10 % random false loop edges (of the edge count)
-added to sphere2500 and parking-garage, solved from the files' own vertices with and without robust
-losses, compared with the clean least-squares solution. Prints a Markdown table.
+"""The robustness experiment of docs/benchmarks.md: false loop edges numbering 10 % of the edge count added
+to sphere2500 and parking-garage -- random relative poses (`--false-loop-kind random`) or "the same place"
+between two random nodes (`near-identity`, perceptual aliasing) -- solved from the files' own vertices with
+and without robust losses and loop gates, compared with the clean least-squares solution. Prints a
+Markdown table; solver seconds are the median over --runs runs.
 
-  data_scripts/benchmark_robustness.py [--build DIR] [--seed N]
+  data_scripts/benchmark_robustness.py [--build DIR] [--seed N] [--runs N] [--graph NAME] [--gate-only]
 """
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
-# (graph, loss, loss scale, reject chi2, false-loop fraction, iteration cap)
-CASES = [
-    ("sphere2500", "none", 1.0, 0.0, 0.1, 50),
-    ("sphere2500", "huber", 1.0, 0.0, 0.1, 50),
-    ("sphere2500", "cauchy", 1.0, 0.0, 0.0, 100),
-    ("sphere2500", "cauchy", 1.0, 0.0, 0.1, 100),
-    ("sphere2500", "cauchy", 1.0, 100.0, 0.1, 100),
-    ("parking-garage", "none", 1.0, 0.0, 0.1, 50),
-    ("parking-garage", "cauchy", 1.0, 0.0, 0.1, 50),
-    ("parking-garage", "cauchy", 0.03, 0.0, 0.0, 100),
-    ("parking-garage", "cauchy", 0.03, 0.0, 0.1, 100),
-    ("parking-garage", "cauchy", 0.03, 0.09, 0.1, 100),
+# (graph, false-loop kind, loss, loss scale, reject chi2, reject calibrated, false-loop fraction, cap)
+LOSS_ONLY = [
+    ("sphere2500", "random", "none", 1.0, 0, 0, 0.1, 50),
+    ("sphere2500", "random", "huber", 1.0, 0, 0, 0.1, 50),
+    ("parking-garage", "random", "none", 1.0, 0, 0, 0.1, 50),
+    ("parking-garage", "random", "cauchy", 1.0, 0, 0, 0.1, 50),
 ]
+GATES = [
+    ("sphere2500", "random", "cauchy", 1.0, 0, 0, 0.0, 1000),
+    ("sphere2500", "random", "cauchy", 1.0, 0, 100, 0.0, 1000),
+    ("parking-garage", "random", "cauchy", 0.03, 0, 0, 0.0, 1000),
+    ("parking-garage", "random", "cauchy", 0.03, 0.09, 100, 0.0, 1000),
+]
+for kind in ("random", "near-identity"):
+    GATES += [
+        ("sphere2500", kind, "cauchy", 1.0, 0, 0, 0.1, 1000),
+        ("sphere2500", kind, "cauchy", 1.0, 100, 0, 0.1, 1000),
+        ("sphere2500", kind, "cauchy", 1.0, 100, 100, 0.1, 1000),
+        ("parking-garage", kind, "cauchy", 0.03, 0, 0, 0.1, 1000),
+        ("parking-garage", kind, "cauchy", 0.03, 0.09, 0, 0.1, 1000),
+        ("parking-garage", kind, "cauchy", 0.03, 0.09, 100, 0.1, 1000),
+    ]
 
 
 def pgo(binary, *args):
     out = subprocess.run([binary, "pgo", *args, "--threads", "1", "--json"], capture_output=True, text=True)
-    if out.returncode not in (0, 3):
+    if out.returncode not in (0, 3, 4):  # 3: no usable solution, 4: stopped on the iteration cap
         raise RuntimeError(out.stderr)
     return json.loads(out.stdout)
 
@@ -40,26 +52,36 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", default=os.path.join(ROOT, "build-posegraph"))
     parser.add_argument("--seed", default="1")
+    parser.add_argument("--runs", type=int, default=1)
+    parser.add_argument("--graph", help="only this graph")
+    parser.add_argument("--gate-only", action="store_true", help="skip the slow rows without a gate or Cauchy")
     args = parser.parse_args()
     binary = os.path.join(args.build, "bin", "topomap")
     data = os.path.join(ROOT, "..", "shared", "data", "posegraphs")
-    print("| graph | false loops | loss (scale) | reject chi2 > | rejected (false) | iterations | solver s | "
-          "chi2 of true edges (clean optimum) | RMS / max position error, m | aligned RMS / max, m | "
-          "max rotation error, rad |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| graph | false loops (kind) | loss (scale) | reject chi2 > | calibrated > | rejected (false) | "
+          "converged | iterations | solver s | chi2 of true edges (clean optimum) | RMS / max position error, m | "
+          "aligned RMS / max, m | max rotation error, rad |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    cases = (GATES if args.gate_only else LOSS_ONLY + GATES)
     with tempfile.TemporaryDirectory() as tmp:
         clean = {}
-        for graph, loss, scale, reject, fraction, iterations in CASES:
+        for graph, kind, loss, scale, reject, calibrated, fraction, iterations in cases:
+            if args.graph and graph != args.graph:
+                continue
             path = os.path.join(data, graph + ".g2o")
             if graph not in clean:
                 clean[graph] = os.path.join(tmp, graph + "-clean.g2o")
                 pgo(binary, path, "--out", clean[graph])
-            extra = ["--false-loops", str(fraction), "--seed", args.seed] if fraction > 0 else []
-            r = pgo(binary, path, "--loss", loss, "--loss-scale", str(scale), "--reject-chi2", str(reject),
-                    "--iterations", str(iterations), "--compare", clean[graph], *extra)
+            extra = ["--false-loops", str(fraction), "--false-loop-kind", kind, "--seed", args.seed] if fraction > 0 else []
+            runs = [pgo(binary, path, "--loss", loss, "--loss-scale", str(scale), "--reject-chi2", str(reject),
+                        "--reject-calibrated", str(calibrated), "--iterations", str(iterations),
+                        "--compare", clean[graph], *extra) for _ in range(args.runs)]
+            r = runs[0]
+            seconds = statistics.median(run["seconds"] for run in runs)
             d, a = r["distance"], r["distance_aligned"]
-            print(f"| {graph} | {r['false_loops_added']} | {loss} ({scale:g}) | {reject:g} | "
-                  f"{r['rejected_loops']} ({r['rejected_false_loops']}) | {r['iterations']} | {r['seconds']:.1f} | "
+            print(f"| {graph} | {r['false_loops_added']} ({kind if fraction > 0 else '-'}) | {loss} ({scale:g}) | "
+                  f"{reject:g} | {calibrated:g} | {r['rejected_loops']} ({r['rejected_false_loops']}) | "
+                  f"{'yes' if r['converged'] else 'no'} | {r['iterations']} | {seconds:.1f} | "
                   f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
                   f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
                   f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |",

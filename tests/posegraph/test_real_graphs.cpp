@@ -101,6 +101,42 @@ TEST(RealGraphs, IntelWithTenPercentFalseLoopsRecoversTheCleanSolution) {
   EXPECT_LT(distance.max_rotation, 0.001);
 }
 
+// Issue 12: near-identity false loops (perceptual aliasing). The fixed gate keeps some of them (a
+// "same place" loop between nodes that are close has a small chi2); the calibrated gate, at 1000 times
+// intel's own residual level, rejects exactly the false loops of either kind.
+TEST(RealGraphs, IntelNearIdentityFalseLoopsAreCaughtByTheCalibratedGate) {
+  const std::string path = graph_path("intel");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph clean = read_g2o(path);
+  solve(clean);
+  for (const bool calibrated : {false, true}) {
+    G2oReadOptions read_options;
+    read_options.loop_loss = RobustLoss::cauchy(1.0);
+    PoseGraph corrupted = read_g2o(path, read_options);
+    const std::size_t true_edges = corrupted.edges().size();
+    FalseLoopOptions false_loops;
+    false_loops.kind = FalseLoopKind::kNearIdentity;
+    false_loops.fraction = 0.1;
+    ASSERT_EQ(add_false_loops(corrupted, false_loops), 251u);
+    SolverOptions options;
+    options.reject_loop_chi2 = 100.0;
+    options.reject_loop_calibrated = calibrated ? 1000.0 : 0.0;
+    const SolveSummary summary = solve(corrupted, options);
+    ASSERT_TRUE(summary.usable && summary.converged) << summary.message;
+    std::size_t false_rejected = 0;
+    for (const std::size_t k : summary.rejected_edges) false_rejected += k >= true_edges ? 1 : 0;
+    const PoseDistance distance = pose_distance(clean, corrupted);
+    if (calibrated) {
+      EXPECT_EQ(summary.rejected_edges.size(), 251u);
+      EXPECT_EQ(false_rejected, 251u) << "a true loop was rejected";
+      EXPECT_LT(distance.max_translation, 0.01);
+    } else {
+      EXPECT_LT(false_rejected, 251u) << "the fixed gate was expected to keep some near-identity loops";
+      EXPECT_GT(distance.max_translation, 0.05);
+    }
+  }
+}
+
 TEST(RealGraphs, Torus3DReachesAtLeastThePublishedLocalMinimum) {
   // About half a minute single-threaded: run with TOPOMAP_SLOW_TESTS=1.
   if (std::getenv("TOPOMAP_SLOW_TESTS") == nullptr) GTEST_SKIP() << "slow (~30 s): set TOPOMAP_SLOW_TESTS=1";
