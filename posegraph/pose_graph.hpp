@@ -83,7 +83,9 @@ class PoseGraph {
   const std::vector<Edge>& edges() const { return edges_; }
   /// Position of a node in nodes(); throws std::out_of_range for an unknown id.
   std::size_t index_of(NodeId id) const;
-  /// Whether the solver holds this node: see the class comment.
+  /// Whether this node is held by the class comment's rule, which is the solver's gauge for a connected
+  /// graph; for a graph in several components the solver also holds the first node of each component
+  /// without a fixed node (gauge_nodes(), posegraph/components.hpp).
   bool is_held(std::size_t node_index) const;
 
  private:

@@ -1,5 +1,6 @@
 // `topomap pgo IN.g2o --out OUT.g2o [--json]`: optimises a g2o pose graph and reports g2o's chi2.
-// Exit status: 0 converged, 1 error (nothing written), 105 a refused option (CLI11), 3 no usable solution,
+// Exit status: 0 converged, 1 error (nothing written), 105 a refused option value (CLI11; 109 an unknown
+// option), 3 no usable solution,
 // 4 stopped on the iteration cap or the time limit before converging (3 and 4 write no --out; 4 does with
 // --keep-unconverged).
 #include <CLI/CLI.hpp>
@@ -203,9 +204,9 @@ int run(const Options& options) {
 }
 
 const char* const kFooter =
-    "Exit status: 0 converged; 1 error (a bad file or path; nothing written); 105 an option refused "
-    "before anything is read (unknown, not a finite number, or out of the range shown above); 3 no usable "
-    "solution; "
+    "Exit status: 0 converged; 1 error (a bad file or path; nothing written); 105 an option value refused "
+    "before anything is read (not a finite number, out of the range shown above, a missing input file), "
+    "other codes above 100 the parser's (109 an unknown option); 3 no usable solution; "
     "4 stopped on --iterations or --time-limit before converging. On 3 and 4 --out is not written "
     "(4: unless --keep-unconverged). JSON: \"converged\" says whether the solver stopped on a "
     "convergence test, \"usable\" is true only for a converged, finite solution, \"components\" counts "
