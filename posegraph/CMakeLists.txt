@@ -15,7 +15,9 @@ add_library(topomap_posegraph STATIC
   g2o_reader.cpp
   g2o_writer.cpp
   false_loops.cpp
-  compare.cpp)
+  compare.cpp
+  components.cpp
+  loop_gate.cpp)
 # The headers a user of topomap::posegraph includes (installed); the others are internal.
 topomap_module(posegraph PUBLIC_HEADERS
   pose_graph.hpp
@@ -28,5 +30,6 @@ topomap_module(posegraph PUBLIC_HEADERS
   information.hpp
   edge_error.hpp
   compare.hpp
+  components.hpp
   false_loops.hpp)
-target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_warnings)
+target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_io topomap_warnings)
