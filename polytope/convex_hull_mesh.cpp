@@ -8,6 +8,12 @@
 
 namespace topomap::polytope {
 
+namespace {
+/// Largest ratio of the two far vertices' lever arms accepted at a concave edge whose nearer far vertex is
+/// within the quickhull's coplanar decision (2 tolerances) of the other plane.
+constexpr double kSliverLeverArm = 1000.0;
+}  // namespace
+
 void ConvexHull3::collect(std::size_t n_points) {
   alive_index_.assign(faces_.size(), -1);
   neighbors_.clear();
@@ -78,11 +84,25 @@ bool ConvexHull3::valid_around_origin(const std::vector<Eigen::Vector3d>& points
     if (!((points[v[1]] - points[v[0]]).cross(points[v[2]] - points[v[0]]).dot(n) > 0.0)) return false;
     for (int k = 0; k < 3; ++k)
       if (!(std::abs(n.dot(points[v[k]]) - offsets_[t]) <= slack)) return false;
-    for (int k = 0; k < 3; ++k) {  // the far vertex of the neighbour across each edge (from both sides)
-      const auto& w = triangles_[neighbors_[t][k]];
+    for (int k = 0; k < 3; ++k) {
+      // The edge's concavity is the smaller of the two far-vertex heights: the far vertex of the neighbour
+      // above this plane, and this triangle's far vertex above the neighbour's plane. Both measure one
+      // dihedral angle, each times its own lever arm (the far vertex's distance from the edge line); the
+      // two-triangle surface lies within the smaller of them of its convex envelope. A sliver next to a
+      // large facet, its apex within tolerance of that facet's plane (what the quickhull's coplanar
+      // decision makes), puts the large facet's far vertex hundreds of tolerances above the sliver's plane
+      // though the surface is convex to within a tolerance (5-million-point rooms: 1.5e-7 m for 3.4e-10 m).
+      const int u = neighbors_[t][k];
+      if (u < 0 || u >= static_cast<int>(triangles_.size())) return false;  // a broken neighbour table
+      const auto& w = triangles_[u];
       const int far = w[0] + w[1] + w[2] - v[k] - v[(k + 1) % 3];  // w holds the edge's two ends and it
-      if (far < 0 || far >= static_cast<int>(points.size())) return false;  // a broken neighbour table
-      if (!(n.dot(points[far]) - offsets_[t] <= slack)) return false;
+      const int own = v[(k + 2) % 3];
+      if (far < 0 || far >= static_cast<int>(points.size())) return false;
+      const double above_this = n.dot(points[far]) - offsets_[t];
+      const double above_that = normals_[u].dot(points[own]) - offsets_[u];
+      const double nearer = std::min(above_this, above_that), farther = std::max(above_this, above_that);
+      if (!(farther <= slack || (nearer <= 2.0 * tolerance && farther <= kSliverLeverArm * slack)))
+        return false;
     }
   }
   return true;

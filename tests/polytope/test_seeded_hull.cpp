@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <random>
 
@@ -155,6 +156,52 @@ TEST(SeededHull, NearlyCoplanarWallsGiveAConvexHull) {
   EXPECT_GE(by_qhull, raw_invalid / 2);
   std::printf("%d of %d clouds failed the check, %d hulls by qhull, worst point %.2g m outside\n",
               raw_invalid, trials, by_qhull, worst_all);
+}
+
+/// The cube [-1, 1]^3 with its top face z = 1 split by an apex P next to the diagonal a-c, `lever` from it
+/// towards b and `rise` above the face: a sliver (a, P, c) beside the large triangle (a, c, d). Adopted with
+/// the exact planes of its triangles.
+bool sliver_cube(double lever, double rise, ConvexHull3& hull, std::vector<Eigen::Vector3d>& pts) {
+  pts = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  const Eigen::Vector3d towards_b = Eigen::Vector3d(1, -1, 0).normalized();
+  pts.push_back(Eigen::Vector3d(0, 0, 1 + rise) + lever * towards_b);  // P = 8
+  const std::vector<std::array<int, 3>> triangles = {
+      {0, 2, 1}, {0, 3, 2},             // bottom
+      {0, 1, 5}, {0, 5, 4}, {1, 2, 6},  // sides
+      {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4},
+      {3, 4, 7}, {4, 5, 8}, {8, 5, 6}, {4, 8, 6},  // top: a = 4, b = 5, c = 6, d = 7; the sliver (a, P, c)
+      {4, 6, 7}};
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<double> offsets;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d n = (pts[t[1]] - pts[t[0]]).cross(pts[t[2]] - pts[t[0]]).normalized();
+    normals.push_back(n);
+    offsets.push_back(n.dot(pts[t[0]]));
+  }
+  return hull.adopt(pts, triangles, normals, offsets);
+}
+
+// The 5-million-point room (docs/benchmarks.md): the quickhull's coplanar decision leaves a sliver whose apex
+// is 3.4e-10 m above its large neighbour's plane, 0.28 mm from the shared edge; that neighbour's far vertex,
+// 12 cm from the edge, is then 1.5e-7 m above the sliver's plane. Measured from the large facet's side only,
+// the check failed and qhull took 80 s over the 1.8 million vertices. The same sliver, lever arms 1:700.
+TEST(SeededHull, ToleranceSliverBesideALargeFacetPassesTheCheck) {
+  ConvexHull3 hull;
+  std::vector<Eigen::Vector3d> pts;
+  ASSERT_TRUE(sliver_cube(2e-3, 5e-10, hull, pts));
+  // The case is the one: the large facet's far vertex is beyond the 1e-7 m slack above the sliver's plane.
+  const Eigen::Vector3d n = hull.normals()[12];
+  EXPECT_GT(n.dot(pts[7]) - hull.offsets()[12], 1e-7);
+  EXPECT_TRUE(hull.valid_around_origin(pts, 1e-9, 1e-7));
+  // Not a loosening: a concavity beyond the quickhull's coplanar decision (2 tolerances at the apex) fails,
+  // and so does a sliver whose lever arm ratio passes 1000 slacks (a fold of a thin facet), and a flat
+  // sliver folded well over its neighbour.
+  ASSERT_TRUE(sliver_cube(2e-3, 3e-9, hull, pts));
+  EXPECT_FALSE(hull.valid_around_origin(pts, 1e-9, 1e-7));
+  ASSERT_TRUE(sliver_cube(1e-7, 1.9e-9, hull, pts));
+  EXPECT_FALSE(hull.valid_around_origin(pts, 1e-9, 1e-7));
+  ASSERT_TRUE(sliver_cube(2e-3, 1e-4, hull, pts));
+  EXPECT_FALSE(hull.valid_around_origin(pts, 1e-9, 1e-7));
 }
 
 TEST(SeededHull, QhullHullAdoptedWithItsNeighbours) {
