@@ -10,6 +10,7 @@ add_library(topomap_polytope STATIC
   convexify.cpp
   enlarge.cpp
   observation.cpp
+  options_check.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp

@@ -29,17 +29,16 @@ double elapsed_ms(Clock::time_point& since) {
 }
 
 void check_arguments(const Eigen::Vector3d& query, const Options& options) {
-  const Box& box = options.box;
+  validate_options(options);
   if (!query.allFinite()) throw std::invalid_argument("polytope: the query point is not finite");
-  if (!(box.min.array() < box.max.array()).all()) throw std::invalid_argument("polytope: empty box");
-  if (!(options.margin >= 0.0)) throw std::invalid_argument("polytope: negative margin");
-  if (options.radius <= 0.0 && !(options.radius_factor > 0.5))
-    throw std::invalid_argument("polytope: radius_factor must exceed 0.5");
-  const double depth = depth_in_box(box, query);
+  const double depth = depth_in_box(options.box, query);
   if (!(depth > options.margin)) {
     std::ostringstream msg;
-    msg << "polytope: the query is " << depth << " m inside the box, not more than the margin "
-        << options.margin;
+    msg << "polytope: the query (" << query.x() << ", " << query.y() << ", " << query.z() << ") is ";
+    if (depth < 0.0)
+      msg << "outside the box by " << -depth << " m";
+    else
+      msg << depth << " m inside the box, not more than the margin " << options.margin << " m";
     throw std::invalid_argument(msg.str());
   }
 }

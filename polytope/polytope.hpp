@@ -24,9 +24,25 @@ enum class Mode { paper, large };
 /// Which convex hull runs on the flipped points (the other hulls always use the own quickhull).
 enum class HullBackend { quickhull, qhull };
 
+/// Valid ranges of the numeric options, checked by validate_options before anything is computed
+/// (docs/algorithm.md, "Options and their ranges"). Beyond them the arithmetic stops meaning anything: a
+/// flip radius of 1e200 m puts every flipped point at the same rounded distance, and qhull crashed on it.
+namespace limits {
+constexpr double max_coordinate_m = 1e7;   ///< |box bound| and |query coordinate|, metres
+constexpr double max_radius_factor = 1e3;  ///< radius_factor in (0.5, this]
+constexpr double max_radius_m = 1e9;       ///< explicit radius in [0, this] (0: use radius_factor)
+constexpr double max_margin_m = 1e6;       ///< margin in [0, this]
+constexpr double min_clearance_m = 1e-12;  ///< min_clearance in [this, max_clearance_m]
+constexpr double max_clearance_m = 1e3;
+constexpr double min_tolerance_m = 1e-15;  ///< hull_tolerance in [this, max_tolerance_m]
+constexpr double max_tolerance_m = 1e-3;   ///< hull_tolerance and verify_tolerance (which may be 0)
+constexpr int max_box_face_samples = 64;   ///< box_face_samples in [0, this]: 6 (64+2)^2 box points
+constexpr int max_large_iterations = 100;  ///< large_iterations in [0, this]
+}  // namespace limits
+
 struct Options {
   Box box;                         ///< crop and bound, input frame
-  double radius = 0.0;             ///< sphere-flip radius R, metres; <= 0: radius_factor * largest distance
+  double radius = 0.0;             ///< sphere-flip radius R, metres; 0: radius_factor * largest distance
   double radius_factor = 1.5;      ///< used when radius <= 0; must exceed 0.5
   double margin = 0.0;             ///< every plane is at least this far from the query, metres
   double min_clearance = 1e-6;     ///< a point closer than max(margin, this) to the query is an error
@@ -112,9 +128,14 @@ struct Polytope {
   Eigen::Vector3d position(const PointRef& ref, const std::vector<Eigen::Vector3d>& input) const;
 };
 
-/// Builds the polytope around `query` (input frame). Throws std::invalid_argument when the query is
-/// outside the box shrunk by the margin, or closer than max(margin, min_clearance) to a finite point
-/// (the message gives the distance and the point's index). An empty cloud gives the box.
+/// Throws std::invalid_argument naming the first option outside its range (limits), with its value, the
+/// range and the unit: NaN and Inf are refused everywhere; an empty box; an unknown mode or hull.
+void validate_options(const Options& options);
+
+/// Builds the polytope around `query` (input frame). Throws std::invalid_argument when an option is out of
+/// range (validate_options), the query is not finite or outside the box shrunk by the margin, or closer than
+/// max(margin, min_clearance) to a finite point (the message gives the distance and the point's index). An
+/// empty cloud gives the box.
 Polytope generate(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
                   const Options& options = {});
 

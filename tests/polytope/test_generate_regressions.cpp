@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "polytope/polytope.hpp"
@@ -131,6 +132,80 @@ TEST(Regressions, MarginKeepsTheQueryInside) {
 
 TEST(Regressions, QueryOutsideTheBoxIsAnError) {
   EXPECT_THROW(generate({}, Eigen::Vector3d(11.0, 0.0, 0.0)), std::invalid_argument);
+  // Issue 12: "-90 m inside the box" for a query 90 m beyond it. Now: outside the box by 90 m.
+  try {
+    generate({}, Eigen::Vector3d(100.0, 0.0, 0.0));
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the box by 90 m"), std::string::npos) << e.what();
+  }
+}
+
+/// The message of generate's refusal of `options`, "" when it accepts them.
+std::string refusal(const Options& options) {
+  const std::vector<Eigen::Vector3d> points = {{3.0, 0.0, 0.0}, {0.0, -4.0, 1.0}};
+  try {
+    generate(points, Eigen::Vector3d::Zero(), options);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Issue 12: radius_factor 1e200 crashed inside qhull, 100000 box samples ran out of memory, NaN margins
+// were "negative". Every numeric option has a range, checked before any work, and the message names the
+// option, its value and the range.
+TEST(Regressions, OptionsOutsideTheirRangeAreRefusedNamingTheOption) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    const char* name;
+    void (*set)(Options&, double);
+    double value;
+    const char* expect;
+  };
+  const Case cases[] = {
+      {"radius_factor", [](Options& o, double v) { o.radius_factor = v; }, 1e200,
+       "outside its valid range (0.5, 1000]"},
+      {"radius_factor", [](Options& o, double v) { o.radius_factor = v; }, 1e300, "outside"},
+      {"radius_factor", [](Options& o, double v) { o.radius_factor = v; }, nan, "not a finite number"},
+      {"radius_factor", [](Options& o, double v) { o.radius_factor = v; }, 0.5, "outside"},
+      {"radius", [](Options& o, double v) { o.radius = v; }, inf, "not a finite number"},
+      {"radius", [](Options& o, double v) { o.radius = v; }, -1.0, "outside"},
+      {"margin", [](Options& o, double v) { o.margin = v; }, nan, "not a finite number"},
+      {"margin", [](Options& o, double v) { o.margin = v; }, -0.1, "outside"},
+      {"min_clearance", [](Options& o, double v) { o.min_clearance = v; }, 0.0, "outside"},
+      {"hull_tolerance", [](Options& o, double v) { o.hull_tolerance = v; }, nan, "not a finite number"},
+      {"hull_tolerance", [](Options& o, double v) { o.hull_tolerance = v; }, 1.0, "outside"},
+      {"verify_tolerance", [](Options& o, double v) { o.verify_tolerance = v; }, -inf, "not a finite number"},
+      {"box_face_samples", [](Options& o, double v) { o.box_face_samples = static_cast<int>(v); }, 100000,
+       "[0, 64]"},
+      {"box_face_samples", [](Options& o, double v) { o.box_face_samples = static_cast<int>(v); }, -1,
+       "outside"},
+      {"large_iterations", [](Options& o, double v) { o.large_iterations = static_cast<int>(v); }, 1e6,
+       "outside"},
+      {"box.max.z", [](Options& o, double v) { o.box.max.z() = v; }, nan, "not a finite number"},
+      {"box.min.x", [](Options& o, double v) { o.box.min.x() = v; }, -1e300, "outside"},
+  };
+  for (const Case& c : cases) {
+    Options options;
+    c.set(options, c.value);
+    const std::string why = refusal(options);
+    EXPECT_NE(why.find(std::string(c.name) + " = "), std::string::npos)
+        << c.name << " " << c.value << ": " << why;
+    EXPECT_NE(why.find(c.expect), std::string::npos) << c.name << " " << c.value << ": " << why;
+  }
+  Options empty;
+  empty.box.max.y() = empty.box.min.y();
+  EXPECT_NE(refusal(empty).find("empty box: box.min.y"), std::string::npos) << refusal(empty);
+  // The limits themselves are accepted and give a point-free polytope (no crash at the largest factor).
+  Options edge;
+  edge.radius_factor = limits::max_radius_factor;
+  edge.box_face_samples = limits::max_box_face_samples;
+  EXPECT_EQ(refusal(edge), "");
+  const std::vector<Eigen::Vector3d> points = {{3.0, 0.0, 0.0}, {0.0, -4.0, 1.0}, {-2.0, 2.0, -2.0}};
+  const Polytope p = generate(points, Eigen::Vector3d::Zero(), edge);
+  for (const auto& x : points) EXPECT_FALSE(((p.A * x - p.b).array() < -1e-9).all()) << x.transpose();
+  EXPECT_GT(p.volume(), 0.0);
 }
 
 std::vector<Eigen::Vector3d> read_xyz(const std::string& path) {

@@ -96,7 +96,13 @@ TEST(GenerateStress, QueryOnTheBoxBoundaryIsAClearError) {
       generate(points, q, options);
       ADD_FAILURE() << "no error for a query on the box boundary";
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find("inside the box"), std::string::npos) << e.what();
+      // On the boundary: 0 m inside, not more than the margin; beyond it: outside by how much (never a
+      // negative depth "inside").
+      const bool outside = q.y() > 10.0;
+      EXPECT_NE(std::string(e.what()).find(outside ? "outside the box by 1" : "0 m inside the box"),
+                std::string::npos)
+          << e.what();
+      EXPECT_EQ(std::string(e.what()).find(") is -"), std::string::npos) << e.what();
     }
   }
   options.margin = 0.5;  // inside the box, but by less than the margin
