@@ -1,21 +1,27 @@
 // `topomap polytope --cloud FILE [--query X Y Z] [--box ...] [--margin M] [--mode paper|large] [--repeat N]
-// [--json] [--ply OUT]`: the largest point-free convex polytope around a query point in one cloud.
+// [--json] [--ply OUT]`: the largest point-free convex polytope around a query point in one cloud. A cloud
+// that observed too little around the query (polytope::why_unobserved) is an error, never a box-sized
+// "free" polytope from no data.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <fstream>
 #include <iostream>
+#include <locale>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "io/cloud_file.hpp"
+#include "polytope/observation.hpp"
 #include "polytope/polytope.hpp"
 #include "tools/command_registry.hpp"
+#include "tools/option_checks.hpp"
 
 namespace {
 
@@ -32,6 +38,8 @@ struct Options {
   std::string mode = "paper";
   std::string hull = "quickhull";
   int repeat = 1;
+  std::size_t min_points = poly::ObservationRule{}.min_points;
+  double min_coverage = poly::ObservationRule{}.min_azimuth_coverage;
   bool json = false;
   std::string ply;
 };
@@ -44,10 +52,11 @@ std::size_t points_inside(const poly::Polytope& p, const std::vector<Eigen::Vect
   return inside;
 }
 
-/// ASCII PLY of the polytope's faces (polygons), input frame, for viewing.
+/// ASCII PLY of the polytope's faces (polygons), input frame, for viewing. Written atomically: a failure
+/// leaves a previous file unchanged.
 void write_ply(const std::string& path, const poly::Polytope& p) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
   std::size_t faces = 0;
   for (const auto& f : p.faces) faces += f.size() >= 3 ? 1 : 0;
   out << "ply\nformat ascii 1.0\ncomment topomap polytope, volume " << p.volume() << " m^3\nelement vertex "
@@ -61,7 +70,7 @@ void write_ply(const std::string& path, const poly::Polytope& p) {
     for (int v : f) out << ' ' << v;
     out << '\n';
   }
-  if (!out) throw std::runtime_error("error while writing " + path);
+  topomap::io::write_file_atomically(path, out.str());
 }
 
 poly::Options polytope_options(const Options& o) {
@@ -80,7 +89,7 @@ poly::Options polytope_options(const Options& o) {
 }
 
 nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points,
-                      std::size_t near_dropped, double median_ms) {
+                      std::size_t near_dropped, std::size_t read_nonfinite, double median_ms) {
   const Eigen::Vector3d q(o.query[0], o.query[1], o.query[2]);
   const double query_slack = (p.b - p.A * q).minCoeff();
   const auto& t = p.timings;
@@ -89,7 +98,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"points", points.size()},
           {"points_dropped_near_query", near_dropped},
           {"points_outside_box", p.counts.outside_box},
-          {"dropped_nonfinite", p.counts.dropped_nonfinite},
+          {"dropped_nonfinite", read_nonfinite + p.counts.dropped_nonfinite},
           {"volume", p.volume()},
           {"planes", p.plane_count()},
           {"vertices", p.vertices.size()},
@@ -115,7 +124,27 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
             {"total", t.total_ms}}}};
 }
 
+/// Refuses a cloud that observed too little around the query: its polytope would be the box, unmeasured.
+void require_observed(const Options& o, const std::vector<Eigen::Vector3d>& points,
+                      const Eigen::Vector3d& query, std::size_t read_nonfinite) {
+  poly::ObservationRule rule;
+  rule.min_points = o.min_points;
+  rule.min_azimuth_coverage = o.min_coverage;
+  const poly::Observation seen = poly::observe(points, query, rule.near_range_m);
+  const std::string why = poly::why_unobserved(seen, rule);
+  if (why.empty()) return;
+  std::ostringstream msg;
+  msg << o.cloud << ": too little observed around the query (" << query.x() << ", " << query.y() << ", "
+      << query.z() << "): " << why << "; the file gave " << points.size() << " finite points"
+      << (read_nonfinite ? " (" + std::to_string(read_nonfinite) + " non-finite dropped)" : std::string())
+      << "; no polytope from unmeasured space (see --min-points, --min-coverage)";
+  throw std::runtime_error(msg.str());
+}
+
 int run(const Options& o) {
+  if (!o.ply.empty()) topomap::io::require_distinct_paths({{"--cloud", o.cloud}}, {{"--ply", o.ply}});
+  const poly::Options options = polytope_options(o);
+  poly::validate_options(options);  // before reading the cloud
   topomap::io::PointCloud cloud = topomap::io::read_cloud(o.cloud);
   const Eigen::Vector3d query(o.query[0], o.query[1], o.query[2]);
   std::vector<Eigen::Vector3d> points;
@@ -127,8 +156,7 @@ int run(const Options& o) {
     }
     points.push_back(p);
   }
-  const poly::Options options = polytope_options(o);
-  if (o.repeat < 1) throw std::invalid_argument("--repeat must be at least 1");
+  require_observed(o, points, query, cloud.dropped_nonfinite);
   std::vector<double> ms;
   poly::Polytope result;
   for (int r = 0; r < o.repeat; ++r) {
@@ -137,7 +165,8 @@ int run(const Options& o) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(ms.begin(), ms.end());
-  const nlohmann::json r = report(o, result, points, near_dropped, ms[ms.size() / 2]);
+  const nlohmann::json r =
+      report(o, result, points, near_dropped, cloud.dropped_nonfinite, ms[ms.size() / 2]);
   if (!o.ply.empty()) write_ply(o.ply, result);
   if (o.json) {
     std::cout << r.dump() << "\n";
@@ -158,17 +187,37 @@ const bool registered = topomap::tools::register_command(
      [](CLI::App& sub) {
        auto opt = std::make_shared<Options>();
        sub.add_option("--cloud", opt->cloud, "point cloud: .xyz, KITTI .bin, .pcd or .ply")->required();
-       sub.add_option("--query", opt->query, "query point X Y Z, cloud frame (m)")->expected(3);
-       sub.add_option("--box", opt->box, "bounding box XMIN YMIN ZMIN XMAX YMAX ZMAX (m)")->expected(6);
-       sub.add_option("--margin", opt->margin, "every plane at least this far from the query (m)");
-       sub.add_option("--min-range", opt->min_range, "drop points closer than this to the query first (m)");
-       sub.add_option("--radius-factor", opt->radius_factor, "flip radius R over the largest distance");
-       sub.add_option("--box-samples", opt->box_samples, "virtual points per box edge between corners");
+       namespace lim = poly::limits;
+       using topomap::tools::finite_in;
+       sub.add_option("--query", opt->query, "query point X Y Z, cloud frame (m)")
+           ->expected(3)
+           ->check(finite_in(-lim::max_coordinate_m, lim::max_coordinate_m, "m"));
+       sub.add_option("--box", opt->box,
+                      "bounding box XMIN YMIN ZMIN XMAX YMAX ZMAX (m), each min below its max")
+           ->expected(6)
+           ->check(finite_in(-lim::max_coordinate_m, lim::max_coordinate_m, "m"));
+       sub.add_option("--margin", opt->margin, "every plane at least this far from the query (m)")
+           ->check(finite_in(0.0, lim::max_margin_m, "m"));
+       sub.add_option("--min-range", opt->min_range, "drop points closer than this to the query first (m)")
+           ->check(finite_in(0.0, lim::max_coordinate_m, "m"));
+       sub.add_option("--radius-factor", opt->radius_factor,
+                      "flip radius R over the largest distance; above 0.5 (0.5 itself is refused)")
+           ->check(finite_in(0.5, lim::max_radius_factor));
+       sub.add_option("--box-samples", opt->box_samples, "virtual points per box edge between corners")
+           ->check(finite_in(0, lim::max_box_face_samples));
        sub.add_option("--mode", opt->mode, "paper or large");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
-       sub.add_option("--repeat", opt->repeat, "runs; the median time is reported");
+       sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
+           ->check(finite_in(1, 1000));
+       sub.add_option("--min-points", opt->min_points,
+                      "fewest finite points farther than 0.05 m from the query for the cloud to count as "
+                      "observed (else an error)")
+           ->check(finite_in(0, 1e9));
+       sub.add_option("--min-coverage", opt->min_coverage,
+                      "least fraction of the 36 10-degree azimuth sectors around the query holding a point")
+           ->check(finite_in(0.0, 1.0));
        sub.add_flag("--json", opt->json, "print one JSON object");
-       sub.add_option("--ply", opt->ply, "write the polytope as .ply");
+       sub.add_option("--ply", opt->ply, "write the polytope as .ply (atomically; not the --cloud file)");
        return std::function<int()>([opt] { return run(*opt); });
      }});
 

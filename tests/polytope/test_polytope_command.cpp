@@ -1,6 +1,7 @@
 // `topomap polytope` as the issue specifies: reads a cloud, prints the JSON keys, reports errors clearly.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -72,6 +74,138 @@ TEST(PolytopeCommand, PointAtTheQueryIsAnErrorThatSaysHowClose) {
   EXPECT_NE(err.find("0 m from the query"), std::string::npos) << err;
   EXPECT_EQ(run("--cloud " + cloud.string() + " --mode huge", out, err), 1);
   EXPECT_NE(err.find("--mode must be paper or large"), std::string::npos) << err;
+}
+
+/// Seconds the command took, with its exit code, output and errors: every case here must end within 10 s.
+int timed_run(const std::string& args, std::string& out, std::string& err) {
+  const auto start = std::chrono::steady_clock::now();
+  const int code = run(args, out, err);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0) << args;
+  return code;
+}
+
+// Issue 12: --radius-factor 1e200 segfaulted inside qhull, --box-samples 100000 ran out of memory, NaN was
+// taken for a margin, a range, a query. Each is refused before the cloud is read, naming the option and its
+// range; exit 105 is CLI11's validation error (a parse error, not a crash, never 0).
+TEST(PolytopeCommand, NumericOptionsOutsideTheirRangeAreRefusedNamingThem) {
+  if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
+  const fs::path cloud = write_cloud("topomap_polytope_test_options.xyz", false);
+  const std::pair<const char*, const char*> cases[] = {
+      {"--radius-factor 1e200", "--radius-factor: '1e200' is outside [0.5, 1000]"},
+      {"--radius-factor nan", "--radius-factor: 'nan' is not a finite number"},
+      {"--radius-factor inf", "--radius-factor: 'inf' is not a finite number"},
+      {"--box-samples 100000", "--box-samples: '100000' is outside [0, 64]"},
+      {"--margin nan", "--margin: 'nan' is not a finite number"},
+      {"--margin -1", "--margin: '-1' is outside [0, 1e+06] m"},
+      {"--min-range nan", "--min-range: 'nan' is not a finite number"},
+      {"--query 0 0 nan", "--query: 'nan' is not a finite number"},
+      {"--box -10 -10 -10 10 10 inf", "--box: 'inf' is not a finite number"},
+      {"--repeat 0", "--repeat: '0' is outside [1, 1000]"},
+      {"--min-points nan", "--min-points: 'nan' is not a finite number"},
+      {"--min-coverage 1.5", "--min-coverage: '1.5' is outside [0, 1]"},
+  };
+  for (const auto& [option, message] : cases) {
+    std::string out, err;
+    EXPECT_NE(timed_run("--cloud " + cloud.string() + " " + option, out, err), 0) << option;
+    EXPECT_NE(err.find(message), std::string::npos) << option << ": " << err;
+    EXPECT_EQ(out, "") << option;
+  }
+  // 0.5 passes the command line's closed range and is refused by the library's open one, by name.
+  std::string out, err;
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --radius-factor 0.5", out, err), 1);
+  EXPECT_NE(err.find("radius_factor = 0.5 is outside its valid range (0.5, 1000]"), std::string::npos) << err;
+  // Inverted box bounds: the library names the axis.
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --box -10 -10 10 10 10 -10", out, err), 1);
+  EXPECT_NE(err.find("empty box: box.min.z"), std::string::npos) << err;
+  // The limits themselves work.
+  EXPECT_EQ(
+      timed_run("--cloud " + cloud.string() + " --radius-factor 1000 --box-samples 64 --json", out, err), 0)
+      << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["points_inside"].get<int>(), 0);
+}
+
+// Issue 12: a cloud that observed nothing gave a box-sized "free" polytope. Empty, all NaN, a .bin of zeros,
+// every point within the near range, a query far from the points: each an error naming the file and what it
+// held.
+TEST(PolytopeCommand, CloudThatObservedTooLittleIsAnErrorNamingTheFile) {
+  if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
+  const fs::path dir = fs::temp_directory_path();
+  const fs::path empty = dir / "topomap_polytope_empty.xyz", nans = dir / "topomap_polytope_nan.xyz",
+                 zeros = dir / "topomap_polytope_zeros.bin", near = dir / "topomap_polytope_near.xyz";
+  std::ofstream(empty) << "# nothing\n";
+  {
+    std::ofstream f(nans);
+    for (int i = 0; i < 3000; ++i) f << "nan nan nan\n";
+  }
+  {
+    std::ofstream f(zeros, std::ios::binary);
+    const std::string record(16 * 5000, '\0');
+    f << record;
+  }
+  {
+    std::ofstream f(near);
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(-0.02, 0.02);
+    for (int i = 0; i < 3000; ++i) f << u(rng) << ' ' << u(rng) << ' ' << u(rng) << '\n';
+  }
+  const std::pair<fs::path, const char*> cases[] = {
+      {empty, "0 finite points"},
+      {nans, "0 finite points (3000 non-finite dropped)"},
+      {zeros, "0 points farther than 0.05 m"},
+      {near, "0 points farther than 0.05 m"},
+  };
+  for (const auto& [file, found] : cases) {
+    std::string out, err;
+    EXPECT_EQ(timed_run("--cloud " + file.string() + " --json", out, err), 1) << file;
+    EXPECT_NE(err.find(file.string() + ": too little observed around the query"), std::string::npos) << err;
+    EXPECT_NE(err.find(found), std::string::npos) << err;
+    EXPECT_EQ(out, "") << file;
+  }
+  // A good cloud seen from a query beyond its points: too few azimuth sectors; --min-coverage 0 accepts it
+  // (and the box then bounds the polytope where nothing was measured, as asked).
+  const fs::path cloud = write_cloud("topomap_polytope_test_observed.xyz", false);
+  std::string out, err;
+  EXPECT_EQ(
+      timed_run("--cloud " + cloud.string() + " --query 9.5 9.5 0 --box -10 -10 -10 30 30 10", out, err), 1);
+  EXPECT_NE(err.find("azimuth sectors"), std::string::npos) << err;
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() +
+                          " --query 9.5 9.5 0 --box -10 -10 -10 30 30 10 "
+                          "--min-coverage 0 --json",
+                      out, err),
+            0)
+      << err;
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --min-points 100000", out, err), 1);
+  EXPECT_NE(err.find("(at least 100000 needed)"), std::string::npos) << err;
+}
+
+// Issue 12: 0 non-finite points were printed when 3 lines were NaN. The count is the reader's.
+TEST(PolytopeCommand, NonFiniteCountIsTheReadersCount) {
+  if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
+  const fs::path cloud = write_cloud("topomap_polytope_test_nonfinite.xyz", false);
+  std::ofstream(cloud, std::ios::app) << "nan 1 1\n1 inf 1\nnan nan nan\n";
+  std::string out, err;
+  ASSERT_EQ(timed_run("--cloud " + cloud.string() + " --json", out, err), 0) << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["dropped_nonfinite"].get<int>(), 3);
+  ASSERT_EQ(timed_run("--cloud " + cloud.string(), out, err), 0) << err;
+  EXPECT_NE(out.find(", 3 non-finite)"), std::string::npos) << out;
+}
+
+// --ply goes through the atomic writer; the input cloud as output is refused before anything is written.
+TEST(PolytopeCommand, PlyOverTheCloudIsRefusedAndTheCloudKept) {
+  if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
+  const fs::path cloud = write_cloud("topomap_polytope_test_same.xyz", false);
+  std::ostringstream before;
+  before << std::ifstream(cloud).rdbuf();
+  std::string out, err;
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --ply " + cloud.string(), out, err), 1);
+  EXPECT_NE(err.find("same file as the --cloud"), std::string::npos) << err;
+  std::ostringstream after;
+  after << std::ifstream(cloud).rdbuf();
+  EXPECT_EQ(after.str(), before.str());
+  // A folder that does not exist: an error naming the file, and nothing half-written left behind.
+  const fs::path bad = fs::temp_directory_path() / "topomap_no_such_dir" / "p.ply";
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --ply " + bad.string(), out, err), 1);
+  EXPECT_NE(err.find(bad.string()), std::string::npos) << err;
 }
 
 }  // namespace
