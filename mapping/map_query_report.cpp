@@ -1,15 +1,19 @@
 #include "mapping/map_query_report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "mapping/map_json.hpp"
+#include "mapping/map_json_polytope.hpp"
 
 namespace topomap::mapping {
 
 namespace {
 
 nlohmann::json point_json(const Eigen::Vector3d& p) {
-  return nlohmann::json::array({p.x(), p.y(), p.z()});
+  return vector_json(p);
 }
 
 std::string point_text(const Eigen::Vector3d& p) {
@@ -36,6 +40,24 @@ void add_path(nlohmann::json& out, const FreePath& path) {
   out["polytopes"] = path.polytopes;
   out["length_m"] = path.length_m;
   if (!path.found) out["reason"] = path.reason;
+}
+
+/// What a corridor-based trajectory optimiser needs beside the waypoints: `corridor`, the polytope object
+/// of every segment (halfspaces, vertices, ...), and `overlaps`, for each consecutive pair of segments a
+/// point inside both polytopes (the waypoint between them) with its depth in both (metres).
+void add_corridor(nlohmann::json& out, const TopoMap& map, const FreePath& path) {
+  const std::vector<std::vector<PolytopeId>> neighbours = neighbour_lists(map);
+  out["corridor"] = nlohmann::json::array();
+  for (const PolytopeId k : path.polytopes)
+    out["corridor"].push_back(polytope_json(map, map.polytopes[k], PoseSet::optimised, neighbours[k]));
+  out["overlaps"] = nlohmann::json::array();
+  for (std::size_t k = 0; k + 1 < path.polytopes.size(); ++k) {
+    const MapPolytope &a = map.polytopes[path.polytopes[k]], &b = map.polytopes[path.polytopes[k + 1]];
+    const Eigen::Vector3d& x = path.waypoints[k + 1];
+    const double depth =
+        std::min((a.b_world - a.A_world * x).minCoeff(), (b.b_world - b.A_world * x).minCoeff());
+    out["overlaps"].push_back({{"polytopes", {a.id, b.id}}, {"point", point_json(x)}, {"depth_m", depth}});
+  }
 }
 
 std::string waypoints_text(const FreePath& path) {
@@ -124,8 +146,12 @@ std::string report_path(const MapIndex& index, const Eigen::Vector3d& from, cons
                         bool json) {
   const FreePath path = index.path(from, to);
   if (json) {
-    nlohmann::json out = {{"from", point_json(from)}, {"to", point_json(to)}, {"found", path.found}};
+    nlohmann::json out = {{"schema", kJsonSchemaName}, {"schema_version", kJsonSchemaVersion},
+                          {"document", "path"},        {"poses", pose_set_name(PoseSet::optimised)},
+                          {"from", point_json(from)},  {"to", point_json(to)},
+                          {"found", path.found}};
     add_path(out, path);
+    add_corridor(out, index.map(), path);
     return out.dump() + "\n";
   }
   if (!path.found)

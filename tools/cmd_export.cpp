@@ -1,7 +1,8 @@
-// `topomap export MAP [--ply FILE] [--svg FILE] [--png FILE] [--poses optimised|odometry]`: views of a
-// map file. The PNG is the SVG rendered by rsvg-convert (librsvg2-bin), which must be installed.
-// Every view is made in memory first and then written atomically (io::write_file_atomically): a failed
-// render writes nothing, and a failed write leaves the previous file byte-identical.
+// `topomap export MAP [--ply FILE] [--svg FILE] [--png FILE] [--json FILE] [--poses optimised|odometry]`:
+// views of a map file, and the whole map as JSON for planners (docs/formats.md). The PNG is the SVG rendered
+// by rsvg-convert (librsvg2-bin), which must be installed. Every view is made in memory first and then
+// written atomically (io::write_file_atomically): a failed render writes nothing, and a failed write leaves
+// the previous file byte-identical.
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
@@ -21,6 +22,7 @@
 #include "io/atomic_file.hpp"
 #include "mapping/map_export.hpp"
 #include "mapping/map_file.hpp"
+#include "mapping/map_json.hpp"
 #include "tools/command_registry.hpp"
 
 extern char** environ;
@@ -30,7 +32,7 @@ namespace {
 namespace mp = topomap::mapping;
 
 struct Options {
-  std::string map, ply, svg, png;
+  std::string map, ply, svg, png, json;
   std::string poses = "optimised";
 };
 
@@ -149,27 +151,26 @@ std::string render_png(const std::string& svg, const std::string& png) {
 }
 
 int run(const Options& o) {
-  if (o.ply.empty() && o.svg.empty() && o.png.empty())
-    throw std::invalid_argument("nothing to export: give at least one of --ply FILE, --svg FILE, --png FILE");
-  if (o.poses != "optimised" && o.poses != "odometry")
-    throw std::invalid_argument("--poses is '" + o.poses + "'; expected optimised or odometry");
+  if (o.ply.empty() && o.svg.empty() && o.png.empty() && o.json.empty()) {
+    throw std::invalid_argument(
+        "nothing to export: give at least one of --ply FILE, --svg FILE, --png FILE, --json FILE");
+  }
+  const mp::PoseSet poses = mp::parse_pose_set(o.poses, "--poses");
   std::vector<topomap::io::NamedPath> outputs;
   if (!o.ply.empty()) outputs.push_back({"--ply", o.ply});
   if (!o.svg.empty()) outputs.push_back({"--svg", o.svg});
   if (!o.png.empty()) outputs.push_back({"--png", o.png});
+  if (!o.json.empty()) outputs.push_back({"--json", o.json});
   topomap::io::require_distinct_paths({{"map", o.map}}, outputs);
   topomap::io::require_regular_file(o.map, "map");
   const mp::TopoMap map = mp::load_map(o.map);
 
   // Everything is rendered before the first file is written: a failed PNG render leaves no new PLY or SVG.
   mp::ExportStats ply_stats, svg_stats;
-  const std::string ply =
-      o.ply.empty()
-          ? std::string()
-          : mp::ply_document(map, o.poses == "odometry" ? mp::PoseSet::odometry : mp::PoseSet::optimised,
-                             ply_stats);
+  const std::string ply = o.ply.empty() ? std::string() : mp::ply_document(map, poses, ply_stats);
   const std::string svg = o.svg.empty() && o.png.empty() ? std::string() : mp::svg_document(map, svg_stats);
   const std::string png = o.png.empty() ? std::string() : render_png(svg, o.png);
+  const std::string json = o.json.empty() ? std::string() : mp::map_document(map);
   if (!o.ply.empty()) {
     topomap::io::write_file_atomically(o.ply, ply);
     report("PLY", o.ply, ply_stats);
@@ -182,19 +183,29 @@ int run(const Options& o) {
     topomap::io::write_file_atomically(o.png, png);
     report("PNG", o.png, svg_stats);
   }
+  if (!o.json.empty()) {
+    topomap::io::write_file_atomically(o.json, json);
+    std::cout << "JSON " << o.json << ": " << map.polytopes.size() << " polytopes, " << map.edges.size()
+              << " edges, " << map.keyframes.size() << " keyframes (schema version " << mp::kJsonSchemaVersion
+              << ")\n";
+  }
   return 0;
 }
 
 const bool registered = topomap::tools::register_command(
-    {"export", "write views of a map: --ply mesh (MeshLab/CloudCompare), --svg / --png top view", 70,
-     [](CLI::App& sub) {
+    {"export",
+     "write views of a map: --ply mesh (MeshLab/CloudCompare), --svg / --png top view, --json for planners",
+     70, [](CLI::App& sub) {
        auto opt = std::make_shared<Options>();
        sub.add_option("map", opt->map, "map file written by topomap build")->required();
        sub.add_option("--ply", opt->ply, "coloured polytope mesh plus trajectory (ASCII PLY)");
        sub.add_option("--svg", opt->svg, "top view: footprints and trajectory, before/after deformation");
        sub.add_option("--png", opt->png, "the top view rendered to PNG (needs rsvg-convert); no SVG is left");
-       sub.add_option("--poses", opt->poses, "poses placing the PLY mesh: optimised (default) or odometry")
-           ->check(CLI::IsMember({"optimised", "odometry"}));
+       sub.add_option("--json", opt->json,
+                      "the whole map (halfspaces, vertices, edges, poses) as JSON, optimised poses");
+       sub.add_option("--poses", opt->poses,
+                      "poses placing the PLY mesh: optimised (default, also optimized) or odometry")
+           ->check(CLI::IsMember({"optimised", "optimized", "odometry"}));
        return std::function<int()>([opt] { return run(*opt); });
      }});
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 
@@ -77,7 +78,7 @@ TEST_F(CliTrust, ExportWritesEachViewWholeAndPngAloneLeavesNoSvg) {
 
 TEST_F(CliTrust, ExportFailedWriteLeavesThePreviousFileByteIdentical) {
   const std::string previous = "the previous, good file\n";
-  for (const char* option : {"--ply", "--svg", "--png"}) {
+  for (const char* option : {"--ply", "--svg", "--png", "--json"}) {
     const std::string out = file(std::string("view") + (option + 1));
     std::ofstream(out, std::ios::binary) << previous;
     const std::set<std::string> before = names();
@@ -127,6 +128,8 @@ TEST_F(CliTrust, ExportOutputEqualToAnInputOrAnotherOutputIsRefusedBeforeWriting
 
   expect_refused(run({"export", map, "--svg", file("x"), "--png", file("x")}), {"--svg and --png"});
   expect_refused(run({"export", map, "--ply", file("y"), "--svg", file("./y")}), {"--ply and --svg"});
+  expect_refused(run({"export", map, "--json", map}), {"--json", "map"});
+  expect_refused(run({"export", map, "--ply", file("z"), "--json", file("z")}), {"--ply and --json"});
   EXPECT_EQ(names(), (std::set<std::string>{"map.topomap", "link.ply"})) << "nothing was written";
 }
 
@@ -193,6 +196,77 @@ TEST_F(CliTrust, QueryRefusesNonFiniteOrMalformedArgumentsNamingThem) {
     args.insert(args.end(), good.begin(), good.end());
     const CliRun r = run(args);
     EXPECT_EQ(r.exit_code, 0) << r.command << "\n" << r.err;
+  }
+}
+
+/// The largest |difference| between a JSON [x, y, z] and p.
+double distance(const nlohmann::json& j, const Eigen::Vector3d& p) {
+  return (Eigen::Vector3d(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()) - p)
+      .cwiseAbs()
+      .maxCoeff();
+}
+
+TEST_F(CliTrust, ExportJsonReadBackMatchesTheBinaryMapAndQueryPolytopeAnswersTheSame) {
+  constexpr double kTolerance = 1e-9;  // metres
+  const CliRun r = run({"export", map, "--json", file("map.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const topomap::mapping::TopoMap binary = topomap::mapping::load_map(map);
+  const nlohmann::json doc = nlohmann::json::parse(read_all(file("map.json")));
+  EXPECT_EQ(doc.at("schema_version"), 1);
+  ASSERT_EQ(doc.at("polytopes").size(), binary.polytopes.size());
+  for (const auto& p : binary.polytopes) {
+    const nlohmann::json& j = doc["polytopes"][p.id];
+    const nlohmann::json& h = j.at("halfspaces");
+    ASSERT_EQ(h.at("offsets").size(), static_cast<std::size_t>(p.b_world.size())) << p.id;
+    for (std::size_t k = 0; k < h["offsets"].size(); ++k) {
+      EXPECT_LE(distance(h["normals"][k], p.A_world.row(static_cast<Eigen::Index>(k)).transpose()),
+                kTolerance);
+      EXPECT_NEAR(h["offsets"][k].get<double>(), p.b_world(static_cast<Eigen::Index>(k)), kTolerance);
+    }
+    ASSERT_EQ(j.at("vertices").size(), p.vertices_world.size()) << p.id;
+    for (std::size_t v = 0; v < p.vertices_world.size(); ++v)
+      EXPECT_LE(distance(j["vertices"][v], p.vertices_world[v]), kTolerance) << p.id << " vertex " << v;
+  }
+  ASSERT_EQ(doc.at("edges").size(), binary.edges.size());
+  for (const auto& e : doc["edges"]) {
+    const Eigen::Vector3d x(e["point"][0].get<double>(), e["point"][1].get<double>(),
+                            e["point"][2].get<double>());
+    EXPECT_TRUE(binary.polytopes[e["i"].get<std::size_t>()].contains(x) &&
+                binary.polytopes[e["j"].get<std::size_t>()].contains(x))
+        << e.dump();
+  }
+  // `query polytope` gives the same object as the export.
+  const CliRun q = run({"query", map, "polytope", "3", "--json"});
+  ASSERT_EQ(q.exit_code, 0) << q.err;
+  EXPECT_EQ(nlohmann::json::parse(q.out).at("polytope"), doc["polytopes"][3]);
+  const CliRun odometry = run({"query", map, "polytope", "3", "--json", "--poses", "odometry"});
+  ASSERT_EQ(odometry.exit_code, 0) << odometry.err;
+  EXPECT_EQ(nlohmann::json::parse(odometry.out).at("poses"), "odometry");
+  EXPECT_NE(nlohmann::json::parse(odometry.out).at("polytope"), doc["polytopes"][3]) << "the odometry drifts";
+  const CliRun text = run({"query", map, "polytope", "0"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("polytope 0"), std::string::npos) << text.out;
+}
+
+TEST_F(CliTrust, QueryPolytopeRefusesABadIdNamingIt) {
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases = {
+      {{"polytope", "10"}, {"ID is 10", "10 polytopes", "ids 0..9"}},  // the map has 5 x 2
+      {{"polytope", "-1"}, {"ID", "'-1'", "whole number from 0"}},
+      {{"polytope", "1.5"}, {"ID", "'1.5'", "whole number"}},
+      {{"polytope", "three"}, {"ID", "'three'", "whole number"}},
+      {{"polytope", "99999999999999999999"}, {"ID", "whole number"}},
+      {{"polytope"}, {"'polytope' takes 1 arguments", "0 were given"}},
+      {{"polytope", "1", "--poses", "truth"}, {"--poses", "truth"}},
+      {{"path", "0", "0", "0", "1", "0", "0", "--poses", "odometry"}, {"--poses odometry", "'path'"}},
+  };
+  for (const auto& [arguments, named] : cases) {
+    std::vector<std::string> args = {"query", map};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    const CliRun r = run(args);
+    expect_refused(r, {});
+    for (const std::string& name : named)
+      EXPECT_NE(r.err.find(name), std::string::npos) << r.command << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << r.command << ": no answer is printed";
   }
 }
 
