@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -169,6 +170,36 @@ TEST(MapJson, PolytopeUnderEachPoseSetAndUnknownIds) {
   EXPECT_EQ(parse_pose_set("optimized", "--poses"), PoseSet::optimised);
   EXPECT_EQ(parse_pose_set("odometry", "--poses"), PoseSet::odometry);
   EXPECT_THROW(parse_pose_set("truth", "--poses"), std::invalid_argument);
+}
+
+TEST(MapJson, APolytopeThatCannotBeRebuiltUnderTheOdometryPosesIsAnErrorNamingIt) {
+  TopoMap map = testing::small_map();
+  // A facet plane on points of keyframes 1, 2 and 3 that are collinear under the odometry poses only
+  // (world (2, 20, 0), (3, 20, 1), (4, 20, 2)); under the optimised poses they make a triangle.
+  const std::array<KeyframeId, 3> keyframes = {1, 2, 3};
+  PlaneRef facet;
+  facet.kind = PlaneRef::Kind::facet;
+  for (std::size_t k = 0; k < 3; ++k) {
+    Keyframe& kf = map.keyframes[keyframes[k]];
+    const Eigen::Vector3d world(2.0 + static_cast<double>(k), 20.0, static_cast<double>(k));
+    kf.points_local.push_back(kf.T_world_keyframe_odometry.inverse() * world);
+    facet.normal_refs[k] = PointRef{kf.id, static_cast<std::uint32_t>(kf.points_local.size() - 1)};
+  }
+  facet.offset_ref = facet.normal_refs[0];
+  MapPolytope& p = map.polytopes[1];
+  p.planes.push_back(facet);
+  rebuild_polytope(map, p, PoseSet::optimised);
+  ASSERT_EQ(p.A_world.rows(), static_cast<Eigen::Index>(p.planes.size()));
+  const nlohmann::json optimised = nlohmann::json::parse(polytope_document(map, 1, PoseSet::optimised));
+  EXPECT_EQ(optimised["polytope"]["halfspaces"]["offsets"].size(), p.planes.size());
+  try {
+    polytope_document(map, 1, PoseSet::odometry);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("polytope 1 under the odometry poses"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("degenerate facet"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MapJson, PathCarriesTheCorridorAndOverlapPointsInsideBothPolytopes) {
