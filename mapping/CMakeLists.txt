@@ -19,6 +19,7 @@ topomap_module(mapping PUBLIC_HEADERS
   map_geometry_mesh.hpp
   map_file.hpp
   map_query.hpp
+  map_json.hpp
   map_export.hpp
   evaluation.hpp)
 target_link_libraries(topomap_mapping
