@@ -10,5 +10,6 @@ topomap_add_test(test_generate_regressions SOURCES test_generate_regressions.cpp
 topomap_add_test(test_cgal_crosscheck SOURCES test_cgal_crosscheck.cpp random_clouds.cpp LIBS topomap_polytope CGAL::CGAL)
 topomap_add_test(test_plane_sources SOURCES test_plane_sources.cpp random_clouds.cpp LIBS topomap_polytope)
 topomap_add_test(test_polytope_command SOURCES test_polytope_command.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(test_polytope_command topomap)  # it runs the program
 topomap_add_test(test_observation SOURCES test_observation.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_polytope)

@@ -12,15 +12,32 @@
 #include <string>
 #include <utility>
 
+#include <unistd.h>
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kProgram = std::string(TOPOMAP_BINARY_DIR) + "/bin/topomap";
 
+/// A scratch folder of this test process: ctest runs each test of this program as its own process, two at
+/// a time, so fixed names in the shared temp folder made one test read another's output.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("topomap_polytope_test_" + std::to_string(::getpid()));
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+  }
+};
+fs::path scratch() {
+  static const Scratch folder;
+  return folder.dir;
+}
+
 /// Runs the command; returns its exit code and what it printed on stdout and stderr.
 int run(const std::string& args, std::string& out, std::string& err) {
-  const fs::path dir = fs::temp_directory_path();
+  const fs::path dir = scratch();
   const fs::path out_file = dir / "topomap_polytope_test.out", err_file = dir / "topomap_polytope_test.err";
   const int status = std::system(
       (kProgram + " polytope " + args + " > " + out_file.string() + " 2> " + err_file.string()).c_str());
@@ -33,7 +50,7 @@ int run(const std::string& args, std::string& out, std::string& err) {
 }
 
 fs::path write_cloud(const std::string& name, bool point_at_query) {
-  const fs::path path = fs::temp_directory_path() / name;
+  const fs::path path = scratch() / name;
   std::ofstream file(path);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-9.0, 9.0);
@@ -48,7 +65,7 @@ fs::path write_cloud(const std::string& name, bool point_at_query) {
 TEST(PolytopeCommand, JsonHasTheIssuesKeysAndNothingInside) {
   if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
   const fs::path cloud = write_cloud("topomap_polytope_test.xyz", false);
-  const fs::path ply = fs::temp_directory_path() / "topomap_polytope_test.ply";
+  const fs::path ply = scratch() / "topomap_polytope_test.ply";
   std::string out, err;
   ASSERT_EQ(
       run("--cloud " + cloud.string() + " --repeat 3 --margin 0.1 --json --ply " + ply.string(), out, err), 0)
@@ -129,7 +146,7 @@ TEST(PolytopeCommand, NumericOptionsOutsideTheirRangeAreRefusedNamingThem) {
 // held.
 TEST(PolytopeCommand, CloudThatObservedTooLittleIsAnErrorNamingTheFile) {
   if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
-  const fs::path dir = fs::temp_directory_path();
+  const fs::path dir = scratch();
   const fs::path empty = dir / "topomap_polytope_empty.xyz", nans = dir / "topomap_polytope_nan.xyz",
                  zeros = dir / "topomap_polytope_zeros.bin", near = dir / "topomap_polytope_near.xyz";
   std::ofstream(empty) << "# nothing\n";
