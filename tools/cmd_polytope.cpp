@@ -88,6 +88,28 @@ poly::Options polytope_options(const Options& o) {
   return options;
 }
 
+nlohmann::json xyz(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+/// The polytope in the keys of the planner schema's polytope object (docs/formats.md, "JSON for
+/// planners"), in the cloud's frame: {x : normals_k . x <= offsets_k}, faces[k] on row k.
+nlohmann::json geometry(const poly::Polytope& p) {
+  nlohmann::json normals = nlohmann::json::array(), offsets = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < p.A.rows(); ++k) {
+    normals.push_back(xyz(p.A.row(k).transpose()));
+    offsets.push_back(p.b(k));
+  }
+  nlohmann::json vertices = nlohmann::json::array();
+  for (const Eigen::Vector3d& v : p.vertices) vertices.push_back(xyz(v));
+  return {{"halfspaces", {{"normals", normals}, {"offsets", offsets}}},
+          {"vertices", vertices},
+          {"faces", p.faces},
+          {"interior", xyz(p.interior_point)},
+          {"depth_m", p.interior_depth},
+          {"volume_m3", p.volume()}};
+}
+
 nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points,
                       std::size_t near_dropped, std::size_t read_nonfinite, double median_ms) {
   const Eigen::Vector3d q(o.query[0], o.query[1], o.query[2]);
@@ -112,6 +134,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"repaired_violations", p.counts.repaired_violations},
           {"repair_planes", p.counts.repair_planes},
           {"qhull_hulls", p.counts.qhull_hulls},
+          {"polytope", geometry(p)},
           {"repeat", o.repeat},
           {"median_ms", median_ms},
           {"stage_ms",

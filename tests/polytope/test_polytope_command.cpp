@@ -83,6 +83,42 @@ TEST(PolytopeCommand, JsonHasTheIssuesKeysAndNothingInside) {
   EXPECT_EQ(magic, "ply");
 }
 
+// Issue 13: one polytope from one cloud is usable by a planner directly: the JSON carries its halfspaces
+// (the planner schema's keys), and they are checked here against the cloud itself and against the vertices.
+TEST(PolytopeCommand, JsonHalfspacesArePointFreeAndBoundTheVertices) {
+  if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
+  const fs::path cloud = write_cloud("topomap_polytope_test_halfspaces.xyz", false);
+  std::string out, err;
+  ASSERT_EQ(run("--cloud " + cloud.string() + " --json", out, err), 0) << err;
+  const nlohmann::json p = nlohmann::json::parse(out)["polytope"];
+  const auto& normals = p["halfspaces"]["normals"];
+  const auto& offsets = p["halfspaces"]["offsets"];
+  ASSERT_EQ(normals.size(), offsets.size());
+  ASSERT_GE(normals.size(), 4u);
+  ASSERT_EQ(p["faces"].size(), normals.size());
+  auto slack = [&](double x, double y, double z) {  // min over planes of b - n.x, metres
+    double s = 1e300;
+    for (std::size_t k = 0; k < normals.size(); ++k) {
+      const auto& n = normals[k];
+      s = std::min(s, offsets[k].get<double>() -
+                          (n[0].get<double>() * x + n[1].get<double>() * y + n[2].get<double>() * z));
+    }
+    return s;
+  };
+  std::ifstream in(cloud);
+  double x = 0, y = 0, z = 0;
+  std::size_t points = 0;
+  while (in >> x >> y >> z) {
+    EXPECT_LE(slack(x, y, z), 1e-9) << "point " << points << " is strictly inside";
+    ++points;
+  }
+  EXPECT_GT(points, 1000u);
+  for (const auto& v : p["vertices"]) EXPECT_GE(slack(v[0], v[1], v[2]), -1e-7);
+  const auto& c = p["interior"];
+  EXPECT_NEAR(slack(c[0], c[1], c[2]), p["depth_m"].get<double>(), 1e-9);
+  EXPECT_GT(p["volume_m3"].get<double>(), 0.0);
+}
+
 TEST(PolytopeCommand, PointAtTheQueryIsAnErrorThatSaysHowClose) {
   if (!fs::exists(kProgram)) GTEST_SKIP() << "no " << kProgram << " (build the topomap target)";
   const fs::path cloud = write_cloud("topomap_polytope_test_at_query.xyz", true);
