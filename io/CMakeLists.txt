@@ -4,6 +4,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 add_library(topomap_io STATIC
   error.cpp
   atomic_file.cpp
+  number.cpp
   text_parsing.cpp
   cloud_file.cpp
   cloud_file_pcd_ply.cpp
@@ -22,6 +23,7 @@ topomap_module(io PUBLIC_HEADERS
   error.hpp
   kitti_files.hpp
   kitti_sequence.hpp
+  number.hpp
   point_cloud.hpp
   trajectory_file.hpp)
 target_link_libraries(topomap_io PUBLIC Eigen3::Eigen PRIVATE topomap_warnings)

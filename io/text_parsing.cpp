@@ -7,6 +7,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
+#include "io/number.hpp"
 
 namespace topomap::io::detail {
 
@@ -31,12 +32,9 @@ long parse_numbers(std::string_view line, std::vector<double>& numbers) {
     if (i >= line.size()) break;
     std::size_t end = i;
     while (end < line.size() && !is_space(line[end])) ++end;
-    const char* first = line.data() + i;
-    if (*first == '+') ++first;  // from_chars does not take a leading '+'
-    double value = 0.0;
-    auto [ptr, ec] = std::from_chars(first, line.data() + end, value);
-    if (ec != std::errc() || ptr != line.data() + end) return static_cast<long>(numbers.size());
-    numbers.push_back(value);
+    const std::optional<double> value = parse_number(line.substr(i, end - i));
+    if (!value) return static_cast<long>(numbers.size());
+    numbers.push_back(*value);
     i = end;
   }
   return -1;

@@ -5,7 +5,6 @@ find_package(Ceres 2.1 REQUIRED)
 add_library(topomap_posegraph STATIC
   pose_graph.cpp
   information.cpp
-  g2o_error.cpp
   edge_error.cpp
   residuals.cpp
   ceres_problem.cpp
@@ -32,4 +31,5 @@ topomap_module(posegraph PUBLIC_HEADERS
   compare.hpp
   components.hpp
   false_loops.hpp)
-target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres topomap_io topomap_warnings)
+# io: G2oError is an io::IoError (a public header); the atomic writer and the file checks.
+target_link_libraries(topomap_posegraph PUBLIC Eigen3::Eigen topomap_io PRIVATE Ceres::ceres topomap_warnings)

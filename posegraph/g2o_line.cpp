@@ -1,5 +1,7 @@
 #include "posegraph/g2o_line.hpp"
 
+#include "io/number.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -58,11 +60,11 @@ NodeId G2oLine::id(std::size_t k) const {
 
 double G2oLine::value(std::size_t k, double limit, const char* what) const {
   const std::string_view field = fields_.at(k);
-  double value = 0.0;
-  const auto [end, status] = std::from_chars(field.data(), field.data() + field.size(), value);
-  if (status != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
+  const std::optional<double> parsed = io::parse_number(field);  // the same spellings as io's readers
+  if (!parsed || !std::isfinite(*parsed)) {
     throw error("field " + std::to_string(k + 1) + " '" + std::string(field) + "' is not a finite number");
   }
+  const double value = *parsed;
   if (std::abs(value) > limit) {
     std::ostringstream bound;
     bound << limit;

@@ -129,7 +129,7 @@ PoseGraph read_g2o(const std::string& path, const G2oReadOptions& options) {
   try {
     io::require_regular_file(path, "pose graph");
   } catch (const io::IoError& e) {
-    throw G2oError(path, e);
+    throw G2oError(e);
   }
   std::ifstream in(path);
   if (!in) throw G2oError(path, "cannot open for reading");

@@ -66,7 +66,7 @@ void write_g2o(const std::string& path, const PoseGraph& graph) {
   try {
     io::write_file_atomically(path, text.str());
   } catch (const io::IoError& e) {
-    throw G2oError(path, e);
+    throw G2oError(e);
   }
 }
 

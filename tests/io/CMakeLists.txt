@@ -4,3 +4,4 @@ topomap_add_test(test_io_kitti_sequence SOURCES test_kitti_sequence.cpp LIBS top
 topomap_add_test(test_io_atomic_file SOURCES test_atomic_file.cpp LIBS topomap_io)
 topomap_add_test(test_io_cloud_types SOURCES test_cloud_types.cpp LIBS topomap_io)
 topomap_add_test(test_io_cloud_header SOURCES test_cloud_header.cpp LIBS topomap_io)
+topomap_add_test(test_io_number SOURCES test_number.cpp LIBS topomap_io topomap_posegraph)
