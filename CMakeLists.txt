@@ -18,6 +18,15 @@ option(TOPOMAP_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TOPOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(TOPOMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOPOMAP_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+# The Python module (python/): on by default when topomap is the top-level project and pybind11, Python 3's
+# development files and NumPy are found (python/find_python.cmake: Debian's /usr/bin/python3 by default).
+# Off in sanitizer and fuzzer trees: a sanitized module cannot be loaded by an unsanitized interpreter.
+set(topomap_python_default OFF)
+if((PROJECT_IS_TOP_LEVEL AND NOT TOPOMAP_SANITIZE AND NOT TOPOMAP_BUILD_FUZZERS) OR TOPOMAP_BUILD_PYTHON)
+  include(python/find_python.cmake)
+  set(topomap_python_default ${TOPOMAP_PYTHON_FOUND})
+endif()
+option(TOPOMAP_BUILD_PYTHON "Build the Python module topomap (pybind11)" ${topomap_python_default})
 
 # Strict warnings, set once, for every target of the project (third-party headers come in as SYSTEM).
 add_library(topomap_warnings INTERFACE)
@@ -56,4 +65,8 @@ endif()
 if(TOPOMAP_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(tests/fuzz)
+endif()
+# After tests/: its pytest suite is registered with ctest there when tests are on.
+if(TOPOMAP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -10,6 +10,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin
+  python3-dev python3-numpy python3-pytest pybind11-dev
 )
 
 missing=()

@@ -1,0 +1,13 @@
+"""topomap: convex point-free polytopes from point clouds and topological maps of free space.
+
+    polytope(points, query, box=None, margin=0.0, mode="paper") -> Polytope
+    Map.load(path) -> Map: info(), contains(x), path(a, b), connected(i, j), polytope(id)
+
+Units are metres; points are (N, 3) float64 NumPy arrays. Bad input raises ValueError, unreadable or
+malformed files topomap.IoError (a subclass of OSError), with the messages of the topomap program.
+See docs/api.md.
+"""
+
+from ._topomap import IoError, Map, MapPolytope, Path, Polytope, __version__, polytope
+
+__all__ = ["IoError", "Map", "MapPolytope", "Path", "Polytope", "__version__", "polytope"]
