@@ -11,6 +11,7 @@ add_library(topomap_polytope STATIC
   deepest_point.cpp
   enlarge.cpp
   observation.cpp
+  options_check.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp
