@@ -36,6 +36,17 @@ def test_polytopes_match_info_and_are_consistent(loaded, small_map, cli):
         assert p.contains(p.interior_point)
 
 
+def test_polytope_halfspaces_are_the_programs(loaded, small_map, cli):
+    for k in range(len(loaded)):
+        expected = cli("query", small_map, "polytope", k, "--json")["polytope"]
+        p = loaded.polytope(k)
+        assert p.id == expected["id"] and p.keyframe == expected["anchor_keyframe"]
+        assert np.array_equal(p.A, np.array(expected["halfspaces"]["normals"]))
+        assert np.array_equal(p.b, np.array(expected["halfspaces"]["offsets"]))
+        # The program recomputes the volume from a mesh of the halfspaces; the map stores its own.
+        assert p.volume == pytest.approx(expected["volume_m3"], rel=1e-6)
+
+
 def test_contains_is_the_programs(loaded, small_map, cli):
     info = loaded.info()
     points = [entry["interior"] for entry in info["polytope_list"]] + [[500.0, 0.0, 0.0]]
@@ -55,6 +66,12 @@ def test_path_is_the_programs(loaded, small_map, cli):
     assert path.waypoints == pytest.approx(np.array(expected["waypoints"]), abs=TOL_M)
     assert path.length_m == pytest.approx(expected["length_m"], rel=1e-12)
     assert path.found, path.reason
+    # The program's corridor: the halfspaces of each segment's polytope.
+    corridor = expected["corridor"]
+    assert len(corridor) == len(path.halfspaces)
+    for (A, b_), c in zip(path.halfspaces, corridor):
+        assert np.array_equal(A, np.array(c["halfspaces"]["normals"]))
+        assert np.array_equal(b_, np.array(c["halfspaces"]["offsets"]))
     # Each segment inside its polytope, by the halfspaces handed out with the path.
     assert len(path.halfspaces) == len(path.polytopes) == len(path.waypoints) - 1
     for k, (A, b_) in enumerate(path.halfspaces):

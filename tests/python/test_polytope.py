@@ -98,7 +98,7 @@ def test_empty_cloud_gives_the_box():
 
 
 def test_non_finite_points_are_dropped_as_by_the_program(tmp_path, cli):
-    points = hollow_cloud(n=500)
+    points = hollow_cloud(n=1500)  # the program refuses clouds of fewer than 1000 points
     points[[3, 10], 1] = [np.nan, np.inf]
     # The program's reader drops the rows "nan" and "inf" already; generate() drops them here.
     expected = cli("polytope", "--cloud", write_xyz(tmp_path / "c.xyz", points), "--json")
