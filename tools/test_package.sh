@@ -47,5 +47,12 @@ goal=$(awk 'NR == 41 { print $2, $3, $4 }' "$work/map/trajectory_optimized_tum.t
 # shellcheck disable=SC2086
 "$work/examples/map_path_query" "$work/map/map.topomap" 0 0 0 $goal >"$work/path.txt"
 grep -q '^path of ' "$work/path.txt" || { cat "$work/path.txt" >&2; exit 1; }
+# The installed Python module, when this build made one (TOPOMAP_BUILD_PYTHON), loads the installed map.
+python_dir="$prefix/lib/python3/dist-packages"
+if [ -d "$python_dir/topomap" ]; then
+  PYTHONPATH="$python_dir" /usr/bin/python3 -c "import sys, topomap; m = topomap.Map.load(sys.argv[1]);
+assert m.info()['polytopes'] > 0, m.info()" "$work/map/map.topomap"
+  echo "test_package: the installed Python module imports from $python_dir and loads the map"
+fi
 echo "test_package: examples built against the installed package; polytope of $planes halfspaces;" \
   "$(grep '^path of ' "$work/path.txt")"
