@@ -14,6 +14,7 @@
 #include "io/cloud_file.hpp"
 #include "io/error.hpp"
 #include "tests/support/error_of.hpp"
+#include "tests/support/file_size_limit.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::io {
@@ -33,26 +34,7 @@ std::size_t entries(const fs::path& folder) {
   return static_cast<std::size_t>(std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
 }
 
-/// While alive, files of this process cannot grow past `bytes` (RLIMIT_FSIZE): a write beyond fails with
-/// EFBIG as it would on a full disk. SIGXFSZ is ignored so that the failure is an error, not a signal.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = saved_;
-    limited.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limited);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, previous_handler_);
-  }
-
- private:
-  rlimit saved_{};
-  void (*previous_handler_)(int) = nullptr;
-};
+using ::topomap::testing::FileSizeLimit;
 
 TEST(AtomicFile, WritesNewAndReplacesExisting) {
   TempDir dir;

@@ -15,6 +15,7 @@
 #include "mapping/map_export.hpp"
 #include "mapping/map_geometry_mesh.hpp"
 #include "tests/support/error_of.hpp"
+#include "tests/support/file_size_limit.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {
@@ -186,28 +187,7 @@ TEST(MapExport, PolytopesThatCannotBeRebuiltAreCountedNotDrawn) {
   EXPECT_NE(stats.skipped[0].find("polytope 1"), std::string::npos) << stats.skipped[0];
 }
 
-/// While alive, files of this process cannot grow past `bytes` (RLIMIT_FSIZE, SIGXFSZ ignored): a write
-/// beyond fails with EFBIG, as on a full disk.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = saved_;
-    limited.rlim_cur = bytes;
-    setrlimit(RLIMIT_FSIZE, &limited);
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, handler_);
-  }
-  FileSizeLimit(const FileSizeLimit&) = delete;
-  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
-
- private:
-  rlimit saved_{};
-  void (*handler_)(int) = nullptr;
-};
+using ::topomap::testing::FileSizeLimit;
 
 TEST(MapExport, AFailedWriteLeavesThePreviousViewByteIdentical) {
   topomap::testing::TempDir dir;
