@@ -196,8 +196,9 @@ TEST(MapExport, AFailedWriteLeavesThePreviousViewByteIdentical) {
   const std::vector<std::pair<std::string, std::function<void(const std::string&)>>> writers = {
       {"map.ply", [&](const std::string& path) { write_ply(map, path); }},
       {"map.svg", [&](const std::string& path) { write_svg(map, path); }}};
-  for (const auto& [name, write] : writers) {
-    const std::string path = dir.write(name, previous);
+  for (const auto& writer : writers) {  // no structured binding: clang 14 cannot capture one in a lambda
+    const auto& write = writer.second;
+    const std::string path = dir.write(writer.first, previous);
     std::string message;
     {
       const FileSizeLimit limit(512);  // both views of the small map are larger
