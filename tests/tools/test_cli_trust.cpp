@@ -54,6 +54,17 @@ class CliTrust : public ::testing::Test {
     return topomap::testing::run_topomap(args, scratch.path(), file_limit_bytes, path_variable);
   }
   std::string file(const std::string& name) const { return (dir.path() / "work" / name).string(); }
+  /// `query MAP arguments...` is refused, its message names every string of `named`, nothing is printed.
+  void expect_query_refused(const std::string& map_path, const std::vector<std::string>& arguments,
+                            const std::vector<std::string>& named) const {
+    std::vector<std::string> args = {"query", map_path};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    const CliRun r = run(args);
+    expect_refused(r, {});
+    for (const std::string& name : named)
+      EXPECT_NE(r.err.find(name), std::string::npos) << r.command << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << r.command << ": no answer is printed";
+  }
   std::set<std::string> names() const { return names_in(dir.path() / "work"); }
 
   topomap::testing::TempDir dir, scratch;  // outputs in dir/work; the program's stdout and stderr in scratch
@@ -178,15 +189,7 @@ TEST_F(CliTrust, QueryRefusesNonFiniteOrMalformedArgumentsNamingThem) {
       {{"connected", "0", "1e3"}, {"J", "'1e3'", "whole number"}},
       {{"inside", "0", "0", "0"}, {"unknown question 'inside'"}},
   };
-  for (const auto& [arguments, named] : cases) {
-    std::vector<std::string> args = {"query", map};
-    args.insert(args.end(), arguments.begin(), arguments.end());
-    const CliRun r = run(args);
-    expect_refused(r, {});
-    for (const std::string& name : named)
-      EXPECT_NE(r.err.find(name), std::string::npos) << r.command << "\n" << r.err;
-    EXPECT_EQ(r.out, "") << r.command << ": no answer is printed";
-  }
+  for (const auto& [arguments, named] : cases) expect_query_refused(map, arguments, named);
   // The same questions with good arguments are answered (exit 0), also for far and tiny coordinates.
   for (const std::vector<std::string>& good : {std::vector<std::string>{"contains", "0", "0", "0"},
                                                {"contains", "1e300", "-1e300", "1e-400"},
@@ -259,15 +262,7 @@ TEST_F(CliTrust, QueryPolytopeRefusesABadIdNamingIt) {
       {{"polytope", "1", "--poses", "truth"}, {"--poses", "truth"}},
       {{"path", "0", "0", "0", "1", "0", "0", "--poses", "odometry"}, {"--poses odometry", "'path'"}},
   };
-  for (const auto& [arguments, named] : cases) {
-    std::vector<std::string> args = {"query", map};
-    args.insert(args.end(), arguments.begin(), arguments.end());
-    const CliRun r = run(args);
-    expect_refused(r, {});
-    for (const std::string& name : named)
-      EXPECT_NE(r.err.find(name), std::string::npos) << r.command << "\n" << r.err;
-    EXPECT_EQ(r.out, "") << r.command << ": no answer is printed";
-  }
+  for (const auto& [arguments, named] : cases) expect_query_refused(map, arguments, named);
 }
 
 TEST_F(CliTrust, SimulateRefusesOutOfRangeOptionsWithThePlainRange) {
