@@ -80,13 +80,8 @@ void write_kitti_bin(const std::string& path, const PointCloud& cloud) {
 }
 
 PointCloud read_xyz(const std::string& path) {
-  std::ifstream in = detail::open_for_reading(path);
   PointCloud cloud;
-  std::string text;
-  std::vector<double> numbers;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (detail::is_blank_or_comment(text)) continue;
-    detail::parse_numbers_or_throw(path, line, text, numbers);
+  detail::for_each_number_line(path, [&](std::size_t line, const std::vector<double>& numbers) {
     if (numbers.size() < 3) {
       throw IoError(path, line,
                     "expected at least 3 numbers (x y z), found " + std::to_string(numbers.size()));
@@ -95,7 +90,7 @@ PointCloud read_xyz(const std::string& path) {
         numbers.size() >= 4 && (cloud.points.empty() ? true : !cloud.intensity.empty());
     append_if_finite(cloud, Eigen::Vector3d(numbers[0], numbers[1], numbers[2]),
                      has_intensity ? static_cast<float>(numbers[3]) : 0.0f, has_intensity);
-  }
+  });
   if (cloud.intensity.size() != cloud.points.size()) cloud.intensity.clear();
   return cloud;
 }

@@ -61,16 +61,11 @@ std::string format_3x4(const Eigen::Matrix<double, 3, 4>& m) {
 }  // namespace
 
 Poses read_kitti_poses(const std::string& path) {
-  std::ifstream in = detail::open_for_reading(path);
   Poses poses;
-  std::string text;
-  std::vector<double> numbers;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (detail::is_blank_or_comment(text)) continue;
-    detail::parse_numbers_or_throw(path, line, text, numbers);
+  detail::for_each_number_line(path, [&](std::size_t line, const std::vector<double>& numbers) {
     detail::require_finite_count(path, line, numbers, 12, "pose (3x4 row-major)");
     poses.push_back(to_isometry(to_3x4(numbers, 0), path, line));
-  }
+  });
   return poses;
 }
 
@@ -81,18 +76,15 @@ void write_kitti_poses(const std::string& path, const Poses& poses) {
 }
 
 Calibration read_kitti_calib(const std::string& path) {
-  std::ifstream in = detail::open_for_reading(path);
   Calibration calib;
   for (auto& P : calib.P) P.setZero();
   bool has_tr = false;
   std::map<std::string, std::size_t> line_of;  // key -> the line that set it
-  std::string text;
   std::vector<double> numbers;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (detail::is_blank_or_comment(text)) continue;
+  detail::for_each_content_line(path, [&](std::size_t line, std::string_view text) {
     const auto colon = text.find(':');
     if (colon == std::string::npos) throw IoError(path, line, "expected 'KEY: 12 numbers'");
-    const std::string key = text.substr(0, colon);
+    const std::string key(text.substr(0, colon));
     // Tr_velo_to_cam is Tr's name in KITTI's raw data: the same matrix.
     const std::string same = key == "Tr_velo_to_cam" ? "Tr" : key;
     const auto [first, fresh] = line_of.emplace(same, line);
@@ -101,7 +93,7 @@ Calibration read_kitti_calib(const std::string& path) {
                     "a second '" + key + ":' line (the first is line " + std::to_string(first->second) +
                         "): which one is meant is not clear");
     }
-    detail::parse_numbers_or_throw(path, line, std::string_view(text).substr(colon + 1), numbers);
+    detail::parse_numbers_or_throw(path, line, text.substr(colon + 1), numbers);
     if (key == "Tr" || key == "Tr_velo_to_cam") {
       detail::require_finite_count(path, line, numbers, 12, key);
       calib.T_cam0_velo = to_isometry(to_3x4(numbers, 0), path, line);
@@ -110,7 +102,7 @@ Calibration read_kitti_calib(const std::string& path) {
       detail::require_finite_count(path, line, numbers, 12, key);
       calib.P[key[1] - '0'] = to_3x4(numbers, 0);
     }
-  }
+  });
   if (!has_tr) throw IoError(path, "no 'Tr:' line (velodyne to cam0 transform)");
   return calib;
 }
@@ -123,13 +115,8 @@ void write_kitti_calib(const std::string& path, const Calibration& calib) {
 }
 
 std::vector<double> read_kitti_times(const std::string& path) {
-  std::ifstream in = detail::open_for_reading(path);
   std::vector<double> times;
-  std::string text;
-  std::vector<double> numbers;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (detail::is_blank_or_comment(text)) continue;
-    detail::parse_numbers_or_throw(path, line, text, numbers);
+  detail::for_each_number_line(path, [&](std::size_t line, const std::vector<double>& numbers) {
     detail::require_finite_count(path, line, numbers, 1, "timestamp");
     if (!times.empty() && numbers[0] < times.back()) {
       throw IoError(path, line,
@@ -137,7 +124,7 @@ std::vector<double> read_kitti_times(const std::string& path) {
                         std::to_string(times.back()) + ")");
     }
     times.push_back(numbers[0]);
-  }
+  });
   return times;
 }
 

@@ -18,6 +18,24 @@ std::ifstream open_for_reading(const std::string& path, bool binary) {
   return in;
 }
 
+void for_each_content_line(const std::string& path,
+                           const std::function<void(std::size_t, std::string_view)>& on_line) {
+  std::ifstream in = open_for_reading(path);
+  std::string text;
+  for (std::size_t line = 1; std::getline(in, text); ++line) {
+    if (!is_blank_or_comment(text)) on_line(line, text);
+  }
+}
+
+void for_each_number_line(const std::string& path,
+                          const std::function<void(std::size_t, const std::vector<double>&)>& on_line) {
+  std::vector<double> numbers;
+  for_each_content_line(path, [&](std::size_t line, std::string_view text) {
+    parse_numbers_or_throw(path, line, text, numbers);
+    on_line(line, numbers);
+  });
+}
+
 namespace {
 bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ',';

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,16 @@ void parse_numbers_or_throw(const std::string& path, std::size_t line, std::stri
 
 /// True when the line is empty, only white space, or a '#' comment.
 bool is_blank_or_comment(std::string_view line);
+
+/// Reads the text file `path` (open_for_reading's checks) and calls `on_line(line_number, text)` for every
+/// line that is not blank or a '#' comment; line numbers start at 1, as an editor shows them.
+void for_each_content_line(const std::string& path,
+                           const std::function<void(std::size_t, std::string_view)>& on_line);
+
+/// for_each_content_line with the line's white-space separated numbers parsed: throws IoError(path, line)
+/// quoting the first token that is not a number, else calls `on_line(line_number, numbers)`.
+void for_each_number_line(const std::string& path,
+                          const std::function<void(std::size_t, const std::vector<double>&)>& on_line);
 
 /// Throws IoError(path, line, ...) unless `numbers` holds exactly `expected` finite values.
 void require_finite_count(const std::string& path, std::size_t line, const std::vector<double>& numbers,

@@ -28,13 +28,8 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
 }
 
 Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {
-  std::ifstream in = detail::open_for_reading(path);
   Poses poses;
-  std::string text;
-  std::vector<double> v;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (detail::is_blank_or_comment(text)) continue;
-    detail::parse_numbers_or_throw(path, line, text, v);
+  detail::for_each_number_line(path, [&](std::size_t line, const std::vector<double>& v) {
     detail::require_finite_count(path, line, v, 8, "TUM pose (time tx ty tz qx qy qz qw)");
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (q.norm() < 1e-6) throw IoError(path, line, "quaternion has zero length");
@@ -44,7 +39,7 @@ Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {
     T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     poses.push_back(T);
     if (times) times->push_back(v[0]);
-  }
+  });
   return poses;
 }
 
