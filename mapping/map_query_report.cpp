@@ -7,6 +7,7 @@
 
 #include "mapping/map_json.hpp"
 #include "mapping/map_json_polytope.hpp"
+#include "mapping/union_volume.hpp"
 
 namespace topomap::mapping {
 
@@ -83,11 +84,13 @@ std::string report_info(const MapIndex& index, bool json) {
   double total = 0.0;
   for (const MapPolytope& p : map.polytopes) total += p.volume_m3;
   const double mean = map.polytopes.empty() ? 0.0 : total / static_cast<double>(map.polytopes.size());
+  const UnionVolume free_space = union_volume(map.polytopes);
   if (!json) {
     return "source: " + map.source + "\nkeyframes " + std::to_string(map.keyframes.size()) + ", polytopes " +
            std::to_string(map.polytopes.size()) + ", edges " + std::to_string(map.edges.size()) +
-           ", connected components " + std::to_string(index.components()) + "\nvolume: total " +
-           metres(total) + " m^3, mean " + metres(mean) + " m^3\n";
+           ", connected components " + std::to_string(index.components()) + "\nvolume: union " +
+           metres(free_space.volume_m3) + " m^3 (overlaps counted once), sum " + metres(total) +
+           " m^3, mean " + metres(mean) + " m^3\n";
   }
   nlohmann::json out = {{"source", map.source},
                         {"keyframes", map.keyframes.size()},
@@ -95,6 +98,8 @@ std::string report_info(const MapIndex& index, bool json) {
                         {"edges", map.edges.size()},
                         {"connected_components", index.components()},
                         {"total_volume_m3", total},
+                        {"union_volume_m3", free_space.volume_m3},
+                        {"overlapping_pairs", free_space.overlapping_pairs},
                         {"mean_volume_m3", mean},
                         {"polytope_list", nlohmann::json::array()}};
   for (const MapPolytope& p : map.polytopes) {

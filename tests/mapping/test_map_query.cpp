@@ -2,6 +2,8 @@
 // unknown ids, outside points and disconnected pairs, and the JSON fields the issue names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -177,6 +179,13 @@ TEST(MapQuery, JsonAnswersHoldTheNamedFields) {
     EXPECT_TRUE(map.polytopes[id].contains(interior));
   }
   EXPECT_NEAR(info["total_volume_m3"].get<double>(), 4 * info["mean_volume_m3"].get<double>(), 1e-9);
+  // Consecutive polytopes overlap (the path below runs through all four), so the union is smaller than
+  // the sum, and at least the largest polytope.
+  double largest = 0.0;
+  for (const auto& p : map.polytopes) largest = std::max(largest, p.volume_m3);
+  EXPECT_LT(info["union_volume_m3"].get<double>(), info["total_volume_m3"].get<double>() - 1e-6);
+  EXPECT_GE(info["union_volume_m3"].get<double>(), largest - 1e-9);
+  EXPECT_GE(info["overlapping_pairs"].get<int>(), 3);
 
   const nlohmann::json contains = nlohmann::json::parse(report_contains(index, {4.0, 0.0, 0.0}, true));
   EXPECT_EQ(contains["polytopes"], nlohmann::json::array({0, 1}));
