@@ -17,7 +17,9 @@ jobs="${TOPOMAP_JOBS:-$(nproc)}"
 stage_start=$SECONDS
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DTOPOMAP_BUILD_TESTS=ON -Wno-dev
 cmake --build build -j "$jobs"
-ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
+# TOPOMAP_SLOW_TESTS: the Release stage also runs the slow real-data tests (torus3D, about 30 s);
+# the sanitizer stage leaves them out (ten times slower there, and they test numbers, not memory).
+TOPOMAP_SLOW_TESTS=1 ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
 echo "test.sh: release stage passed in $((SECONDS - stage_start)) s"
 [ "${TOPOMAP_QUICK:-0}" = 1 ] && exit 0
 

@@ -138,7 +138,8 @@ TEST(RealGraphs, IntelNearIdentityFalseLoopsAreCaughtByTheCalibratedGate) {
 }
 
 TEST(RealGraphs, Torus3DReachesAtLeastThePublishedLocalMinimum) {
-  // About half a minute single-threaded: run with TOPOMAP_SLOW_TESTS=1.
+  // About half a minute single-threaded: tools/test.sh sets TOPOMAP_SLOW_TESTS=1 for its Release stage;
+  // the sanitizer stage, ten times slower, leaves it out.
   if (std::getenv("TOPOMAP_SLOW_TESTS") == nullptr) GTEST_SKIP() << "slow (~30 s): set TOPOMAP_SLOW_TESTS=1";
   const std::string path = graph_path("torus3D");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
