@@ -41,7 +41,10 @@ std::vector<Piece> subtract(const std::vector<Piece>& pieces, const MapPolytope&
       const Eigen::Vector3d n = minus.A_world.row(k).transpose();
       Piece outside = with_row(inside, -n, -minus.b_world(k));
       const polytope::DeepestPoint deep = lp.solve(outside.A, outside.b);
-      if (deep.solved && deep.depth >= kUnionPieceDepth) out.push_back(std::move(outside));
+      // When nothing of `inside` lies beyond h_k, h_k does not cut it: adding the row would only make
+      // every later piece larger to mesh.
+      if (!deep.solved || deep.depth < kUnionPieceDepth) continue;
+      out.push_back(std::move(outside));
       inside = with_row(inside, n, minus.b_world(k));
     }
   }
