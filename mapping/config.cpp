@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -23,6 +24,20 @@ std::string number_text(double value) {
   out.imbue(std::locale::classic());
   out << value;
   return out.str();
+}
+
+/// The shortest decimal text that reads back as exactly `value` ("0.3", not "0.29999999999999999"), so
+/// config.yaml shows what a person would have written and still round-trips bit for bit.
+std::string shortest_text(double value) {
+  char text[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    double back = 0.0;
+    if (in >> back && back == value) break;
+  }
+  return text;
 }
 
 /// One table of (key, reader, writer, range check) keeps load_config, to_yaml and validate from drifting
@@ -47,7 +62,7 @@ std::string real_check(double value, double lo, double hi, const std::string& un
 Field real(double MappingConfig::*member, double lo, double hi, const std::string& unit, bool lo_open = false,
            bool hi_open = false) {
   return {[member](MappingConfig& c, const YAML::Node& n) { c.*member = n.as<double>(); },
-          [member](const MappingConfig& c, YAML::Emitter& e) { e << c.*member; },
+          [member](const MappingConfig& c, YAML::Emitter& e) { e << shortest_text(c.*member); },
           [=](const MappingConfig& c) { return real_check(c.*member, lo, hi, unit, lo_open, hi_open); }};
 }
 
@@ -89,8 +104,8 @@ Field corner(Eigen::Vector3d MappingConfig::*member, double lo, double hi, bool 
             for (int k = 0; k < 3; ++k) (c.*member)(k) = n[static_cast<std::size_t>(k)].as<double>();
           },
           [member](const MappingConfig& c, YAML::Emitter& e) {
-            e << YAML::Flow << YAML::BeginSeq << (c.*member).x() << (c.*member).y() << (c.*member).z()
-              << YAML::EndSeq;
+            e << YAML::Flow << YAML::BeginSeq << shortest_text((c.*member).x())
+              << shortest_text((c.*member).y()) << shortest_text((c.*member).z()) << YAML::EndSeq;
           },
           [=](const MappingConfig& c) -> std::string {
             for (int k = 0; k < 3; ++k) {

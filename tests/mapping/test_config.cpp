@@ -37,6 +37,26 @@ TEST(Config, RoundTripThroughYaml) {
   EXPECT_EQ(to_yaml(back), to_yaml(c));
 }
 
+TEST(Config, YamlNumbersAreTheShortestTextThatReadsBackExactly) {
+  testing::TempDir dir;
+  MappingConfig c;
+  c.voxel_size = 0.3;              // 0.29999999999999999 with 17 digits
+  c.loop_sigma_translation = 0.1;  // 0.10000000000000001
+  c.exit_margin = 1.0 / 3.0;       // needs all 17 digits
+  c.box_min = Eigen::Vector3d(-10.1, -7, -1.5);
+  const std::string yaml = to_yaml(c);
+  EXPECT_NE(yaml.find("voxel_size: 0.3\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("loop_sigma_translation: 0.1\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("box_min: [-10.1, -7, -1.5]"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("9999"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("0000001"), std::string::npos) << yaml;
+  const MappingConfig back = load_config(dir.write("c.yaml", yaml));
+  EXPECT_EQ(back.voxel_size, c.voxel_size);
+  EXPECT_EQ(back.loop_sigma_translation, c.loop_sigma_translation);
+  EXPECT_EQ(back.exit_margin, c.exit_margin);  // bit for bit
+  EXPECT_EQ(back.box_min, c.box_min);
+}
+
 TEST(Config, MissingKeysKeepDefaults) {
   testing::TempDir dir;
   const MappingConfig c = load_config(dir.write("c.yaml", "voxel_size: 0.5\n"));
