@@ -7,6 +7,7 @@
 
 #include "mapping/map_json.hpp"
 #include "mapping/map_json_polytope.hpp"
+#include "mapping/map_summary.hpp"
 #include "mapping/union_volume.hpp"
 
 namespace topomap::mapping {
@@ -85,18 +86,31 @@ std::string report_info(const MapIndex& index, bool json) {
   for (const MapPolytope& p : map.polytopes) total += p.volume_m3;
   const double mean = map.polytopes.empty() ? 0.0 : total / static_cast<double>(map.polytopes.size());
   const UnionVolume free_space = union_volume(map.polytopes);
+  const MapSummary summary = summarise(map);
   if (!json) {
-    return "source: " + map.source + "\nkeyframes " + std::to_string(map.keyframes.size()) + ", polytopes " +
-           std::to_string(map.polytopes.size()) + ", edges " + std::to_string(map.edges.size()) +
-           ", connected components " + std::to_string(index.components()) + "\nvolume: union " +
+    return "source: " + map.source + "\nkeyframes " + std::to_string(map.keyframes.size()) + " (frames " +
+           std::to_string(summary.first_frame) + ".." + std::to_string(summary.last_frame) + ", " +
+           metres(summary.duration_s) + " s), polytopes " + std::to_string(map.polytopes.size()) +
+           ", edges " + std::to_string(map.edges.size()) + ", connected components " +
+           std::to_string(index.components()) + "\ntrajectory: " + metres(summary.trajectory_length_m) +
+           " m between keyframes (optimised poses)\nextent: " + point_text(summary.extent_min) + " .. " +
+           point_text(summary.extent_max) + " m (world frame)\nvolume: union " +
            metres(free_space.volume_m3) + " m^3 (overlaps counted once), sum " + metres(total) +
-           " m^3, mean " + metres(mean) + " m^3\n";
+           " m^3, mean " + metres(mean) + " m^3\nbuilt with: " + configuration_text(summary.configuration) +
+           "\n";
   }
   nlohmann::json out = {{"source", map.source},
                         {"keyframes", map.keyframes.size()},
                         {"polytopes", map.polytopes.size()},
                         {"edges", map.edges.size()},
                         {"connected_components", index.components()},
+                        {"first_frame", summary.first_frame},
+                        {"last_frame", summary.last_frame},
+                        {"duration_s", summary.duration_s},
+                        {"trajectory_length_m", summary.trajectory_length_m},
+                        {"extent_min", point_json(summary.extent_min)},
+                        {"extent_max", point_json(summary.extent_max)},
+                        {"configuration", summary.configuration},
                         {"total_volume_m3", total},
                         {"union_volume_m3", free_space.volume_m3},
                         {"overlapping_pairs", free_space.overlapping_pairs},

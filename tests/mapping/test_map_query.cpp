@@ -185,6 +185,22 @@ TEST(MapQuery, JsonAnswersHoldTheNamedFields) {
   EXPECT_LT(info["union_volume_m3"].get<double>(), info["total_volume_m3"].get<double>() - 1e-6);
   EXPECT_GE(info["union_volume_m3"].get<double>(), largest - 1e-9);
   EXPECT_GE(info["overlapping_pairs"].get<int>(), 3);
+  // Extent covers every polytope vertex; the trajectory length is the keyframe chain's.
+  double length = 0.0;
+  for (std::size_t k = 1; k < map.keyframes.size(); ++k)
+    length += (map.keyframes[k].T_world_keyframe.translation() -
+               map.keyframes[k - 1].T_world_keyframe.translation())
+                  .norm();
+  EXPECT_NEAR(info["trajectory_length_m"].get<double>(), length, 1e-9);
+  for (const auto& p : map.polytopes) {
+    for (const auto& v : p.vertices_world) {
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_LE(info["extent_min"][a].get<double>(), v(a) + 1e-9);
+        EXPECT_GE(info["extent_max"][a].get<double>(), v(a) - 1e-9);
+      }
+    }
+  }
+  EXPECT_TRUE(info["configuration"].is_object());
 
   const nlohmann::json contains = nlohmann::json::parse(report_contains(index, {4.0, 0.0, 0.0}, true));
   EXPECT_EQ(contains["polytopes"], nlohmann::json::array({0, 1}));
