@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -13,6 +14,8 @@
 #include "io/error.hpp"
 
 namespace topomap::io {
+
+void (*detail::between_renames_for_tests)() = nullptr;
 
 namespace {
 
@@ -77,31 +80,120 @@ std::filesystem::path resolved(const std::string& path) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, std::string_view bytes) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
-  const std::string temporary_prefix = "." + target.filename().string() + ".tmp-";
-  const std::filesystem::path temporary = folder / (temporary_prefix + std::to_string(::getpid()));
+namespace {
+
+/// A file written in full to its temporary, not yet renamed over its target.
+struct Staged {
+  std::filesystem::path target, folder, temporary;
+  std::string temporary_prefix;
+};
+
+/// Writes `bytes` to the temporary file of `path` and flushes it; throws IoError (the temporary removed).
+Staged stage(const std::string& path, std::string_view bytes) {
+  Staged s;
+  s.target = path;
+  s.folder = s.target.has_parent_path() ? s.target.parent_path() : ".";
+  s.temporary_prefix = "." + s.target.filename().string() + ".tmp-";
+  s.temporary = s.folder / (s.temporary_prefix + std::to_string(::getpid()));
   struct stat info {};
   if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
     throw IoError(path, "cannot be written: it " + describe_file_type(info));
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw IoError(path, system_error("cannot create the temporary file " + temporary.string()));
+  const int fd = ::open(s.temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError(path, system_error("cannot create the temporary file " + s.temporary.string()));
   try {
-    write_all(fd, bytes, path, temporary.string());
-    if (::fsync(fd) != 0) throw IoError(path, system_error("fsync of " + temporary.string() + " failed"));
+    write_all(fd, bytes, path, s.temporary.string());
+    if (::fsync(fd) != 0) throw IoError(path, system_error("fsync of " + s.temporary.string() + " failed"));
   } catch (...) {
     ::close(fd);
-    ::unlink(temporary.c_str());
+    ::unlink(s.temporary.c_str());
     throw;
   }
-  if (::close(fd) != 0 || ::rename(temporary.c_str(), target.c_str()) != 0) {
-    const std::string message = system_error("cannot replace it with " + temporary.string());
-    ::unlink(temporary.c_str());
+  if (::close(fd) != 0) {
+    const std::string message = system_error("cannot close " + s.temporary.string());
+    ::unlink(s.temporary.c_str());
     throw IoError(path, message);
   }
-  sync_folder(folder);
-  remove_stale_temporaries(folder, temporary_prefix);
+  return s;
+}
+
+/// Renames the temporary over the target; throws IoError (the temporary removed, the target unchanged).
+void commit(const Staged& s) {
+  if (::rename(s.temporary.c_str(), s.target.c_str()) != 0) {
+    const std::string message = system_error("cannot replace it with " + s.temporary.string());
+    ::unlink(s.temporary.c_str());
+    throw IoError(s.target.string(), message);
+  }
+}
+
+void tidy(const Staged& s) {
+  sync_folder(s.folder);
+  remove_stale_temporaries(s.folder, s.temporary_prefix);
+}
+
+/// The signals that end a run. While a SignalDefer lives, each of them is only recorded (process-wide:
+/// sigaction, not a thread's mask, so a worker thread cannot take the signal either); its end restores
+/// the previous actions and raises what was recorded, which then does what it would have done.
+constexpr int kEndingSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+volatile std::sig_atomic_t deferred[sizeof(kEndingSignals) / sizeof(int)] = {};
+
+extern "C" void record_signal(int signal) {
+  for (std::size_t k = 0; k < sizeof(kEndingSignals) / sizeof(int); ++k)
+    if (kEndingSignals[k] == signal) deferred[k] = 1;
+}
+
+class SignalDefer {
+ public:
+  SignalDefer() {
+    struct sigaction record {};
+    record.sa_handler = record_signal;
+    sigemptyset(&record.sa_mask);
+    for (std::size_t k = 0; k < kCount; ++k) {
+      deferred[k] = 0;
+      ::sigaction(kEndingSignals[k], &record, &previous_[k]);
+    }
+  }
+  ~SignalDefer() {
+    for (std::size_t k = 0; k < kCount; ++k) ::sigaction(kEndingSignals[k], &previous_[k], nullptr);
+    for (std::size_t k = 0; k < kCount; ++k)
+      if (deferred[k]) ::raise(kEndingSignals[k]);
+  }
+  SignalDefer(const SignalDefer&) = delete;
+  SignalDefer& operator=(const SignalDefer&) = delete;
+
+ private:
+  static constexpr std::size_t kCount = sizeof(kEndingSignals) / sizeof(int);
+  struct sigaction previous_[kCount] {};
+};
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, std::string_view bytes) {
+  const Staged staged = stage(path, bytes);
+  commit(staged);
+  tidy(staged);
+}
+
+void write_files_atomically(const std::vector<FileContents>& files) {
+  std::vector<Staged> staged;
+  try {
+    for (const FileContents& file : files) staged.push_back(stage(file.path, file.bytes));
+  } catch (...) {
+    for (const Staged& s : staged) ::unlink(s.temporary.c_str());
+    throw;
+  }
+  {
+    const SignalDefer no_signal_between_renames;
+    for (std::size_t k = 0; k < staged.size(); ++k) {
+      try {
+        commit(staged[k]);
+        if (detail::between_renames_for_tests) detail::between_renames_for_tests();
+      } catch (...) {
+        for (std::size_t j = k + 1; j < staged.size(); ++j) ::unlink(staged[j].temporary.c_str());
+        throw;
+      }
+    }
+  }
+  for (const Staged& s : staged) tidy(s);
 }
 
 void require_regular_file(const std::string& path, std::string_view what) {

@@ -16,6 +16,26 @@ namespace topomap::io {
 /// temporary removed.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
+/// One output file of a group: its path and its whole contents.
+struct FileContents {
+  std::string path;
+  std::string bytes;
+};
+
+/// Writes a group of files that belong together (a map and the metrics of the run that made it): every
+/// temporary is written and flushed first, and only when all are on disk are they renamed over their
+/// targets, one after the other, with SIGINT, SIGTERM, SIGHUP and SIGQUIT deferred (recorded, then raised
+/// again) until the last rename.
+/// A failure while writing (a full disk) leaves every target unchanged; a signal cannot leave some files
+/// of the new run beside some of the old. (SIGKILL or a power cut within the microseconds of the renames
+/// still can: the renames are not one transaction.) Throws IoError naming the file.
+void write_files_atomically(const std::vector<FileContents>& files);
+
+namespace detail {
+/// Test seam: when set, called after each rename of write_files_atomically (a test raises a signal there).
+extern void (*between_renames_for_tests)();
+}  // namespace detail
+
 /// Throws IoError unless `path` names an existing regular file (or a symbolic link to one). Decided with
 /// stat(), never open(): a FIFO or device would block or stream forever. The message says what `path`
 /// is instead (missing, a directory, a FIFO, a device, a socket). `what` names the role ("scan",

@@ -60,6 +60,51 @@ TEST(AtomicFile, FailedWriteLeavesThePreviousFileByteIdentical) {
   EXPECT_EQ(entries(dir.path()), 1u) << "the temporary file is removed";
 }
 
+TEST(AtomicFileGroup, AFailureWhileWritingLeavesEveryFileOfTheGroupUnchanged) {
+  TempDir dir;
+  const std::string map = dir.write("map.topomap", "old map");
+  const std::string metrics = dir.write("metrics.json", "old metrics");
+  std::string message;
+  {
+    // The map (small) fits under the limit, the metrics (large) do not: nothing may be renamed.
+    FileSizeLimit limit(64);
+    message = testing::error_of<IoError>([&] {
+      write_files_atomically({{map, "new map"}, {metrics, std::string(4096, 'x')}});
+    });
+  }
+  EXPECT_NE(message.find(metrics), std::string::npos) << message;
+  EXPECT_EQ(contents(map), "old map") << "a file of the new run beside one of the old";
+  EXPECT_EQ(contents(metrics), "old metrics");
+  EXPECT_EQ(entries(dir.path()), 2u) << "the temporaries are removed";
+  write_files_atomically({{map, "new map"}, {metrics, "new metrics"}});
+  EXPECT_EQ(contents(map), "new map");
+  EXPECT_EQ(contents(metrics), "new metrics");
+  EXPECT_EQ(entries(dir.path()), 2u);
+}
+
+volatile std::sig_atomic_t terminations = 0;
+volatile std::sig_atomic_t terminations_seen_between_renames = 0;
+
+TEST(AtomicFileGroup, ASignalBetweenTheRenamesTakesEffectOnlyAfterTheLast) {
+  TempDir dir;
+  const std::string a = dir.write("map.topomap", "old"), b = dir.write("metrics.json", "old");
+  terminations = 0;
+  const auto previous = std::signal(SIGTERM, [](int) { terminations = terminations + 1; });
+  detail::between_renames_for_tests = [] {
+    std::raise(SIGTERM);  // as a second Ctrl-C would arrive while the outputs are being replaced
+    terminations_seen_between_renames = terminations;
+  };
+  write_files_atomically({{a, "new"}, {b, "new"}});
+  detail::between_renames_for_tests = nullptr;
+  EXPECT_EQ(terminations_seen_between_renames, 0) << "the signal's action ran between two renames";
+  EXPECT_EQ(terminations, 1) << "the deferred signal was not raised again after the group";
+  EXPECT_EQ(contents(a), "new");
+  EXPECT_EQ(contents(b), "new");
+  std::raise(SIGTERM);  // after the group the previous action is back
+  EXPECT_EQ(terminations, 2);
+  std::signal(SIGTERM, previous);
+}
+
 TEST(AtomicFile, WritersOfIoGoThroughIt) {
   TempDir dir;
   PointCloud cloud;
