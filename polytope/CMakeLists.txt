@@ -8,6 +8,11 @@ add_library(topomap_polytope STATIC
   convex_hull_compute.cpp
   convex_hull_mesh.cpp
   convexify.cpp
+  corridor.cpp
+  corridor_check.cpp
+  corridor_grid.cpp
+  corridor_path.cpp
+  corridor_piece.cpp
   deepest_point.cpp
   enlarge.cpp
   observation.cpp
@@ -27,6 +32,7 @@ topomap_module(polytope PUBLIC_HEADERS
   plane.hpp
   box.hpp
   chebyshev.hpp
+  corridor.hpp
   deepest_point.hpp
   observation.hpp)
 target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r)
@@ -37,4 +43,11 @@ if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOU
   target_include_directories(bench_polytope PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(bench_polytope PRIVATE topomap_warnings topomap_polytope topomap_io benchmark::benchmark)
   target_compile_definitions(bench_polytope PRIVATE TOPOMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endif()
+# The safe-flight-corridor benchmark on ../shared/bench/corridor (a plain program: one table, both modes).
+if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_corridor.cpp)
+  add_executable(bench_corridor bench/bench_corridor.cpp)
+  target_include_directories(bench_corridor PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_corridor PRIVATE topomap_warnings topomap_polytope topomap_io)
+  target_compile_definitions(bench_corridor PRIVATE TOPOMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endif()

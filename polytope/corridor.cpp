@@ -1,0 +1,156 @@
+// The corridor along a leading path (paper Sec. V.B): a polytope at the start, and a new one wherever the
+// path leaves the corridor, seeded on the path where it leaves (or a little before, when that overlaps
+// too little); then an independent check that the union holds the whole path, patched where it does not.
+#include "polytope/corridor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "polytope/corridor_piece.hpp"
+#include "polytope/deepest_point.hpp"
+
+namespace topomap::polytope {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using detail::Polyline;
+
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+/// A new piece must carry the covered part of the path at least this far (metres), else it is no progress.
+constexpr double kMinProgress = 1e-4;
+/// Where the next seed goes, after the path left the last piece at arc length e: ahead of e first
+/// (fractions of the box's smaller horizontal half extent; the new piece must still hold the path from e,
+/// and overlap the last one), then at e, then back towards the last seed (fractions of the way back), as
+/// long as the overlap is shallower than asked. Ahead first: each piece then carries the path furthest.
+constexpr double kAhead[] = {0.75, 0.5, 0.25};
+constexpr double kBackoff[] = {0.0, 0.25, 0.5, 0.75};
+/// Gaps the coverage check may patch before the corridor is an error.
+constexpr int kMaxRepairs = 100;
+
+std::string at_arc(const Polyline& path, double s) {
+  const std::size_t k = path.segment_at(s);
+  const Eigen::Vector3d p = path.point_at(s);
+  char where[160];
+  std::snprintf(where, sizeof where, " at (%.6g, %.6g, %.6g), %.6g m along the path", p.x(), p.y(), p.z(), s);
+  return "the path between " + detail::waypoint_name(path, k) + " and " + detail::waypoint_name(path, k + 1) +
+         " cannot be covered" + where;
+}
+
+/// The next piece after `last`, or an exception naming the place when none fits.
+CorridorPiece next_piece(const CorridorPiece& last, detail::PieceMaker& maker, const Polyline& path,
+                         const CorridorOptions& options, DeepestPointLp& lp) {
+  const double exit = last.covered_to_arc_m;
+  CorridorPiece best, candidate;
+  double best_depth = 0.0;
+  std::string why = "no seed gave a polytope beyond it";
+  std::vector<double> seeds;
+  const double ahead = std::min(options.box_half.x(), options.box_half.y());
+  for (const double f : kAhead)
+    if (exit + f * ahead < path.length()) seeds.push_back(exit + f * ahead);
+  for (const double f : kBackoff) seeds.push_back(exit - f * (exit - last.seed_arc_m));
+  for (const double s : seeds) {
+    std::string reason;
+    if (!maker.make(s, candidate, reason)) {
+      if (s == exit) why = reason;
+      continue;
+    }
+    if (s > exit) {  // the piece must hold the path from the exit to its seed, and on
+      const double reach = detail::exit_arc(path, candidate.polytope.A, candidate.polytope.b, exit);
+      if (!(reach >= candidate.covered_to_arc_m)) continue;
+    }
+    if (!(candidate.covered_to_arc_m > exit + kMinProgress)) continue;
+    const double depth =
+        lp.solve(last.polytope.A, last.polytope.b, candidate.polytope.A, candidate.polytope.b).depth;
+    if (depth >= options.min_overlap_depth) return candidate;
+    if (depth > best_depth) best_depth = depth, best = candidate;
+  }
+  if (best_depth > 0.0) return best;
+  throw CorridorError("corridor: " + at_arc(path, exit) + ": " + why, path.segment_at(exit));
+}
+
+void finish(Corridor& c) {
+  DeepestPointLp lp;
+  c.min_overlap_depth = c.pieces.size() > 1 ? std::numeric_limits<double>::infinity() : 0.0;
+  c.planes = 0;
+  c.volume_m3 = 0.0;
+  for (std::size_t k = 0; k < c.pieces.size(); ++k) {
+    CorridorPiece& p = c.pieces[k];
+    c.planes += p.polytope.plane_count();
+    c.volume_m3 += p.polytope.volume();
+    if (k + 1 == c.pieces.size()) continue;
+    const Polytope& q = c.pieces[k + 1].polytope;
+    const DeepestPoint d = lp.solve(p.polytope.A, p.polytope.b, q.A, q.b);
+    p.overlap_point = d.point;
+    p.overlap_depth = d.solved ? d.depth : -std::numeric_limits<double>::infinity();
+    c.min_overlap_depth = std::min(c.min_overlap_depth, p.overlap_depth);
+  }
+}
+
+}  // namespace
+
+void validate_corridor_input(const std::vector<Eigen::Vector3d>& cloud,
+                             const std::vector<Eigen::Vector3d>& path, const CorridorOptions& options) {
+  detail::CloudGrid grid;
+  grid.build(cloud, 1.0);
+  detail::validate_input(grid, path, options);
+}
+
+Corridor corridor(const std::vector<Eigen::Vector3d>& cloud, const std::vector<Eigen::Vector3d>& path,
+                  const CorridorOptions& options) {
+  const auto start = Clock::now();
+  Corridor c;
+  // Cells about the box's smallest half extent: a crop visits ~3 x 3 x 3 cells' worth of points or so.
+  detail::CloudGrid grid;
+  grid.build(cloud, std::max(options.box_half.minCoeff(), corridor_limits::min_box_half_m));
+  c.cloud_points = grid.size();
+  c.timings.index_ms = ms_since(start);
+  detail::validate_input(grid, path, options);
+  const Polyline line(path);
+  detail::PieceMaker maker(grid, line, options, c.timings);
+  DeepestPointLp lp;
+  CorridorPiece first;
+  std::string why;
+  if (!maker.make(0.0, first, why))
+    throw CorridorError("corridor: no polytope fits at " + detail::waypoint_name(line, 0) + ": " + why, 0);
+  c.pieces.push_back(std::move(first));
+  // Bounds the loop: each piece carries the path kMinProgress further, and far more are never needed.
+  const std::size_t max_pieces = 10000 + 100 * path.size();
+  while (c.pieces.back().covered_to_arc_m < line.length()) {
+    if (c.pieces.size() >= max_pieces)
+      throw CorridorError("corridor: " + at_arc(line, c.pieces.back().covered_to_arc_m) + ": more than " +
+                              std::to_string(max_pieces) + " polytopes",
+                          line.segment_at(c.pieces.back().covered_to_arc_m));
+    c.pieces.push_back(next_piece(c.pieces.back(), maker, line, options, lp));
+  }
+  const auto check_start = Clock::now();
+  for (int repair = 0;; ++repair) {
+    const auto [from, to] = detail::first_gap(line, c.pieces);
+    if (from > to) break;
+    const double s = 0.5 * (from + to);
+    if (repair == kMaxRepairs || !maker.make(s, first, why))
+      throw CorridorError(
+          "corridor: " + at_arc(line, s) + ": " + (repair == kMaxRepairs ? "too many gaps" : why),
+          line.segment_at(s));
+    const auto after = std::find_if(c.pieces.begin(), c.pieces.end(),
+                                    [s](const CorridorPiece& p) { return p.seed_arc_m > s; });
+    c.pieces.insert(after, first);
+    ++c.repairs;
+  }
+  c.path_covered = true;  // first_gap found none
+  finish(c);
+  c.timings.check_ms = ms_since(check_start);
+  c.timings.total_ms = ms_since(start);
+  return c;
+}
+
+}  // namespace topomap::polytope
