@@ -1,7 +1,7 @@
-// `topomap query MAP info|contains X Y Z|connected I J|path X1 Y1 Z1 X2 Y2 Z2|polytope ID [--json]
-// [--poses optimised|odometry]`: questions a planner asks of a map file. Negative answers (outside,
-// unknown id, disconnected) are answers: exit 0; only `polytope ID` refuses an id the map does not hold,
-// since there is no polytope to describe.
+// `topomap query MAP info|contains X Y Z|connected I J|path X1 Y1 Z1 X2 Y2 Z2|corridor X1 Y1 Z1 X2 Y2 Z2|
+// polytope ID [--json] [--poses optimised|odometry]`: questions a planner asks of a map file. Negative
+// answers (outside, unknown id, disconnected) are answers: exit 0; only `polytope ID` refuses an id the map
+// does not hold, since there is no polytope to describe.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include "mapping/map_file.hpp"
 #include "mapping/map_json.hpp"
 #include "mapping/map_query.hpp"
+#include "mapping/map_query_corridor.hpp"
 #include "mapping/map_query_report.hpp"
 #include "tools/command_registry.hpp"
 
@@ -131,13 +132,17 @@ int run(const Options& o) {
     need(o, 6, "path X1 Y1 Z1 X2 Y2 Z2");
     from = point(o, 0, "1");
     to = point(o, 3, "2");
+  } else if (o.question == "corridor") {
+    need(o, 6, "corridor X1 Y1 Z1 X2 Y2 Z2");
+    from = point(o, 0, "1");
+    to = point(o, 3, "2");
   } else if (o.question == "polytope") {
     need(o, 1, "polytope ID");
     polytope = polytope_id(o);
   } else {
     throw std::invalid_argument("unknown question '" + o.question +
-                                "'; expected info, contains X Y Z, connected I J, path X1 Y1 Z1 X2 Y2 Z2 or "
-                                "polytope ID");
+                                "'; expected info, contains X Y Z, connected I J, path X1 Y1 Z1 X2 Y2 Z2, "
+                                "corridor X1 Y1 Z1 X2 Y2 Z2 or polytope ID");
   }
   // Containment, connectivity and paths are those of the optimised map (its overlap graph).
   if (poses == mp::PoseSet::odometry && o.question != "polytope") {
@@ -162,6 +167,8 @@ int run(const Options& o) {
     }
     std::cout << (o.json ? mp::polytope_document(map, polytope, poses)
                          : mp::polytope_text(map, polytope, poses));
+  } else if (o.question == "corridor") {
+    std::cout << mp::report_corridor(index, from, to, o.json);
   } else {
     std::cout << mp::report_path(index, from, to, o.json);
   }
@@ -169,11 +176,15 @@ int run(const Options& o) {
 }
 
 const bool registered = topomap::tools::register_command(
-    {"query", "ask a map file: info, contains X Y Z, connected I J, path X1 Y1 Z1 X2 Y2 Z2, polytope ID", 60,
-     [](CLI::App& sub) {
+    {"query",
+     "ask a map file: info, contains X Y Z, connected I J, path X1 Y1 Z1 X2 Y2 Z2, corridor X1 Y1 Z1 X2 Y2 "
+     "Z2, "
+     "polytope ID",
+     60, [](CLI::App& sub) {
        auto opt = std::make_shared<Options>();
        sub.add_option("map", opt->map, "map file written by topomap build")->required();
-       sub.add_option("question", opt->question, "info | contains | connected | path | polytope")->required();
+       sub.add_option("question", opt->question, "info | contains | connected | path | corridor | polytope")
+           ->required();
        sub.add_option("arguments", opt->arguments, "coordinates (metres, world frame) or polytope ids");
        sub.add_flag("--json", opt->json, "one JSON object instead of text (docs/formats.md)");
        sub.add_option("--poses", opt->poses,
