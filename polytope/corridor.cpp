@@ -100,6 +100,7 @@ void finish(Corridor& c) {
 
 void validate_corridor_input(const std::vector<Eigen::Vector3d>& cloud,
                              const std::vector<Eigen::Vector3d>& path, const CorridorOptions& options) {
+  detail::validate_options(options);
   detail::CloudGrid grid;
   grid.build(cloud, 1.0);
   detail::validate_input(grid, path, options);
@@ -109,6 +110,7 @@ Corridor corridor(const std::vector<Eigen::Vector3d>& cloud, const std::vector<E
                   const CorridorOptions& options) {
   const auto start = Clock::now();
   Corridor c;
+  detail::validate_options(options);  // before the grid, whose cells follow the box
   // Cells about the box's smallest half extent: a crop visits ~3 x 3 x 3 cells' worth of points or so.
   detail::CloudGrid grid;
   grid.build(cloud, std::max(options.box_half.minCoeff(), corridor_limits::min_box_half_m));

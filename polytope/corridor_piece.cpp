@@ -127,13 +127,9 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
   return ok;
 }
 
-void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& path,
-                    const CorridorOptions& options) {
+void validate_options(const CorridorOptions& options) {
   namespace lim = corridor_limits;
-  const auto fail = [](const std::string& what, std::size_t k = CorridorError::kNoWaypoint) {
-    if (k == CorridorError::kNoWaypoint) throw std::invalid_argument("corridor: " + what);
-    throw CorridorError("corridor: " + what, k);
-  };
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("corridor: " + what); };
   for (int a = 0; a < 3; ++a)
     if (!(options.box_half[a] >= lim::min_box_half_m && options.box_half[a] <= lim::max_box_half_m))
       fail("box half extent " + num(options.box_half[a]) + " m is outside [" + num(lim::min_box_half_m) +
@@ -143,6 +139,16 @@ void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& p
   if (!(options.min_overlap_depth > 0.0 && options.min_overlap_depth <= lim::max_min_overlap_m))
     fail("minimum overlap depth " + num(options.min_overlap_depth) + " m is outside (0, " +
          num(lim::max_min_overlap_m) + "] m");
+}
+
+void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& path,
+                    const CorridorOptions& options) {
+  namespace lim = corridor_limits;
+  validate_options(options);
+  const auto fail = [](const std::string& what, std::size_t k = CorridorError::kNoWaypoint) {
+    if (k == CorridorError::kNoWaypoint) throw std::invalid_argument("corridor: " + what);
+    throw CorridorError("corridor: " + what, k);
+  };
   if (path.empty())
     throw CorridorError("corridor: the path is empty: expected at least 2 waypoints, one \"x y z\" a line");
   if (path.size() > lim::max_path_points)

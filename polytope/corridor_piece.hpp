@@ -18,7 +18,10 @@ namespace topomap::polytope::detail {
 /// "waypoint K (x, y, z)".
 std::string waypoint_name(const Polyline& path, std::size_t k);
 
-/// Throws std::invalid_argument as validate_corridor_input says, on a built grid.
+/// Throws std::invalid_argument naming the first option out of its range (corridor_limits).
+void validate_options(const CorridorOptions& options);
+
+/// Throws as validate_corridor_input says, on a built grid.
 void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& path,
                     const CorridorOptions& options);
 
