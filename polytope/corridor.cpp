@@ -46,13 +46,33 @@ std::string at_arc(const Polyline& path, double s) {
          " cannot be covered" + where;
 }
 
+/// Why no piece carries the path on from arc length s: the nearest point of the cloud within the margin
+/// to the path in the next 0.2 m (sampled every 5 mm), when there is one.
+std::string blocked_by(const detail::CloudGrid& grid, const Polyline& path, double s, double margin) {
+  for (double t = s; t <= std::min(s + 0.2, path.length()); t += 0.005) {
+    Eigen::Vector3d nearest;
+    const Eigen::Vector3d x = path.point_at(t);
+    const double d = grid.nearest_within(x, margin, &nearest);
+    if (d <= margin) {
+      char text[240];
+      std::snprintf(
+          text, sizeof text,
+          "the path passes %.6g m from the point (%.6g, %.6g, %.6g) at %.6g m along it, not more than "
+          "the margin %.6g m",
+          d, nearest.x(), nearest.y(), nearest.z(), t, margin);
+      return text;
+    }
+  }
+  return "no seed gave a polytope that carries the path further";
+}
+
 /// The next piece after `last`, or an exception naming the place when none fits.
 CorridorPiece next_piece(const CorridorPiece& last, detail::PieceMaker& maker, const Polyline& path,
-                         const CorridorOptions& options, DeepestPointLp& lp) {
+                         const CorridorOptions& options, DeepestPointLp& lp, const detail::CloudGrid& grid) {
   const double exit = last.covered_to_arc_m;
   CorridorPiece best, candidate;
   double best_depth = 0.0;
-  std::string why = "no seed gave a polytope beyond it";
+  std::string why;
   std::vector<double> seeds;
   const double ahead = std::min(options.box_half.x(), options.box_half.y());
   for (const double f : kAhead)
@@ -75,6 +95,7 @@ CorridorPiece next_piece(const CorridorPiece& last, detail::PieceMaker& maker, c
     if (depth > best_depth) best_depth = depth, best = candidate;
   }
   if (best_depth > 0.0) return best;
+  if (why.empty()) why = blocked_by(grid, path, exit, std::max(options.margin, Options{}.min_clearance));
   throw CorridorError("corridor: " + at_arc(path, exit) + ": " + why, path.segment_at(exit));
 }
 
@@ -132,7 +153,7 @@ Corridor corridor(const std::vector<Eigen::Vector3d>& cloud, const std::vector<E
       throw CorridorError("corridor: " + at_arc(line, c.pieces.back().covered_to_arc_m) + ": more than " +
                               std::to_string(max_pieces) + " polytopes",
                           line.segment_at(c.pieces.back().covered_to_arc_m));
-    c.pieces.push_back(next_piece(c.pieces.back(), maker, line, options, lp));
+    c.pieces.push_back(next_piece(c.pieces.back(), maker, line, options, lp, grid));
   }
   const auto check_start = Clock::now();
   for (int repair = 0;; ++repair) {
