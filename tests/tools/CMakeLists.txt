@@ -51,6 +51,10 @@ if(TARGET topomap_mapping)
   add_dependencies(test_build_signals topomap)
 endif()
 
-# `topomap corridor` on a small hand-made hallway: JSON keys, the --out document, bad paths.
-topomap_add_test(test_corridor_command SOURCES test_corridor_command.cpp LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
-add_dependencies(test_corridor_command topomap)
+# `topomap corridor` on a small hand-made hallway (JSON keys, the --out document, bad paths), and
+# `query MAP corridor` on a synthetic map.
+if(TARGET topomap_mapping)
+  topomap_add_test(test_corridor_command SOURCES test_corridor_command.cpp
+                   LIBS topomap_mapping nlohmann_json::nlohmann_json)
+  add_dependencies(test_corridor_command topomap)
+endif()

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "mapping/map_file.hpp"
+#include "mapping/synthetic_map.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/cli_run.hpp"
 
@@ -152,6 +154,59 @@ TEST_F(CorridorCommand, OutOfRangeOptionsAreRefused) {
     EXPECT_NE(run.exit_code, 0) << extra[0] << " " << extra[1];
     EXPECT_EQ(run.signal, 0);
     EXPECT_FALSE(run.err.empty());
+  }
+}
+
+TEST(QueryCorridor, ChainOfTheFreePathWithHalfspacesAndOverlapPoints) {
+  TempDir dir;
+  topomap::mapping::SyntheticMapOptions options;
+  options.columns = 4;
+  options.ray_planes = 6;
+  const topomap::mapping::TopoMap map = topomap::mapping::make_synthetic_map(options);
+  const std::string file = dir.file("map.topomap");
+  topomap::mapping::save_map(file, map);
+  const Eigen::Vector3d from = map.polytopes.front().interior_world, to = map.polytopes.back().interior_world;
+  std::filesystem::create_directories(dir.path() / "scratch");
+  std::vector<std::string> args = {"query", file, "corridor"};
+  for (const Eigen::Vector3d& p : {from, to})
+    for (int a = 0; a < 3; ++a) {
+      std::ostringstream text;
+      text.precision(17);
+      text << p[a];
+      args.push_back(text.str());
+    }
+  args.push_back("--json");
+  const CliRun run = topomap::testing::run_topomap(args, dir.path() / "scratch");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["schema"], "topomap-corridor");
+  EXPECT_EQ(r["document"], "corridor");
+  ASSERT_TRUE(r["found"].get<bool>());
+  const auto ids = r["polytope_ids"].get<std::vector<std::size_t>>();
+  ASSERT_GE(ids.size(), 2u);
+  ASSERT_EQ(r["polytopes"].size(), ids.size());
+  EXPECT_TRUE(map.polytopes[ids.front()].contains(from, 1e-9)) << "the chain starts where the path does";
+  EXPECT_TRUE(map.polytopes[ids.back()].contains(to, 1e-9));
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto& m = map.polytopes[ids[k]];
+    const auto rows = r["polytopes"][k]["halfspaces"].get<std::vector<std::vector<double>>>();
+    ASSERT_EQ(rows.size(), static_cast<std::size_t>(m.A_world.rows()));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const auto e = static_cast<Eigen::Index>(i);
+      EXPECT_EQ(rows[i],
+                (std::vector<double>{m.A_world(e, 0), m.A_world(e, 1), m.A_world(e, 2), m.b_world(e)}))
+          << "polytope " << ids[k] << " row " << i << " as in the binary map";
+    }
+    const nlohmann::json& next = r["polytopes"][k]["overlap_with_next"];
+    if (k + 1 == ids.size()) {
+      EXPECT_TRUE(next.is_null());
+      continue;
+    }
+    const auto x = next["point"].get<std::vector<double>>();
+    const Eigen::Vector3d point(x[0], x[1], x[2]);
+    EXPECT_GT(next["depth_m"].get<double>(), 0.0);
+    EXPECT_TRUE(m.contains(point, 1e-9) && map.polytopes[ids[k + 1]].contains(point, 1e-9))
+        << "the overlap point is in polytopes " << ids[k] << " and " << ids[k + 1];
   }
 }
 
