@@ -40,10 +40,10 @@ struct CorridorOptions {
 
 /// One polytope of the corridor, in path order.
 struct CorridorPiece {
-  Polytope polytope;            ///< already shrunk by the margin; A, b, vertices, faces, volume
-  Eigen::Vector3d seed;         ///< on the path
-  double seed_arc_m = 0.0;      ///< arc length of the seed along the path
-  double covered_to_arc_m = 0;  ///< the path from the seed to here lies inside this polytope
+  Polytope polytope;  ///< already shrunk by the margin; A, b, vertices, faces, volume
+  Eigen::Vector3d seed = Eigen::Vector3d::Zero();  ///< on the path
+  double seed_arc_m = 0.0;                         ///< arc length of the seed along the path
+  double covered_to_arc_m = 0.0;  ///< the path from the seed to here lies inside this polytope
   /// With the next piece (none for the last): the deepest point of both and its depth, metres.
   Eigen::Vector3d overlap_point = Eigen::Vector3d::Zero();
   double overlap_depth = 0.0;

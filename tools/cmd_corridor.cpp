@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
+#include <fstream>
 #include <iostream>
 #include <locale>
 #include <memory>
