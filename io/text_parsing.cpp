@@ -22,9 +22,12 @@ void for_each_content_line(const std::string& path,
                            const std::function<void(std::size_t, std::string_view)>& on_line) {
   std::ifstream in = open_for_reading(path);
   std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
+  std::size_t line = 1;
+  for (; std::getline(in, text); ++line) {
     if (!is_blank_or_comment(text)) on_line(line, text);
   }
+  // getline stops on an error as on the end: only badbit tells them apart (an I/O error mid-file).
+  if (in.bad()) throw IoError(path, line, "read failed (an I/O error); the lines before it were read");
 }
 
 void for_each_number_line(const std::string& path,

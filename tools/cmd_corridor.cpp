@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <locale>
 #include <memory>
@@ -43,21 +42,14 @@ struct Options {
 /// waypoint k. Throws io::IoError naming the file and the line.
 std::vector<Eigen::Vector3d> read_path(const std::string& file, std::vector<std::size_t>& lines) {
   namespace d = topomap::io::detail;
-  std::ifstream in = d::open_for_reading(file);
   std::vector<Eigen::Vector3d> path;
-  std::vector<double> numbers;
-  std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (d::is_blank_or_comment(text)) continue;
-    d::parse_numbers_or_throw(file, line, text, numbers);
+  d::for_each_number_line(file, [&](std::size_t line, const std::vector<double>& numbers) {
     d::require_finite_count(file, line, numbers, 3, "waypoint (x y z)");
     if (path.size() == poly::corridor_limits::max_path_points)
       throw topomap::io::IoError(file, line, "more than " + std::to_string(path.size()) + " waypoints");
     path.emplace_back(numbers[0], numbers[1], numbers[2]);
     lines.push_back(line);
-  }
-  if (in.bad())
-    throw topomap::io::IoError(file, "read failed after " + std::to_string(path.size()) + " waypoints");
+  });
   return path;
 }
 
