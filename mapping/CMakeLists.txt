@@ -1,5 +1,5 @@
-# topomap_mapping: the deformable topological map. Uses polytope/, posegraph/ and io/; nothing uses it
-# but tools/. Every .cpp in this folder is part of the library; PCL registration stays inside
+# topomap_mapping: the deformable topological map and the pipeline that builds it (map_builder,
+# build_sequence). Uses polytope/, posegraph/ and io/; used by tools/, python/ and library users. Every .cpp in this folder is part of the library; PCL registration stays inside
 # registration.cpp.
 find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
 
@@ -21,7 +21,10 @@ topomap_module(mapping PUBLIC_HEADERS
   map_query.hpp
   map_json.hpp
   map_export.hpp
-  evaluation.hpp)
+  evaluation.hpp
+  frame_source.hpp
+  map_builder.hpp
+  build_sequence.hpp)
 target_link_libraries(topomap_mapping
   PUBLIC topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)

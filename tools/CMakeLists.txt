@@ -5,9 +5,8 @@ endif()
 
 # One executable; every cmd_*.cpp in this folder is a subcommand that registers itself.
 file(GLOB TOPOMAP_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-# The helpers of `topomap build` (frame loop, outputs, signals) are not commands: listed by name.
-add_executable(topomap main.cpp ${TOPOMAP_COMMAND_SOURCES} build_frames.cpp build_outputs.cpp
-                       build_signals.cpp)
+# The helpers of `topomap build` (its console, signals) are not commands: listed by name.
+add_executable(topomap main.cpp ${TOPOMAP_COMMAND_SOURCES} build_frames.cpp build_signals.cpp)
 target_include_directories(topomap PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(topomap PRIVATE topomap_warnings topomap_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib topomap_simulate topomap_polytope topomap_posegraph topomap_mapping)

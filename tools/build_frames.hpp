@@ -1,36 +1,17 @@
 #pragma once
 /// \file
-/// The frame loop of `topomap build`: read each scan, skip and count the ones that cannot be used (not
-/// readable, too large for memory, observed too little), give the others to the odometry and the keyframe
-/// manager, and stop at the next frame when a signal asks.
+/// The console of `topomap build`: the callbacks that turn the builder's progress, skipped frames, events
+/// and messages into the lines the program prints on standard error, and the stop request of a signal
+/// (tools/build_signals.hpp). The frame loop itself is mapping::MapBuilder.
 
-#include <string>
-#include <vector>
+#include <memory>
 
-#include "io/kitti_sequence.hpp"
-#include "mapping/keyframe_manager.hpp"
-#include "mapping/scan_odometry.hpp"
+#include "mapping/build_sequence.hpp"
 
 namespace topomap::tools {
 
-/// What the loop did, for the outputs and the console.
-struct FrameRun {
-  std::vector<std::size_t> frames;    ///< positions in the sequence of the frames processed
-  std::vector<double> times;          ///< their times, seconds
-  io::Poses T_odom;                   ///< their odometry poses
-  std::size_t unreadable = 0;         ///< frames whose scan could not be read (io::IoError)
-  std::size_t out_of_memory = 0;      ///< frames whose reading or odometry ran out of memory
-  std::size_t unobserved = 0;         ///< frames whose scan observed too little (mapping::why_unobserved)
-  std::size_t dropped_nonfinite = 0;  ///< points with NaN or Inf coordinates, over the frames read
-  std::string first_skip;             ///< the first skipped frame and why, for an error message
-  bool interrupted = false;           ///< a signal stopped the loop with frames left
-  double seconds = 0.0;               ///< wall time of the loop
-};
-
-/// Runs frames `first`..`last` (inclusive positions in `sequence`) through `odometry` (frames without a
-/// pose) and `manager`. Skipped frames are named on standard error (the first few; then counted only).
-FrameRun run_frames(const io::KittiSequence& sequence, std::size_t first, std::size_t last,
-                    const mapping::MappingConfig& config, mapping::ScanOdometry& odometry,
-                    mapping::KeyframeManager& manager, bool quiet);
+/// Callbacks for build_sequence. `quiet`: no progress line and no event lines (skips and notes stay).
+/// The returned callbacks share their state (the progress line, the skip count) and may be copied.
+mapping::SequenceCallbacks console_callbacks(bool quiet);
 
 }  // namespace topomap::tools

@@ -1,21 +1,15 @@
-// `topomap build SEQUENCE_DIR --out OUT_DIR`: replays a KITTI-format sequence and builds the map.
+// `topomap build SEQUENCE_DIR --out OUT_DIR`: replays a KITTI-format sequence and builds the map; the
+// work is mapping::build_sequence, the console tools/build_frames.
 #include <CLI/CLI.hpp>
 
-#include <filesystem>
 #include <iostream>
 #include <limits>
-#include <optional>
+#include <nlohmann/json.hpp>
 
-#include "io/kitti_sequence.hpp"
-#include "mapping/config.hpp"
-#include "mapping/keyframe_manager.hpp"
-#include "mapping/scan_odometry.hpp"
+#include "mapping/build_sequence.hpp"
 #include "tools/build_frames.hpp"
-#include "tools/build_outputs.hpp"
 #include "tools/build_signals.hpp"
 #include "tools/command_registry.hpp"
-
-namespace fs = std::filesystem;
 
 namespace topomap::tools {
 namespace {
@@ -41,106 +35,29 @@ CLI::Validator frame_number() {
       "FRAME");
 }
 
-/// The frame range [first, last] the options select; throws std::invalid_argument when it is empty or
-/// outside the sequence, saying how many frames the sequence has.
-std::pair<std::size_t, std::size_t> frame_range(const BuildOptions& opt, const io::KittiSequence& sequence) {
-  const std::size_t n = sequence.size();
-  const std::string has =
-      opt.sequence + " has " + std::to_string(n) + " frames (0.." + std::to_string(n - 1) + ")";
-  if (opt.first >= n) throw std::invalid_argument("--first " + std::to_string(opt.first) + ": " + has);
-  if (opt.last != kUnset && opt.last >= n)
-    throw std::invalid_argument("--last " + std::to_string(opt.last) + ": " + has);
-  const std::size_t last = opt.last == kUnset ? n - 1 : opt.last;
-  if (opt.first > last)
-    throw std::invalid_argument("--first " + std::to_string(opt.first) + " is after --last " +
-                                std::to_string(last) + " (" + has + ")");
-  return {opt.first, last};
-}
-
-/// Why a run that made no polytope failed, with the counts and the first reason.
-std::string nothing_made(const BuildOptions& opt, const FrameRun& run, const mapping::MappingStats& stats,
-                         const std::string& first_event) {
-  std::string why = "no polytope was made from " + opt.sequence + ": " + std::to_string(run.frames.size()) +
-                    " frames used, " + std::to_string(run.unreadable) + " unreadable, " +
-                    std::to_string(run.unobserved) + " observed too little, " +
-                    std::to_string(run.out_of_memory) + " too large for memory; " +
-                    std::to_string(stats.polytope_failures) + " polytope generations failed";
-  if (!first_event.empty())
-    why += "; first: " + first_event;
-  else if (!run.first_skip.empty())
-    why += "; first: " + run.first_skip;
-  return why + ". Nothing was written; the previous outputs in " + opt.out + " are unchanged";
-}
-
 int run(const BuildOptions& opt) {
   install_stop_handlers();  // a signal from here on stops the run at the next check
-  const mapping::MappingConfig config =
-      opt.config.empty() ? mapping::MappingConfig() : mapping::load_config(opt.config);
-  io::SequenceOptions seq_options;
-  seq_options.poses_path = opt.poses;
-  const io::KittiSequence sequence(opt.sequence, seq_options);
-  for (const auto& note : sequence.notes()) std::cerr << "note: " << note << "\n";
-  // With --poses, the sequence's own poses.txt (if any) is the ground truth.
-  std::optional<io::KittiSequence> truth;
-  if (!opt.poses.empty() && fs::exists(fs::path(opt.sequence) / "poses.txt")) truth.emplace(opt.sequence);
-  if (!sequence.has_poses())
-    std::cerr << "note: no poses: odometry from " << config.registration << " registration\n";
-  const auto [first, last] = frame_range(opt, sequence);
-  const BuildOutputs outputs = output_paths(opt.out);
-  prepare_output_folder(outputs);
+  mapping::SequenceBuild request;
+  request.sequence = opt.sequence;
+  request.out = opt.out;
+  request.poses = opt.poses;
+  request.config_path = opt.config;
+  request.first = opt.first;
+  if (opt.last != kUnset) request.last = opt.last;
+  const mapping::SequenceResult result = mapping::build_sequence(request, console_callbacks(opt.quiet));
+  if (!result.written) return kInterruptedExit;  // stopped before the first polytope (already said)
 
-  std::string first_event;
-  mapping::KeyframeManager manager(config, [&](const std::string& line) {
-    if (first_event.empty()) first_event = line;
-    if (!opt.quiet) std::cerr << "\n" << line << "\n";
-  });
-  mapping::ScanOdometry scan_odometry(config);
-  const FrameRun run = run_frames(sequence, first, last, config, scan_odometry, manager, opt.quiet);
-  manager.finish();
-  const mapping::MappingStats& stats = manager.stats();
-  if (run.unreadable + run.unobserved + run.out_of_memory > 0) {
-    std::cerr << "skipped " << run.unreadable + run.unobserved + run.out_of_memory << " of "
-              << last - first + 1 << " frames: " << run.unreadable << " unreadable, " << run.unobserved
-              << " observed too little, " << run.out_of_memory << " too large for memory\n";
-  }
-  mapping::TopoMap& map = manager.map();
-  if (map.polytopes.empty()) {
-    // A map without a single polytope is worth less than the one it would replace.
-    if (run.interrupted) {
-      std::cerr << "interrupted before the first polytope: nothing written, the previous outputs in "
-                << opt.out << " are unchanged\n";
-      return kInterruptedExit;
-    }
-    throw std::runtime_error(nothing_made(opt, run, stats, first_event));
-  }
-  if (run.interrupted)
-    std::cerr << "interrupted: writing the map of the " << run.frames.size() << " frames processed\n";
-
-  map.source = fs::absolute(opt.sequence).string();
-  map.configuration_yaml = mapping::to_yaml(config);
-  write_map_and_trajectories(outputs, map, run, sequence.calibration());
-  nlohmann::json metrics = run_metrics(map, stats, run);
-  bool interrupted = run.interrupted;
-  if (truth && truth->has_poses()) {
-    if (interrupted) {
-      std::cerr << "ground-truth evaluation skipped: interrupted\n";
-    } else if (!add_ground_truth_metrics(metrics, map, *truth, opt.sequence)) {
-      std::cerr << "interrupted: ground-truth evaluation stopped; its figures are left out of metrics.json\n";
-      interrupted = true;
-      metrics["interrupted"] = true;
-    }
-  }
-  write_metrics(outputs, metrics);
-  std::cout << "frames " << run.frames.size() << ", keyframes " << map.keyframes.size() << ", polytopes "
-            << map.polytopes.size() << ", loops " << stats.loops_accepted << ", edges " << map.edges.size()
-            << ", " << run.seconds << " s\n";
+  const nlohmann::json metrics = nlohmann::json::parse(result.metrics_json);
+  std::cout << "frames " << result.frames << ", keyframes " << result.keyframes << ", polytopes "
+            << result.polytopes << ", loops " << result.loops << ", edges " << result.edges << ", "
+            << result.seconds << " s\n";
   for (const char* key :
        {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }
-  std::cout << "wrote " << outputs.map << ", trajectories, config.yaml and metrics.json in " << opt.out
+  std::cout << "wrote " << result.map_path << ", trajectories, config.yaml and metrics.json in " << opt.out
             << "\n";
-  return interrupted ? kInterruptedExit : 0;
+  return result.interrupted ? kInterruptedExit : 0;
 }
 
 const bool registered = register_command(

@@ -1,4 +1,4 @@
-#include "tools/build_outputs.hpp"
+#include "mapping/build_outputs.hpp"
 
 #include <unistd.h>
 
@@ -13,11 +13,10 @@
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
 #include "mapping/map_file.hpp"
-#include "tools/build_signals.hpp"
 
 namespace fs = std::filesystem;
 
-namespace topomap::tools {
+namespace topomap::mapping {
 
 std::vector<std::string> BuildOutputs::all() const {
   std::vector<std::string> out = {map, config, metrics};
@@ -29,7 +28,7 @@ BuildOutputs output_paths(const std::string& folder) {
   const fs::path f(folder);
   BuildOutputs out;
   out.folder = folder;
-  out.map = (f / ("map" + std::string(mapping::kMapFileExtension))).string();
+  out.map = (f / ("map" + std::string(kMapFileExtension))).string();
   out.config = (f / "config.yaml").string();
   out.metrics = (f / "metrics.json").string();
   for (const char* poses : {"odometry", "optimized"})
@@ -59,7 +58,7 @@ void prepare_output_folder(const BuildOutputs& outputs) {
 namespace {
 
 /// Per-frame poses after optimisation: each frame follows the correction of the last keyframe before it.
-io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<std::size_t>& frames,
+io::Poses corrected_frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames,
                                 const io::Poses& T_odom) {
   io::Poses out;
   std::size_t k = 0;
@@ -76,9 +75,9 @@ io::Poses corrected_frame_poses(const mapping::TopoMap& map, const std::vector<s
 
 }  // namespace
 
-void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::TopoMap& map, const FrameRun& run,
+void write_map_and_trajectories(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
                                 const std::optional<io::Calibration>& calibration) {
-  mapping::save_map(outputs.map, map);
+  save_map(outputs.map, map);
   io::write_file_atomically(outputs.config, map.configuration_yaml);
   const io::Poses optimised = corrected_frame_poses(map, run.frames, run.T_odom);
   const io::Poses* poses[] = {&run.T_odom, &optimised};
@@ -91,8 +90,7 @@ void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::Topo
   }
 }
 
-nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingStats& stats,
-                           const FrameRun& run) {
+nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run) {
   nlohmann::json metrics;
   metrics["frames"] = run.frames.size();
   metrics["keyframes"] = map.keyframes.size();
@@ -122,25 +120,24 @@ nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingSt
   return metrics;
 }
 
-bool add_ground_truth_metrics(nlohmann::json& metrics, const mapping::TopoMap& map,
-                              const io::KittiSequence& truth, const std::string& sequence_dir) {
+bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const io::KittiSequence& truth,
+                              const std::string& sequence_dir, const StopRequested& stop) {
+  const auto stop_requested = [&stop] { return stop && stop(); };
   const io::Poses& gt = truth.lidar_poses();
-  metrics["ate_odometry_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::odometry);
-  metrics["ate_optimized_m"] = mapping::ate_rmse(map, gt, mapping::PoseSet::optimised);
+  metrics["ate_odometry_m"] = ate_rmse(map, gt, PoseSet::odometry);
+  metrics["ate_optimized_m"] = ate_rmse(map, gt, PoseSet::optimised);
   const fs::path surface_path = fs::path(sequence_dir) / "world_surface.ply";
   if (!fs::exists(surface_path)) return true;
   if (stop_requested()) return false;
   const std::vector<Eigen::Vector3d> surface = io::read_cloud(surface_path.string()).points;
   constexpr double kDepth = 0.1;  // metres, as the issue defines the metric
-  const mapping::StopRequested stop = [] { return stop_requested(); };
   // Each count is abandoned at the next polytope once a signal came; the figures are then left out.
   if (stop_requested()) return false;
-  const auto before = mapping::points_inside(mapping::placed_by_odometry(map), gt, surface, kDepth, stop);
+  const auto before = points_inside(placed_by_odometry(map), gt, surface, kDepth, stop);
   if (!before || stop_requested()) return false;
-  const auto after = mapping::points_inside(map, gt, surface, kDepth, stop);
+  const auto after = points_inside(map, gt, surface, kDepth, stop);
   if (!after || stop_requested()) return false;
-  const auto true_poses =
-      mapping::points_inside(mapping::placed_by_truth(map, gt), gt, surface, kDepth, stop);
+  const auto true_poses = points_inside(placed_by_truth(map, gt), gt, surface, kDepth, stop);
   if (!true_poses) return false;
   metrics["gt_points_inside_before"] = *before;
   metrics["gt_points_inside_after"] = *after;
@@ -153,4 +150,4 @@ void write_metrics(const BuildOutputs& outputs, const nlohmann::json& metrics) {
   io::write_file_atomically(outputs.metrics, metrics.dump(2) + "\n");
 }
 
-}  // namespace topomap::tools
+}  // namespace topomap::mapping

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The outputs of `topomap build`: their paths, the checks made on them before any frame is read, and
-/// writing them, each atomically (a failure names the file and leaves the previous one byte-identical).
+/// The outputs of `topomap build` (and of build_sequence): their paths, the checks made on them before any
+/// frame is read, and writing them, each atomically (a failure names the file and leaves the previous one
+/// byte-identical). Internal (not installed): it speaks nlohmann::json.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -9,10 +10,10 @@
 #include <vector>
 
 #include "io/kitti_sequence.hpp"
-#include "mapping/keyframe_manager.hpp"
-#include "tools/build_frames.hpp"
+#include "mapping/evaluation.hpp"
+#include "mapping/map_builder.hpp"
 
-namespace topomap::tools {
+namespace topomap::mapping {
 
 /// Every file `topomap build --out FOLDER` writes.
 struct BuildOutputs {
@@ -29,19 +30,18 @@ BuildOutputs output_paths(const std::string& folder);
 void prepare_output_folder(const BuildOutputs& outputs);
 
 /// Writes the map, config.yaml and the four trajectories. Throws (io::IoError naming the file) on failure.
-void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::TopoMap& map, const FrameRun& run,
+void write_map_and_trajectories(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
                                 const std::optional<io::Calibration>& calibration);
 
 /// The counters of a run as metrics.json holds them (docs/formats.md, "metrics.json").
-nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingStats& stats,
-                           const FrameRun& run);
+nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run);
 
 /// Adds the ground-truth figures (ate_*, gt_points_inside_*) for `truth`, reading world_surface.ply from
-/// `sequence_dir` when present. Returns false when a signal stopped it (the figures are then left out).
-bool add_ground_truth_metrics(nlohmann::json& metrics, const mapping::TopoMap& map,
-                              const io::KittiSequence& truth, const std::string& sequence_dir);
+/// `sequence_dir` when present. Returns false when `stop` answered true (the figures are then left out).
+bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const io::KittiSequence& truth,
+                              const std::string& sequence_dir, const StopRequested& stop);
 
 /// Writes metrics.json atomically.
 void write_metrics(const BuildOutputs& outputs, const nlohmann::json& metrics);
 
-}  // namespace topomap::tools
+}  // namespace topomap::mapping

@@ -1,0 +1,109 @@
+#include "mapping/build_sequence.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "mapping/build_outputs.hpp"
+
+namespace fs = std::filesystem;
+
+namespace topomap::mapping {
+
+namespace {
+
+/// The frame range [first, last] of the request; throws std::invalid_argument when it is empty or outside
+/// the sequence, saying how many frames the sequence has (in the program's option names).
+std::pair<std::size_t, std::size_t> frame_range(const SequenceBuild& request,
+                                                const io::KittiSequence& sequence) {
+  const std::size_t n = sequence.size();
+  const std::string has =
+      request.sequence + " has " + std::to_string(n) + " frames (0.." + std::to_string(n - 1) + ")";
+  if (request.first >= n)
+    throw std::invalid_argument("--first " + std::to_string(request.first) + ": " + has);
+  if (request.last && *request.last >= n)
+    throw std::invalid_argument("--last " + std::to_string(*request.last) + ": " + has);
+  const std::size_t last = request.last ? *request.last : n - 1;
+  if (request.first > last)
+    throw std::invalid_argument("--first " + std::to_string(request.first) + " is after --last " +
+                                std::to_string(last) + " (" + has + ")");
+  return {request.first, last};
+}
+
+}  // namespace
+
+SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallbacks& callbacks) {
+  const auto say = [&callbacks](const std::string& text) {
+    if (callbacks.message) callbacks.message(text);
+  };
+  const MappingConfig config = !request.config_path.empty() ? load_config(request.config_path)
+                               : request.config             ? *request.config
+                                                            : MappingConfig();
+  io::SequenceOptions seq_options;
+  seq_options.poses_path = request.poses;
+  const io::KittiSequence sequence(request.sequence, seq_options);
+  for (const auto& note : sequence.notes()) say("note: " + note + "\n");
+  // With `poses`, the sequence's own poses.txt (if any) is the ground truth.
+  std::optional<io::KittiSequence> truth;
+  if (!request.poses.empty() && fs::exists(fs::path(request.sequence) / "poses.txt"))
+    truth.emplace(request.sequence);
+  if (!sequence.has_poses()) say("note: no poses: odometry from " + config.registration + " registration\n");
+  const auto [first, last] = frame_range(request, sequence);
+  const BuildOutputs outputs = output_paths(request.out);
+  prepare_output_folder(outputs);
+
+  MapBuilder builder(config, callbacks.frames);
+  KittiFrameSource source(sequence, first, last);
+  const FrameRun& run = builder.run(source);
+  builder.finish();
+  const MappingStats& stats = builder.stats();
+  if (run.unreadable + run.unobserved + run.out_of_memory > 0) {
+    say("skipped " + std::to_string(run.unreadable + run.unobserved + run.out_of_memory) + " of " +
+        std::to_string(last - first + 1) + " frames: " + std::to_string(run.unreadable) + " unreadable, " +
+        std::to_string(run.unobserved) + " observed too little, " + std::to_string(run.out_of_memory) +
+        " too large for memory\n");
+  }
+  TopoMap& map = builder.map();
+  SequenceResult result;
+  result.interrupted = run.interrupted;
+  if (map.polytopes.empty()) {
+    // A map without a single polytope is worth less than the one it would replace.
+    if (run.interrupted) {
+      say("interrupted before the first polytope: nothing written, the previous outputs in " + request.out +
+          " are unchanged\n");
+      return result;
+    }
+    throw std::runtime_error(builder.why_no_polytope(request.sequence) +
+                             ". Nothing was written; the previous outputs in " + request.out +
+                             " are unchanged");
+  }
+  if (run.interrupted)
+    say("interrupted: writing the map of the " + std::to_string(run.frames.size()) + " frames processed\n");
+
+  map.source = fs::absolute(request.sequence).string();
+  map.configuration_yaml = to_yaml(config);
+  write_map_and_trajectories(outputs, map, run, sequence.calibration());
+  nlohmann::json metrics = run_metrics(map, stats, run);
+  if (truth && truth->has_poses()) {
+    const StopRequested stop = [&builder] { return builder.stop_requested(); };
+    if (result.interrupted) {
+      say("ground-truth evaluation skipped: interrupted\n");
+    } else if (!add_ground_truth_metrics(metrics, map, *truth, request.sequence, stop)) {
+      say("interrupted: ground-truth evaluation stopped; its figures are left out of metrics.json\n");
+      result.interrupted = true;
+      metrics["interrupted"] = true;
+    }
+  }
+  write_metrics(outputs, metrics);
+  result.written = true;
+  result.map_path = outputs.map;
+  result.metrics_json = metrics.dump(2) + "\n";
+  result.frames = run.frames.size();
+  result.keyframes = map.keyframes.size();
+  result.polytopes = map.polytopes.size();
+  result.loops = stats.loops_accepted;
+  result.edges = map.edges.size();
+  result.seconds = run.seconds;
+  return result;
+}
+
+}  // namespace topomap::mapping

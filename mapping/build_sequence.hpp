@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// `topomap build` as one call: open a KITTI-format sequence, check the output folder, run every frame
+/// through a MapBuilder, and write the map, the trajectories (odometry and optimised, KITTI and TUM),
+/// config.yaml and metrics.json (with the ground-truth figures when the sequence has them), each
+/// atomically. The program and the Python module `topomap.build` are thin layers over it.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "mapping/config.hpp"
+#include "mapping/map_builder.hpp"
+
+namespace topomap::mapping {
+
+/// What to build and where.
+struct SequenceBuild {
+  std::string sequence;     ///< KITTI-format folder (velodyne/, poses.txt, calib.txt, times.txt)
+  std::string out;          ///< output folder (created)
+  std::string poses;        ///< KITTI poses file to use as odometry; the folder's poses.txt is then the truth
+  std::string config_path;  ///< YAML configuration; empty: `config` (or the defaults)
+  std::optional<MappingConfig> config;
+  std::size_t first = 0;            ///< first frame, position in the sequence
+  std::optional<std::size_t> last;  ///< last frame, inclusive; default the sequence's last
+};
+
+/// The callbacks of the frame loop, plus `message`: the text `topomap build` prints on standard error
+/// (notes, the summary of skipped frames, interruptions), lines ending in '\n'. May be empty.
+struct SequenceCallbacks {
+  BuildCallbacks frames;
+  std::function<void(const std::string&)> message;
+};
+
+/// What was done.
+struct SequenceResult {
+  bool written = false;      ///< false only when stopped before the first polytope: nothing written
+  bool interrupted = false;  ///< stopped (frames left, or during the ground-truth evaluation)
+  std::string map_path;      ///< OUT/map.topomap
+  std::string metrics_json;  ///< the content of metrics.json (docs/formats.md), empty when not written
+  std::size_t frames = 0, keyframes = 0, polytopes = 0, loops = 0, edges = 0;
+  double seconds = 0.0;  ///< wall time of the frame loop
+};
+
+/// Throws io::IoError for an unreadable sequence or configuration (naming file and line),
+/// std::invalid_argument for a frame range or an output folder that cannot be used (before any frame is
+/// read), std::runtime_error when no polytope was made (counts and the first reason; nothing written, the
+/// previous outputs unchanged), io::IoError naming the file when an output cannot be written.
+SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallbacks& callbacks = {});
+
+}  // namespace topomap::mapping
