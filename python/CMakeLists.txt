@@ -1,4 +1,5 @@
-# The Python module `topomap` (pybind11): polytopes from NumPy arrays, map files and their queries.
+# The Python module `topomap` (pybind11): polytopes from NumPy arrays, map files and their queries, and
+# the map building pipeline (topomap.build).
 # Built into ${CMAKE_BINARY_DIR}/python/topomap/ (a package: __init__.py and the compiled _topomap), so that
 # PYTHONPATH=${CMAKE_BINARY_DIR}/python imports it from the build tree; installed into
 # ${CMAKE_INSTALL_PREFIX}/${TOPOMAP_PYTHON_INSTALL_DIR}/topomap.
@@ -27,7 +28,7 @@ set_target_properties(topomap_io topomap_polytope topomap_posegraph topomap_mapp
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/topomap)
 pybind11_add_module(topomap_python MODULE module.cpp errors.cpp arrays.cpp polytope_binding.cpp
-                    map_binding.cpp)
+                    map_binding.cpp build_binding.cpp)
 set_target_properties(topomap_python PROPERTIES OUTPUT_NAME _topomap LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(topomap_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(topomap_python SYSTEM PRIVATE ${Python3_NumPy_INCLUDE_DIRS})

@@ -20,6 +20,8 @@ void register_errors(py::module_& m);
 void bind_polytope(py::module_& m);
 /// topomap.Map, topomap.MapPolytope and topomap.Path.
 void bind_map(py::module_& m);
+/// topomap.build(): the pipeline of `topomap build` (mapping::build_sequence).
+void bind_build(py::module_& m);
 
 /// The points of an (N, 3) float64 array (any strides), copied once into the vector generate() takes.
 /// Throws std::invalid_argument naming `name` for another dtype, shape or a non-array.

@@ -7,4 +7,5 @@ PYBIND11_MODULE(_topomap, m) {
   topomap::python::register_errors(m);
   topomap::python::bind_polytope(m);
   topomap::python::bind_map(m);
+  topomap::python::bind_build(m);
 }
