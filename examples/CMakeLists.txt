@@ -14,3 +14,6 @@ target_link_libraries(polytope_from_cloud PRIVATE topomap::polytope topomap::io)
 
 add_executable(map_path_query map_path_query.cpp)
 target_link_libraries(map_path_query PRIVATE topomap::mapping)
+
+add_executable(build_map_and_query build_map_and_query.cpp)
+target_link_libraries(build_map_and_query PRIVATE topomap::mapping)

@@ -3,7 +3,8 @@
 #   1. `cmake --install BUILD_DIR` into a temporary prefix;
 #   2. every installed public header compiles on its own against that prefix (nothing internal is missing);
 #   3. examples/ is configured as a separate project with find_package(topomap CONFIG REQUIRED), built,
-#      and both examples run: a polytope from a simulated scan, a path query on a map built from it.
+#      and the examples run: a polytope from a simulated scan, a path query on a map built from it by the
+#      program, and a map built through the library (MapBuilder, with a progress callback) then queried.
 # Usage: tools/test_package.sh [BUILD_DIR]   (default build/)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -47,12 +48,20 @@ goal=$(awk 'NR == 41 { print $2, $3, $4 }' "$work/map/trajectory_optimized_tum.t
 # shellcheck disable=SC2086
 "$work/examples/map_path_query" "$work/map/map.topomap" 0 0 0 $goal >"$work/path.txt"
 grep -q '^path of ' "$work/path.txt" || { cat "$work/path.txt" >&2; exit 1; }
+# The same sequence through the API: progress lines, then a path from the first keyframe to the last.
+"$work/examples/build_map_and_query" "$work/sequence" >"$work/api.txt" ||
+  { echo "test_package: build_map_and_query failed:" >&2; cat "$work/api.txt" >&2; exit 1; }
+grep -q '^progress: frame 80 of 80, ' "$work/api.txt" && grep -q '^path of ' "$work/api.txt" ||
+  { echo "test_package: build_map_and_query printed no final progress or no path:" >&2; cat "$work/api.txt" >&2; exit 1; }
 # The installed Python module, when this build made one (TOPOMAP_BUILD_PYTHON), loads the installed map.
 python_dir="$prefix/lib/python3/dist-packages"
 if [ -d "$python_dir/topomap" ]; then
   PYTHONPATH="$python_dir" /usr/bin/python3 -c "import sys, topomap; m = topomap.Map.load(sys.argv[1]);
-assert m.info()['polytopes'] > 0, m.info()" "$work/map/map.topomap"
-  echo "test_package: the installed Python module imports from $python_dir and loads the map"
+assert m.info()['polytopes'] > 0, m.info()
+metrics = topomap.build(sys.argv[2], sys.argv[3], poses=sys.argv[2] + '/poses_odometry.txt')
+assert metrics['polytopes'] == m.info()['polytopes'], (metrics, m.info())" \
+    "$work/map/map.topomap" "$work/sequence" "$work/python_map"
+  echo "test_package: the installed Python module imports from $python_dir, loads the map and builds it again"
 fi
 echo "test_package: examples built against the installed package; polytope of $planes halfspaces;" \
-  "$(grep '^path of ' "$work/path.txt")"
+  "$(grep '^path of ' "$work/path.txt"); through the API: $(grep '^path of ' "$work/api.txt")"
