@@ -110,8 +110,9 @@ bool MapBuilder::add_frame(const io::Frame& frame) {
   const Outcome outcome =
       process(frame.index, "frame " + std::to_string(frame.index), [&frame] { return frame; });
   run_.seconds += seconds_since(start);
+  ++added_;
   if (outcome == Outcome::used && callbacks_.progress)
-    callbacks_.progress(progress(std::nullopt, run_.frames.size(), false));
+    callbacks_.progress(progress(std::nullopt, added_, false));
   return outcome == Outcome::used;
 }
 

@@ -102,6 +102,7 @@ class MapBuilder {
   KeyframeManager manager_;
   ScanOdometry odometry_;
   FrameRun run_;
+  std::size_t added_ = 0;  ///< frames given to add_frame (used or skipped)
   std::atomic<bool> stop_{false};
   std::mutex source_mutex_;  ///< guards running_ against request_stop from another thread
   FrameSource* running_ = nullptr;
