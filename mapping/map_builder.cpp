@@ -105,10 +105,11 @@ const FrameRun& MapBuilder::run(FrameSource& source) {
   return run_;
 }
 
-bool MapBuilder::add_frame(const io::Frame& frame) {
+bool MapBuilder::add_frame(io::Frame frame) {
   const Clock::time_point start = Clock::now();
+  const std::size_t index = frame.index;
   const Outcome outcome =
-      process(frame.index, "frame " + std::to_string(frame.index), [&frame] { return frame; });
+      process(index, "frame " + std::to_string(index), [&frame] { return std::move(frame); });
   run_.seconds += seconds_since(start);
   ++added_;
   if (outcome == Outcome::used && callbacks_.progress)

@@ -71,7 +71,8 @@ class MapBuilder {
   /// One frame given by the caller (online use): `frame.index` its position (increasing), cloud in the
   /// lidar frame (metres), `T_world_lidar` when known (else the odometry estimates it). Returns false when
   /// it was skipped (observed too little, out of memory; counted in the run). Query map() in between.
-  bool add_frame(const io::Frame& frame);
+  /// Taken by value: std::move a frame that is not needed afterwards (no copy of its cloud).
+  bool add_frame(io::Frame frame);
 
   /// Solves pending loops and brings the overlap edges up to date: call once, after the last frame.
   void finish();

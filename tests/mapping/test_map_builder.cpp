@@ -105,7 +105,7 @@ TEST_F(MapBuilderTest, PushedAndQueuedFramesMakeTheMapOfTheKittiSource) {
   for (std::size_t i = 0; i < sequence.size(); ++i) {
     io::Frame frame = sequence.read(i);
     frame.index = i;
-    EXPECT_TRUE(pushed.add_frame(frame)) << "frame " << i;
+    EXPECT_TRUE(pushed.add_frame(std::move(frame))) << "frame " << i;
     // Between frames the map can be queried: it grows, never shrinks.
     EXPECT_LE(pushed.map().polytopes.size(), from_folder.map().polytopes.size());
   }
@@ -160,8 +160,7 @@ TEST_F(MapBuilderTest, AStopFromAnotherThreadWakesARunWaitingForFrames) {
     builder.run(queue);  // blocks after 3 frames: the queue is neither closed nor given more
     returned = true;
   });
-  while (used < 3 && !returned)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (used < 3 && !returned) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   builder.request_stop();
   runner.join();
   EXPECT_TRUE(returned);
