@@ -69,10 +69,14 @@ Poses read_kitti_poses(const std::string& path) {
   return poses;
 }
 
-void write_kitti_poses(const std::string& path, const Poses& poses) {
+std::string kitti_poses_text(const Poses& poses) {
   std::ostringstream out;
   for (const auto& T : poses) out << format_3x4(T.matrix().topRows<3>()) << '\n';
-  write_file_atomically(path, out.str());
+  return out.str();
+}
+
+void write_kitti_poses(const std::string& path, const Poses& poses) {
+  write_file_atomically(path, kitti_poses_text(poses));
 }
 
 Calibration read_kitti_calib(const std::string& path) {

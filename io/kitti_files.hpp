@@ -17,7 +17,9 @@ using Poses = std::vector<Eigen::Isometry3d>;
 /// rotation (orthonormal within 1e-4, det +1), or a translation beyond 1e7 m (10,000 km).
 Poses read_kitti_poses(const std::string& path);
 
-/// Writes poses in the same format, one line each, 9 significant digits or more.
+/// The poses in the same format, one line each, 9 significant digits or more.
+std::string kitti_poses_text(const Poses& poses);
+/// Writes kitti_poses_text atomically; throws IoError naming the file.
 void write_kitti_poses(const std::string& path, const Poses& poses);
 
 /// KITTI calib.txt: camera projections P0..P3 (3x4) and Tr (velodyne to cam0, T_cam0_velo).

@@ -1,5 +1,7 @@
 #include "io/trajectory_file.hpp"
 
+#include <stdexcept>
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -10,10 +12,10 @@
 
 namespace topomap::io {
 
-void write_tum_trajectory(const std::string& path, const std::vector<double>& times, const Poses& poses) {
+std::string tum_trajectory_text(const std::vector<double>& times, const Poses& poses) {
   if (times.size() != poses.size()) {
-    throw IoError(path, "cannot write: " + std::to_string(poses.size()) + " poses but " +
-                            std::to_string(times.size()) + " timestamps");
+    throw std::invalid_argument("TUM trajectory: " + std::to_string(poses.size()) + " poses but " +
+                                std::to_string(times.size()) + " timestamps");
   }
   std::ostringstream out;
   char buf[256];
@@ -24,7 +26,15 @@ void write_tum_trajectory(const std::string& path, const std::vector<double>& ti
                   t.z(), q.x(), q.y(), q.z(), q.w());
     out << buf;
   }
-  write_file_atomically(path, out.str());
+  return out.str();
+}
+
+void write_tum_trajectory(const std::string& path, const std::vector<double>& times, const Poses& poses) {
+  if (times.size() != poses.size()) {
+    throw IoError(path, "cannot write: " + std::to_string(poses.size()) + " poses but " +
+                            std::to_string(times.size()) + " timestamps");
+  }
+  write_file_atomically(path, tum_trajectory_text(times, poses));
 }
 
 Poses read_tum_trajectory(const std::string& path, std::vector<double>* times) {

@@ -13,6 +13,7 @@
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
 #include "mapping/map_file.hpp"
+#include "mapping/union_volume.hpp"
 
 namespace fs = std::filesystem;
 
@@ -75,19 +76,22 @@ io::Poses corrected_frame_poses(const TopoMap& map, const std::vector<std::size_
 
 }  // namespace
 
-void write_map_and_trajectories(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
-                                const std::optional<io::Calibration>& calibration) {
-  save_map(outputs.map, map);
-  io::write_file_atomically(outputs.config, map.configuration_yaml);
+void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
+                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics) {
+  std::vector<io::FileContents> files{{outputs.map, encode_map(map)},
+                                      {outputs.config, map.configuration_yaml}};
   const io::Poses optimised = corrected_frame_poses(map, run.frames, run.T_odom);
   const io::Poses* poses[] = {&run.T_odom, &optimised};
   for (std::size_t k = 0; k < 2; ++k) {
     // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
-    io::write_kitti_poses(
-        outputs.trajectories[2 * k],
-        calibration ? io::lidar_to_camera_poses(*poses[k], calibration->T_cam0_velo) : *poses[k]);
-    io::write_tum_trajectory(outputs.trajectories[2 * k + 1], run.times, *poses[k]);
+    files.push_back(
+        {outputs.trajectories[2 * k],
+         io::kitti_poses_text(calibration ? io::lidar_to_camera_poses(*poses[k], calibration->T_cam0_velo)
+                                          : *poses[k])});
+    files.push_back({outputs.trajectories[2 * k + 1], io::tum_trajectory_text(run.times, *poses[k])});
   }
+  files.push_back({outputs.metrics, metrics.dump(2) + "\n"});
+  io::write_files_atomically(files);
 }
 
 nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run) {
@@ -117,6 +121,7 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
   double volume = 0.0;
   for (const auto& p : map.polytopes) volume += p.volume_m3;
   metrics["total_volume_m3"] = volume;
+  metrics["union_volume_m3"] = union_volume(map.polytopes).volume_m3;  // overlaps counted once
   return metrics;
 }
 
@@ -144,10 +149,6 @@ bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const
   metrics["gt_points_inside_true_poses"] = *true_poses;
   metrics["gt_surface_points"] = surface.size();
   return true;
-}
-
-void write_metrics(const BuildOutputs& outputs, const nlohmann::json& metrics) {
-  io::write_file_atomically(outputs.metrics, metrics.dump(2) + "\n");
 }
 
 }  // namespace topomap::mapping

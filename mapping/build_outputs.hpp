@@ -29,10 +29,6 @@ BuildOutputs output_paths(const std::string& folder);
 /// long run). Throws std::invalid_argument naming the path.
 void prepare_output_folder(const BuildOutputs& outputs);
 
-/// Writes the map, config.yaml and the four trajectories. Throws (io::IoError naming the file) on failure.
-void write_map_and_trajectories(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
-                                const std::optional<io::Calibration>& calibration);
-
 /// The counters of a run as metrics.json holds them (docs/formats.md, "metrics.json").
 nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run);
 
@@ -41,7 +37,11 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
 bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const io::KittiSequence& truth,
                               const std::string& sequence_dir, const StopRequested& stop);
 
-/// Writes metrics.json atomically.
-void write_metrics(const BuildOutputs& outputs, const nlohmann::json& metrics);
+/// Writes the map, config.yaml, the four trajectories and metrics.json as one group
+/// (io::write_files_atomically): all of them are made in memory and flushed to temporaries first, so a
+/// failure changes none of the previous outputs and a signal cannot leave the new map beside old metrics.
+/// Throws io::IoError naming the file.
+void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
+                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics);
 
 }  // namespace topomap::mapping

@@ -81,7 +81,6 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
 
   map.source = fs::absolute(request.sequence).string();
   map.configuration_yaml = to_yaml(config);
-  write_map_and_trajectories(outputs, map, run, sequence.calibration());
   nlohmann::json metrics = run_metrics(map, stats, run);
   if (truth && truth->has_poses()) {
     const StopRequested stop = [&builder] { return builder.stop_requested(); };
@@ -93,7 +92,8 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
       metrics["interrupted"] = true;
     }
   }
-  write_metrics(outputs, metrics);
+  // Everything is computed before anything is written: the outputs appear together or not at all.
+  write_outputs(outputs, map, run, sequence.calibration(), metrics);
   result.written = true;
   result.map_path = outputs.map;
   result.metrics_json = metrics.dump(2) + "\n";
