@@ -40,15 +40,38 @@ struct MappingConfig {
   double loop_drift_fraction =
       0.02;  ///< plus this fraction of the path driven between the two keyframes
              ///< (odometry drift grows with distance); also widens the matching search
-  double loop_min_match_score = 0.5;     ///< fraction of grid cells the correlative match must overlap
-  int loop_min_keyframe_gap = 30;        ///< skip the most recent keyframes
-  int loop_max_candidates = 3;           ///< nearest candidates verified per keyframe
-  double loop_max_fitness = 0.3;         ///< mean squared correspondence distance accepted, m^2
+  double loop_min_match_score = 0.5;  ///< fraction of grid cells the correlative match must overlap
+  int loop_min_keyframe_gap = 30;     ///< skip the most recent keyframes
+  int loop_max_candidates = 3;        ///< nearest candidates by position per keyframe
+  /// Mean squared correspondence distance accepted, m^2; 0 (the default) leaves it to the inlier gate
+  /// below: the mean of squares counts every far pair and sits near any threshold on a good match.
+  double loop_max_fitness = 0.0;
   double loop_max_correspondence = 2.0;  ///< registration correspondence distance, m
-  std::string loop_loss = "cauchy";      ///< cauchy | huber | none
-  double loop_loss_scale = 1.0;          ///< in whitened error units
-  double loop_reject_chi2 = 100.0;       ///< after the robust solve, loops with chi2 above this (10 sigma)
-                                         ///< are left out and the graph re-solved; 0 keeps every loop
+  /// The gate of a registered loop: of the source points (downsampled), at least loop_min_inlier_ratio
+  /// lie within loop_inlier_distance of a target point after alignment, at an RMSE of those inliers of at
+  /// most loop_max_inlier_rmse.
+  double loop_inlier_distance = 0.5;   ///< m
+  double loop_min_inlier_ratio = 0.3;  ///< fraction
+  double loop_max_inlier_rmse = 0.33;  ///< m
+  int loop_max_verifications = 3;      ///< candidates registered per keyframe, whatever their source
+  /// Of those, at most this many without a descriptor match (an exhaustive x, y, yaw search each, the
+  /// costly kind); 0 verifies descriptor matches only.
+  int loop_max_exhaustive = 1;
+
+  // Place recognition (mapping/scan_context.hpp): candidates by descriptor as well as by position
+  bool loop_descriptor = true;
+  int descriptor_rings = 20;
+  int descriptor_sectors = 60;
+  double descriptor_max_range = 80.0;          ///< m
+  double descriptor_sensor_height = 1.73;      ///< sensor above the ground, m (the KITTI car's)
+  int loop_descriptor_neighbours = 10;         ///< nearest ring keys compared in full per keyframe
+  double loop_descriptor_max_distance = 0.35;  ///< descriptor distance (in [0, 1]) of a match
+  /// Half-width of the translation search around a descriptor match (the same place, so near zero), m.
+  double loop_descriptor_search_xy = 8.0;
+  std::string loop_loss = "cauchy";  ///< cauchy | huber | none
+  double loop_loss_scale = 1.0;      ///< in whitened error units
+  double loop_reject_chi2 = 100.0;   ///< after the robust solve, loops with chi2 above this (10 sigma)
+                                     ///< are left out and the graph re-solved; 0 keeps every loop
 
   // Edge uncertainties (standard deviations) that set the information matrices
   double odometry_sigma_translation = 0.05;  ///< m

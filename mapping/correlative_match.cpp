@@ -114,6 +114,7 @@ CorrelativeResult correlative_match(const std::vector<Eigen::Vector3d>& source,
     best = search(src, grid, coarse ? start : best, coarse ? options.search_xy : 2.0 * cell * 4.0,
                   coarse ? options.search_yaw : 4.0 * cell / 20.0, cell);
     result.source_cells = src.size();
+    if (coarse && best.score < options.min_coarse_score) break;
   }
   result.score = best.score;
   // Replace yaw and x, y of the guess; keep its tilt and z.

@@ -15,6 +15,10 @@ struct CorrelativeOptions {
   double resolution = 0.5;   ///< fine grid cell, metres (the coarse pass uses 4x this)
   double min_height = -1.2;  ///< points with z in [min_height, max_height] (sensor frame) are used:
   double max_height = 3.0;   ///< above the ground, so that the ground does not match everywhere
+  /// The fine pass is skipped (the coarse result returned with its score) when the coarse pass scores
+  /// below this: on 4x coarser cells a true alignment scores higher than on the fine ones, so a pair that
+  /// fails here would fail the fine score too. 0 always runs the fine pass.
+  double min_coarse_score = 0.0;
 };
 
 struct CorrelativeResult {

@@ -10,6 +10,7 @@
 #include "mapping/loop_closure.hpp"
 #include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
+#include "mapping/ring_key_index.hpp"
 #include "mapping/voxel_filter.hpp"
 #include "polytope/observation.hpp"
 #include "posegraph/pose_graph.hpp"
@@ -52,6 +53,7 @@ std::string why_unobserved(const std::vector<Eigen::Vector3d>& scan_local, const
 KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log)
     : config_(config), log_(std::move(log)), graph_(std::make_unique<posegraph::PoseGraph>()) {
   config_.validate();
+  if (config_.loop_descriptor) places_ = std::make_unique<PlaceDatabase>(scan_context_options(config_));
 }
 
 KeyframeManager::~KeyframeManager() = default;
@@ -139,17 +141,26 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
   current_polytope_ = polytope.id;
   has_current_polytope_ = true;
   map_.polytopes.push_back(std::move(polytope));
+  if (places_) {
+    const auto describe_start = Clock::now();
+    places_->add(added.id, added.points_local);
+    stats_.descriptor_seconds += seconds_since(describe_start);
+  }
   if (config_.loop_closure && close_loops(added.id)) solve_and_deform();
 }
 
 bool KeyframeManager::close_loops(KeyframeId current) {
-  bool any = false;
-  for (KeyframeId old : loop_candidates(map_, current, config_)) {
+  const auto gather_start = Clock::now();
+  const std::vector<LoopCandidate> candidates = gather_loop_candidates(map_, places_.get(), current, config_);
+  stats_.descriptor_seconds += seconds_since(gather_start);
+  for (const LoopCandidate& candidate : candidates) {
+    const KeyframeId old = candidate.keyframe;
+    ++(candidate.seed.from_descriptor ? stats_.candidates_seeded : stats_.candidates_exhaustive);
     const auto start = Clock::now();
-    double fitness = 0.0;
+    LoopCheck check;
     std::optional<LoopClosure> loop;
     try {
-      loop = verify_loop(map_, old, current, config_, &fitness);
+      loop = verify_loop(map_, old, current, candidate.seed, config_, &check);
     } catch (const std::bad_alloc&) {
       ++stats_.skipped["loop verification out of memory"];  // a candidate lost, the map unchanged
     }
@@ -163,17 +174,22 @@ bool KeyframeManager::close_loops(KeyframeId current) {
                           loop_loss(config_));
     loops_.emplace_back(old, current);
     ++stats_.loops_accepted;
-    any = true;
+    if (candidate.seed.from_descriptor) ++stats_.loops_from_descriptor;
+    if (candidate.seed.from_descriptor && !candidate.by_position) ++stats_.loops_descriptor_only;
     if (log_) {
       std::ostringstream msg;
       msg << "loop: keyframe " << current << " -> " << old << " (frames "
-          << map_.keyframes[current].frame_index << " -> " << map_.keyframes[old].frame_index << "), fitness "
-          << fitness << " m^2";
+          << map_.keyframes[current].frame_index << " -> " << map_.keyframes[old].frame_index << "), "
+          << (candidate.seed.from_descriptor
+                  ? "descriptor distance " + std::to_string(candidate.seed.descriptor_distance) +
+                        (candidate.by_position ? "" : " (descriptor only)")
+                  : std::string("by position"))
+          << ", inliers " << check.inlier_ratio << " at RMSE " << check.inlier_rmse << " m";
       log_(msg.str());
     }
-    break;  // one verified loop per keyframe is enough to pull the graph in
+    return true;  // one verified loop per keyframe is enough to pull the graph in
   }
-  return any;
+  return false;
 }
 
 namespace {

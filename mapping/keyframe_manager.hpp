@@ -17,6 +17,10 @@ class PoseGraph;
 }
 
 namespace topomap::mapping {
+class PlaceDatabase;
+}
+
+namespace topomap::mapping {
 
 /// Counters a run reports; every skipped step is counted with its reason.
 struct MappingStats {
@@ -25,6 +29,10 @@ struct MappingStats {
   std::size_t solves = 0;
   std::size_t loops_rejected_by_solve = 0;  ///< accepted loops the last solve left out as outliers
   double solve_seconds = 0.0, polytope_seconds = 0.0, registration_seconds = 0.0;
+  double descriptor_seconds = 0.0;        ///< describing keyframes and retrieving place matches
+  std::size_t loops_from_descriptor = 0;  ///< accepted loops whose candidate came from a descriptor match
+  std::size_t loops_descriptor_only = 0;  ///< of those, candidates outside the position search radius
+  std::size_t candidates_seeded = 0, candidates_exhaustive = 0;  ///< verifications by how they started
   std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
   std::size_t keyframes_unobserved = 0;        ///< keyframes dropped because the scan observed too little
   std::size_t deformation_points_inside = 0;   ///< see ReprojectStats, before repair
@@ -69,6 +77,7 @@ class KeyframeManager {
   std::function<void(const std::string&)> log_;
   TopoMap map_;
   std::unique_ptr<posegraph::PoseGraph> graph_;
+  std::unique_ptr<PlaceDatabase> places_;  ///< keyframe descriptors; null when loop_descriptor is off
   std::vector<std::pair<KeyframeId, KeyframeId>> loops_;
   MappingStats stats_;
   /// T_world_odom: maps odometry poses into the corrected world (identity until the first solve).
