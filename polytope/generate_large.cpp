@@ -1,5 +1,6 @@
 // Large mode (docs/algorithm.md, "Large mode"): FIRI-like enlargement of the paper-mode polytope.
 #include <algorithm>
+#include <limits>
 
 #include "polytope/box.hpp"
 #include "polytope/enlarge.hpp"
@@ -41,16 +42,28 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
   std::vector<int> obstacles;
   for (std::size_t j = 0; j < n_real_; ++j)
     if (star_index_[j] >= 0) obstacles.push_back(static_cast<int>(j));
+  // Each obstacle costs a test against every separating plane, each violator one against every plane: on a
+  // cloud whose points are nearly all obstacles (a densely sampled sphere, where the tangent planes at the
+  // star vertices leave millions of points inside) the enlargement would grow without bound. Beyond this
+  // many obstacles it stops and keeps the best verified polytope so far (the paper result at least).
+  const std::size_t obstacle_budget = std::max<std::size_t>(8 * obstacles.size(), 100000);
   for (int iteration = 0; iteration < options.large_iterations; ++iteration) {
     const Ellipsoid ellipsoid = inertia_ellipsoid(current, vertices_local_, faces);
     Planes planes;
+    bool over_budget = false;
     for (int round = 0; round < 32; ++round) {
       planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
       for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
-      find_violators(planes, nullptr, local_, n_real_, options.verify_tolerance, violators_);
+      // Finding one violator past the budget is enough to know the round is over it.
+      const std::size_t room_left = obstacle_budget - std::min(obstacle_budget, obstacles.size());
+      find_violators(planes, nullptr, local_, n_real_, options.verify_tolerance, violators_,
+                     std::numeric_limits<double>::infinity(), room_left + 1);
       if (violators_.empty()) break;
+      over_budget = obstacles.size() + violators_.size() > obstacle_budget;
+      if (over_budget) break;
       obstacles.insert(obstacles.end(), violators_.begin(), violators_.end());
     }
+    if (over_budget) break;  // planes has points inside: not a candidate
     current = reduce_verify_repair(planes, options, out);
     faces = faces_local_;
     const double volume = volume_and_faces(current, vertices_local_, faces);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "polytope/box.hpp"
+#include "polytope/direction_cells.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/seeded_hull.hpp"
@@ -16,6 +17,26 @@ namespace topomap::polytope {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+
+/// Indices of the points of local[0, n_real) nearest to the origin in each cube-map direction cell
+/// (g x g per face), ascending, followed by n_real .. local.size()-1 (the box points, all kept).
+void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_real, int g,
+                      std::vector<int>& nearest, std::vector<int>& kept) {
+  std::vector<double> squared(static_cast<std::size_t>(6 * g * g), std::numeric_limits<double>::infinity());
+  nearest.assign(squared.size(), -1);
+  for (std::size_t i = 0; i < n_real; ++i) {  // no point is at the origin: crop refused that
+    const int c = cube_cell(local[i], g);
+    const double d = local[i].squaredNorm();
+    const bool nearer = d < squared[c];  // selects, not branches: the comparison is unpredictable
+    squared[c] = nearer ? d : squared[c];
+    nearest[c] = nearer ? static_cast<int>(i) : nearest[c];
+  }
+  kept.clear();
+  for (int i : nearest)
+    if (i >= 0) kept.push_back(i);
+  std::sort(kept.begin(), kept.end());
+  for (std::size_t i = n_real; i < local.size(); ++i) kept.push_back(static_cast<int>(i));
+}
 }  // namespace
 
 void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
@@ -63,7 +84,13 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   if (!(out.radius > 0.5 * farthest))
     throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
   const auto flip_start = Clock::now();
-  sphere_flip(local_, out.radius, flipped_);
+  const bool dense = n_real_ > kDenseCloudPoints;
+  if (dense) {
+    nearest_per_cell(local_, n_real_, kDenseCells, cell_nearest_, hull_input_);
+    selected_.resize(hull_input_.size());
+    for (std::size_t k = 0; k < hull_input_.size(); ++k) selected_[k] = local_[hull_input_[k]];
+  }
+  sphere_flip(dense ? selected_ : local_, out.radius, flipped_);
   out.timings.flip_ms = std::chrono::duration<double, std::milli>(Clock::now() - flip_start).count();
   triangles_.clear();
   bool ok = false;
@@ -82,6 +109,7 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   out.star_triangles.clear();
   for (auto triangle : triangles_) {
     for (int& v : triangle) {
+      if (dense) v = hull_input_[v];  // back to an index into local_
       if (star_index_[v] < 0) {
         star_index_[v] = static_cast<int>(star_local_.size());
         star_local_.push_back(local_[v]);
@@ -91,7 +119,7 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
     }
     out.star_triangles.push_back(triangle);
   }
-  out.counts.flipped_points = local_.size();
+  out.counts.flipped_points = flipped_.size();
   out.counts.star_vertices = star_local_.size();
 }
 

@@ -12,6 +12,16 @@
 
 namespace topomap::polytope {
 
+/// Dense clouds: above this many points in the box, the star polytope is built from the nearest point in
+/// each direction cell (a cube map of kDenseCells x kDenseCells cells per face, 2.8 degrees at a face's
+/// centre) instead of from every point. The hull of the flipped points costs far more per point than any
+/// other stage, and on a dense cloud most points are its vertices (every point of a sampled sphere, 1.8
+/// million of a 5-million-point room), so no filter that keeps every vertex could make it cheap. The
+/// guarantee does not rest on the star polytope: the verification checks every point of the box against
+/// the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense clouds").
+constexpr std::size_t kDenseCloudPoints = 400000;
+constexpr int kDenseCells = 32;
+
 class PolytopeGenerator {
  public:
   Polytope run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
@@ -31,9 +41,12 @@ class PolytopeGenerator {
   /// Fills A, b, vertices, faces, volume and depths in the input frame.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 
-  std::vector<Eigen::Vector3d> local_;  ///< cropped points then box points, query frame
-  std::vector<PointRef> refs_;          ///< what each entry of local_ is
-  std::size_t n_real_ = 0;              ///< local_[0, n_real_) are input points
+  std::vector<Eigen::Vector3d> local_;     ///< cropped points then box points, query frame
+  std::vector<PointRef> refs_;             ///< what each entry of local_ is
+  std::size_t n_real_ = 0;                 ///< local_[0, n_real_) are input points
+  std::vector<int> cell_nearest_;          ///< dense clouds: per direction cell, its nearest point
+  std::vector<int> hull_input_;            ///< dense clouds: the indices into local_ that are flipped
+  std::vector<Eigen::Vector3d> selected_;  ///< dense clouds: local_ at hull_input_
   std::vector<Eigen::Vector3d> flipped_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;

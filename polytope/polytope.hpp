@@ -122,6 +122,11 @@ struct Polytope {
 
   /// True when a.x <= b + tolerance for every plane.
   bool contains(const Eigen::Vector3d& x, double tolerance = 0.0) const;
+  /// How many finite points are strictly inside: a.x < b - tolerance (metres) for every plane. Independent
+  /// of generate()'s verification; about one plane test per point outside (the plane that last had a point
+  /// in the same direction from interior_point on or beyond it is tried first), every plane for a point
+  /// inside.
+  std::size_t count_strictly_inside(const std::vector<Eigen::Vector3d>& points, double tolerance) const;
   double volume() const { return volume_m3; }
   std::size_t plane_count() const { return static_cast<std::size_t>(b.size()); }
   /// Position of a point reference: the input array or box_points.

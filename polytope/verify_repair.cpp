@@ -3,6 +3,7 @@
 #include "polytope/direction_cells.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace topomap::polytope {
@@ -62,7 +63,7 @@ int exit_plane(const Planes& planes, const std::vector<std::vector<int>>& neighb
 
 void find_violators(const Planes& planes, const std::vector<std::vector<int>>* faces,
                     const std::vector<Eigen::Vector3d>& points_local, std::size_t count, double tolerance,
-                    std::vector<int>& violators, double bounding_radius) {
+                    std::vector<int>& violators, double bounding_radius, std::size_t max_violators) {
   violators.clear();
   const int m = static_cast<int>(planes.size());
   if (m == 0) {
@@ -73,8 +74,11 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
   const std::vector<std::vector<int>> neighbours =
       walk ? plane_neighbours(*faces) : std::vector<std::vector<int>>{};
   // Points in similar directions from the query are usually cut off by the same plane: remember it per cell.
-  constexpr int kCells = 4;
-  int cached[6 * kCells * kCells] = {};
+  // About as many cells as planes, so that a cell's remembered plane is its points' exit plane or next to it
+  // (a 3000-plane polytope of a sampled sphere: 96 cells cost 5 s over 5 million points, a walk for each).
+  const int cells = std::clamp(static_cast<int>(std::sqrt(m / 6.0)), 4, 128);
+  thread_local std::vector<int> cached;
+  cached.assign(static_cast<std::size_t>(6 * cells * cells), 0);
   // Only points within the bounding ball can be inside; collected without a branch, which would mispredict.
   const double far_squared = bounding_radius * bounding_radius;
   thread_local std::vector<int> near;
@@ -84,10 +88,10 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
     near[n_near] = static_cast<int>(j);
     n_near += static_cast<std::size_t>(points_local[j].squaredNorm() <= far_squared);
   }
-  for (std::size_t k = 0; k < n_near; ++k) {
+  for (std::size_t k = 0; k < n_near && violators.size() < max_violators; ++k) {
     const int j = near[k];
     const Eigen::Vector3d& p = points_local[j];
-    const int cell = cube_cell(p, kCells);
+    const int cell = cube_cell(p, cells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
     if (walk) {
       const int exit = exit_plane(planes, neighbours, p, cached[cell]);

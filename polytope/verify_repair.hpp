@@ -15,11 +15,12 @@ namespace topomap::polytope {
 /// the redundancy removal) the plane a point's direction leaves through is found by greedy ascent over
 /// planes sharing a vertex, so many planes cost no full scan; `faces` may be null. A point farther than
 /// `bounding_radius` (metres; the polytope lies in the ball of that radius about the query) is outside
-/// without a test.
+/// without a test. Stops once `max_violators` are found (each costs a test against every plane).
 void find_violators(const Planes& planes, const std::vector<std::vector<int>>* faces,
                     const std::vector<Eigen::Vector3d>& points_local, std::size_t count, double tolerance,
                     std::vector<int>& violators,
-                    double bounding_radius = std::numeric_limits<double>::infinity());
+                    double bounding_radius = std::numeric_limits<double>::infinity(),
+                    std::size_t max_violators = std::numeric_limits<std::size_t>::max());
 
 /// Adds, for each violator not yet cut off, a plane through it: the nearest plane shifted onto the point
 /// when that keeps the query at least `margin` inside, else the plane normal to the ray from the query.

@@ -46,10 +46,7 @@ struct Options {
 
 /// Input points strictly inside (every plane has a.p < b - 1e-9): the guarantee says none.
 std::size_t points_inside(const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points) {
-  std::size_t inside = 0;
-  for (const auto& x : points)
-    if (x.allFinite() && ((p.A * x - p.b).array() < -1e-9).all()) ++inside;
-  return inside;
+  return p.count_strictly_inside(points, 1e-9);  // one test per point outside, not one per plane
 }
 
 /// ASCII PLY of the polytope's faces (polygons), input frame, for viewing. Written atomically: a failure

@@ -2,7 +2,10 @@
 // scans of ../shared/data/kitti/scans_6frames: volume, planes, points inside, repairs and the median
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
+//                  [--cloud FILE] [--hull quickhull|qhull]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
+// --cloud runs one cloud file instead (default box, query at the origin) and prints its stage timings.
+// --hull runs only that hull backend (default: both, one row each).
 #include <time.h>
 
 #include <algorithm>
@@ -56,14 +59,14 @@ std::vector<Scene> load_scenes(const std::string& shared, bool ground) {
   return scenes;
 }
 
+/// Points strictly inside every plane (1e-9 m), counted independently of generate()'s verification.
 std::size_t points_inside(const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points) {
-  std::size_t n = 0;
-  for (const auto& x : points) n += ((p.A * x - p.b).array() < -1e-9).all() ? 1 : 0;
-  return n;
+  return p.count_strictly_inside(points, 1e-9);
 }
 
-void run(const Scene& scene, poly::Options options, int repeat) {
-  for (poly::HullBackend backend : {poly::HullBackend::quickhull, poly::HullBackend::qhull}) {
+void run(const Scene& scene, poly::Options options, int repeat,
+         const std::vector<poly::HullBackend>& backends) {
+  for (poly::HullBackend backend : backends) {
     options.box = scene.box;
     options.hull = backend;
     std::vector<double> wall, cpu;
@@ -81,6 +84,13 @@ void run(const Scene& scene, poly::Options options, int repeat) {
                 backend == poly::HullBackend::qhull ? "qhull" : "quickhull", result.volume(),
                 result.plane_count(), result.counts.star_vertices, points_inside(result, scene.points),
                 result.counts.repaired_violations, median(wall), median(cpu));
+    const poly::Timings& t = result.timings;
+    if (scene.name.rfind("file ", 0) == 0)
+      std::printf(
+          "stages ms (last run): crop %.1f, flip %.1f, hull %.1f, convexify %.1f, verify_repair %.1f, "
+          "enlarge %.1f, finish %.1f, total %.1f; flipped points %zu\n",
+          t.crop_ms, t.flip_ms, t.hull_ms, t.convexify_ms, t.verify_ms, t.enlarge_ms, t.redundancy_ms,
+          t.total_ms, result.counts.flipped_points);
   }
 }
 
@@ -91,16 +101,26 @@ int main(int argc, char** argv) {
   std::string shared = TOPOMAP_SHARED_DIR;
   poly::Options options;
   bool ground = false;
+  std::string cloud;
+  std::vector<poly::HullBackend> backends{poly::HullBackend::quickhull, poly::HullBackend::qhull};
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--ground")) ground = true;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
+    if (!std::strcmp(argv[i], "--cloud")) cloud = argv[i + 1];
+    if (!std::strcmp(argv[i], "--hull"))
+      backends = {std::strcmp(argv[i + 1], "qhull") ? poly::HullBackend::quickhull
+                                                    : poly::HullBackend::qhull};
     if (!std::strcmp(argv[i], "--mode"))
       options.mode = std::strcmp(argv[i + 1], "large") ? poly::Mode::paper : poly::Mode::large;
   }
-  const std::vector<Scene> scenes = load_scenes(shared, ground);
+  std::vector<Scene> scenes;
+  if (cloud.empty())
+    scenes = load_scenes(shared, ground);
+  else
+    scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, {}});
   std::printf("mode %s, radius factor %.2f, KITTI z in [%.1f, %.1f], %d runs per row, median times\n\n",
               options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor,
               ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
@@ -108,6 +128,6 @@ int main(int argc, char** argv) {
       "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
       "cpu ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const Scene& s : scenes) run(s, options, repeat);
+  for (const Scene& s : scenes) run(s, options, repeat, backends);
   return 0;
 }

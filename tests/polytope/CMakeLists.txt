@@ -13,3 +13,4 @@ topomap_add_test(test_polytope_command SOURCES test_polytope_command.cpp LIBS nl
 add_dependencies(test_polytope_command topomap)  # it runs the program
 topomap_add_test(test_observation SOURCES test_observation.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_polytope)
+topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)

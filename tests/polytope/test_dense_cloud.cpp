@@ -1,0 +1,125 @@
+// Dense clouds (issue 12, "a 5-million-point cloud takes 84 s"): above kDenseCloudPoints points in the box,
+// the star polytope is built from the nearest point per direction cell; every point is still verified.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "guarantees.hpp"
+#include "polytope/pipeline.hpp"
+#include "polytope/polytope.hpp"
+
+namespace topomap::polytope {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// A cube map of kDenseCells^2 cells per face holds at most this many nearest points; the box adds its own.
+constexpr std::size_t kMostHullInputs = 6 * kDenseCells * kDenseCells + 6 * 4 * 4;
+
+std::vector<Eigen::Vector3d> sphere_points(std::size_t n, double radius, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Vector3d> points(n);
+  for (auto& p : points) {
+    const Eigen::Vector3d d(normal(rng), normal(rng), normal(rng));
+    p = radius * d.normalized();
+  }
+  return points;
+}
+
+/// Walls, floor and ceiling of a room centred off the query, uniformly by area, plus pillars near the query
+/// that only some of the directions' nearest points see.
+std::vector<Eigen::Vector3d> room_points(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(n);
+  while (points.size() < n) {
+    const double a = u(rng), b = u(rng);
+    const int face = static_cast<int>(u(rng) * 8.0);
+    if (face == 0) points.emplace_back(-8 + 16 * a, -8 + 16 * b, -2.0);
+    if (face == 1) points.emplace_back(-8 + 16 * a, -8 + 16 * b, 4.0);
+    if (face == 2) points.emplace_back(-8.0, -8 + 16 * a, -2 + 6 * b);
+    if (face == 3) points.emplace_back(8.0, -8 + 16 * a, -2 + 6 * b);
+    if (face == 4) points.emplace_back(-8 + 16 * a, -8.0, -2 + 6 * b);
+    if (face == 5) points.emplace_back(-8 + 16 * a, 8.0, -2 + 6 * b);
+    if (face >= 6) {  // two thin pillars, radius 5 cm, at (3, 1) and (-2, -3)
+      const Eigen::Vector2d c = face == 6 ? Eigen::Vector2d(3.0, 1.0) : Eigen::Vector2d(-2.0, -3.0);
+      points.emplace_back(c.x() + 0.05 * std::cos(2 * kPi * a), c.y() + 0.05 * std::sin(2 * kPi * a),
+                          -2 + 6 * b);
+    }
+  }
+  return points;
+}
+
+std::string describe(const Polytope& p) {
+  return "volume " + std::to_string(p.volume()) + " m^3, " + std::to_string(p.plane_count()) + " planes, " +
+         std::to_string(p.counts.flipped_points) + " flipped, " + std::to_string(p.counts.repair_planes) +
+         " repair planes";
+}
+
+TEST(DenseCloud, SphereOfHalfAMillionPointsIsPointFreeFromTheCellNearestPoints) {
+  const double radius = 8.0;
+  const auto points = sphere_points(kDenseCloudPoints + 50000, radius, 7);
+  for (Mode mode : {Mode::paper, Mode::large}) {
+    Options options;
+    options.mode = mode;
+    const Polytope p = generate(points, Eigen::Vector3d::Zero(), options);
+    const std::string what = describe(p);
+    EXPECT_EQ(points_strictly_inside(p, points), 0u) << what;
+    EXPECT_EQ(p.count_strictly_inside(points, kInsideTolerance), 0u) << what;
+    EXPECT_LE(p.counts.flipped_points, kMostHullInputs) << what;
+    // The polytope of the nearest point per cell is inscribed in the sphere: within 0.5 % of its volume.
+    const double ball = 4.0 / 3.0 * kPi * radius * radius * radius;
+    EXPECT_GE(p.volume(), 0.995 * ball) << what;
+    EXPECT_LE(p.volume(), ball) << what;
+    EXPECT_TRUE(p.contains(Eigen::Vector3d::Zero())) << what;
+  }
+}
+
+TEST(DenseCloud, RoomWithThinPillarsIsPointFreeAndNoSmallerThanFromASparseSubset) {
+  const auto points = room_points(kDenseCloudPoints + 100000, 3);
+  Options options;
+  const Polytope dense = generate(points, Eigen::Vector3d::Zero(), options);
+  const std::string what = describe(dense);
+  EXPECT_EQ(points_strictly_inside(dense, points), 0u) << what;
+  EXPECT_LE(dense.counts.flipped_points, kMostHullInputs) << what;
+  EXPECT_GT(dense.query_depth, 0.0) << what;
+  // Below the threshold every point is flipped: the dense path is reached only above it.
+  const std::vector<Eigen::Vector3d> sparse(points.begin(), points.begin() + 100000);
+  const Polytope all = generate(sparse, Eigen::Vector3d::Zero(), options);
+  EXPECT_EQ(all.counts.flipped_points, sparse.size() + all.box_points.size());
+  EXPECT_EQ(points_strictly_inside(all, sparse), 0u);
+  // Both are bounded by the same room and pillars: the dense result is not a sliver of it.
+  EXPECT_GT(dense.volume(), 0.8 * all.volume()) << what << " against " << describe(all);
+}
+
+TEST(CountStrictlyInside, AgreesWithTheTestOfEveryPlaneOnRandomCases) {
+  for (unsigned seed = 0; seed < 60; ++seed) {
+    const testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    const Polytope p = generate(c.points, c.query, c.options);
+    std::vector<Eigen::Vector3d> probes = c.points;  // the cloud, and points inside: the vertices pulled in
+    for (const auto& v : p.vertices) probes.push_back(p.interior_point + 0.5 * (v - p.interior_point));
+    probes.push_back(p.interior_point);
+    probes.emplace_back(std::nan(""), 0.0, 0.0);
+    for (double tolerance : {0.0, 1e-9, 1e-3}) {
+      // Every plane for every point, in the same arithmetic (a row's dot product: a matrix product sums in
+      // another order, and the cloud's points lie on planes to within its rounding).
+      std::size_t every_plane = 0;
+      for (const auto& x : probes) {
+        bool inside = x.allFinite();
+        for (Eigen::Index k = 0; k < p.A.rows(); ++k)
+          inside = inside && p.A.row(k).dot(x) - p.b[k] < -tolerance;
+        every_plane += inside ? 1 : 0;
+      }
+      EXPECT_GT(every_plane, 0u) << c.shape << " seed " << seed;  // the pulled-in vertices are inside
+      EXPECT_EQ(p.count_strictly_inside(probes, tolerance), every_plane) << c.shape << " seed " << seed;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace topomap::polytope
