@@ -18,6 +18,9 @@ option(TOPOMAP_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(TOPOMAP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(TOPOMAP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TOPOMAP_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+# -march=native: faster on the build machine, but the binaries may not run on another CPU (off for portable
+# builds and packages; docs/benchmarks.md has figures with and without).
+option(TOPOMAP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 # The Python module (python/): on by default when topomap is the top-level project and pybind11, Python 3's
 # development files and NumPy are found (python/find_python.cmake: Debian's /usr/bin/python3 by default).
 # Off in sanitizer and fuzzer trees: a sanitized module cannot be loaded by an unsanitized interpreter.
@@ -34,6 +37,9 @@ target_compile_options(topomap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
                                                   -Wold-style-cast -Woverloaded-virtual)
 target_compile_features(topomap_warnings INTERFACE cxx_std_17)
 
+if(TOPOMAP_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(TOPOMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

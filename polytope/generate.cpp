@@ -127,13 +127,13 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
   out.timings.convexify_ms = elapsed_ms(t);
   Planes kept = reduce_verify_repair(std::move(planes), options, out);
-  out.timings.verify_ms = elapsed_ms(t);
+  out.timings.reduce_verify_repair_ms = elapsed_ms(t);
   if (options.mode == Mode::large) {
     kept = enlarge(kept, query, options, out);
     out.timings.enlarge_ms = elapsed_ms(t);
   }
   finish(kept, query, out);
-  out.timings.redundancy_ms = elapsed_ms(t);
+  out.timings.finish_ms = elapsed_ms(t);
   out.timings.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return out;
 }

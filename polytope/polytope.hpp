@@ -79,10 +79,17 @@ struct PlaneSource {
   Eigen::Vector3d fixed_normal = Eigen::Vector3d::Zero();  ///< for Kind::fixed, input frame, unit
 };
 
-/// Wall-clock time of each stage, milliseconds.
+/// Wall-clock time of each stage of generate(), milliseconds; `topomap polytope --json` prints them as
+/// `stage_ms` under the names without `_ms`.
 struct Timings {
-  double crop_ms = 0, flip_ms = 0, hull_ms = 0, convexify_ms = 0, verify_ms = 0, redundancy_ms = 0,
-         enlarge_ms = 0, total_ms = 0;
+  double crop_ms = 0;  ///< finite points in the box, moved to the query frame; box virtual points
+  double flip_ms = 0;  ///< dense clouds' nearest point per direction cell, then the sphere flip
+  double hull_ms = 0;  ///< hull of the flipped points, star polytope
+  double convexify_ms = 0;
+  double reduce_verify_repair_ms = 0;  ///< redundancy removal, verification against every point, repair
+  double enlarge_ms = 0;               ///< large mode only
+  double finish_ms = 0;                ///< A, b, vertices, faces, volume, Chebyshev ball in the input frame
+  double total_ms = 0;
 };
 
 struct Counts {

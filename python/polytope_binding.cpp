@@ -79,8 +79,8 @@ py::dict timings_of(const poly::Timings& t) {
   d["flip"] = t.flip_ms;
   d["hull"] = t.hull_ms;
   d["convexify"] = t.convexify_ms;
-  d["verify_repair"] = t.verify_ms;
-  d["finish"] = t.redundancy_ms;
+  d["reduce_verify_repair"] = t.reduce_verify_repair_ms;
+  d["finish"] = t.finish_ms;
   d["enlarge"] = t.enlarge_ms;
   d["total"] = t.total_ms;
   return d;

@@ -139,8 +139,9 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
             {"flip", t.flip_ms},
             {"hull", t.hull_ms},
             {"convexify", t.convexify_ms},
-            {"verify_repair", t.verify_ms},
-            {"finish", t.redundancy_ms},
+            {"reduce_verify_repair", t.reduce_verify_repair_ms},
+            {"enlarge", t.enlarge_ms},
+            {"finish", t.finish_ms},
             {"total", t.total_ms}}}};
 }
 

@@ -87,10 +87,10 @@ void run(const Scene& scene, poly::Options options, int repeat,
     const poly::Timings& t = result.timings;
     if (scene.name.rfind("file ", 0) == 0)
       std::printf(
-          "stages ms (last run): crop %.1f, flip %.1f, hull %.1f, convexify %.1f, verify_repair %.1f, "
+          "stages ms (last run): crop %.1f, flip %.1f, hull %.1f, convexify %.1f, reduce_verify_repair %.1f, "
           "enlarge %.1f, finish %.1f, total %.1f; flipped points %zu\n",
-          t.crop_ms, t.flip_ms, t.hull_ms, t.convexify_ms, t.verify_ms, t.enlarge_ms, t.redundancy_ms,
-          t.total_ms, result.counts.flipped_points);
+          t.crop_ms, t.flip_ms, t.hull_ms, t.convexify_ms, t.reduce_verify_repair_ms, t.enlarge_ms,
+          t.finish_ms, t.total_ms, result.counts.flipped_points);
   }
 }
 
