@@ -120,6 +120,7 @@ int run(const BuildOptions& opt) {
   map.configuration_yaml = mapping::to_yaml(config);
   write_map_and_trajectories(outputs, map, run, sequence.calibration());
   nlohmann::json metrics = run_metrics(map, stats, run);
+  metrics["loop_keyframes"] = manager.loops();  // [[old, new], ...]: what `topomap view` draws
   bool interrupted = run.interrupted;
   if (truth && truth->has_poses()) {
     if (interrupted) {
