@@ -18,6 +18,6 @@ function(topomap_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${ARG_PROPERTIES})
 endfunction()
 
-foreach(dir io polytope posegraph mapping simulate tools)
+foreach(dir io polytope posegraph mapping simulate tools viewer)
   add_subdirectory(${dir})
 endforeach()
