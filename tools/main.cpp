@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "tools/command_registry.hpp"
 
@@ -33,6 +34,9 @@ const std::vector<Command>& registered_commands() {
 int main(int argc, char** argv) {
   using topomap::tools::registered_commands;
   CLI::App app{"topomap: deformable topological maps of free space, built directly on lidar point clouds"};
+  // TOPOMAP_VERSION is the project's version (CMakeLists.txt, project(); tools/CMakeLists.txt).
+  app.name("topomap");
+  app.set_version_flag("--version", std::string("topomap ") + TOPOMAP_VERSION, "print the version and exit");
   app.require_subcommand(1, 1);
   std::function<int()> action;
   for (const auto& command : registered_commands()) {
@@ -40,6 +44,11 @@ int main(int argc, char** argv) {
     auto run = std::make_shared<std::function<int()>>();
     *run = command.setup(*sub);
     sub->callback([run, &action] { action = *run; });
+  }
+  if (argc <= 1) {
+    // Nothing asked: what the program can do, rather than an error about a missing subcommand.
+    std::cout << app.help();
+    return 0;
   }
   try {
     app.parse(argc, argv);

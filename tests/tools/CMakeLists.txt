@@ -50,3 +50,9 @@ if(TARGET topomap_mapping)
                    LIBS topomap_io nlohmann_json::nlohmann_json)
   add_dependencies(test_build_signals topomap)
 endif()
+
+# --version, the bare program, and `topomap view` without a browser (tests/viewer/ has the browser).
+if(TARGET topomap_mapping)
+  topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json)
+  add_dependencies(test_cli_basics topomap)
+endif()
