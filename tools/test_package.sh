@@ -39,6 +39,10 @@ cmake --build "$work/examples" >"$work/examples_build.log" || { cat "$work/examp
 "$prefix/bin/topomap" simulate --out "$work/sequence" --frames 80 >/dev/null
 "$prefix/bin/topomap" build "$work/sequence" --poses "$work/sequence/poses_odometry.txt" --out "$work/map" \
   --quiet >/dev/null
+# The installed program carries the viewer (compiled in): its page holds the map's data and three.js.
+"$prefix/bin/topomap" view "$work/map/map.topomap" --out "$work/map.html" >/dev/null
+grep -q 'id="topomap-data"' "$work/map.html" && grep -q 'three' "$work/map.html" ||
+  { echo "test_package: the installed topomap view wrote no complete page" >&2; exit 1; }
 "$work/examples/polytope_from_cloud" "$work/sequence/velodyne/000000.bin" >"$work/polytope.txt"
 planes=$(grep -vc '^#' "$work/polytope.txt")
 [ "$planes" -ge 4 ] || { echo "test_package: polytope_from_cloud printed $planes halfspaces" >&2; exit 1; }
