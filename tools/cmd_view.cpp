@@ -51,7 +51,7 @@ void read_loops(const Options& o, const mp::TopoMap& map, mp::ViewRequest& reque
     request.loops_source = "no metrics.json beside the map: loop closures unknown";
     return;
   }
-  topomap::io::require_regular_file(file, "--metrics");
+  topomap::io::require_regular_file(file, given ? "--metrics" : "metrics.json beside the map");
   std::ifstream in(file, std::ios::binary);
   nlohmann::json metrics;
   try {

@@ -40,6 +40,11 @@ export function showSummary(data) {
     table.append(tr);
   }
   if (!data.loops) table.title = data.loops_source;
+  if (data.configuration_yaml) {
+    const details = element('details');
+    details.append(element('summary', 'build configuration'), element('pre', data.configuration_yaml));
+    table.after(details);
+  }
 }
 
 /** A checkbox per layer; `layers` is [{name, label, colour, object, visible}]. */
