@@ -82,6 +82,7 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   map.source = fs::absolute(request.sequence).string();
   map.configuration_yaml = to_yaml(config);
   nlohmann::json metrics = run_metrics(map, stats, run);
+  metrics["loop_keyframes"] = builder.loops();  // [[old, new], ...]: what `topomap view` draws
   if (truth && truth->has_poses()) {
     const StopRequested stop = [&builder] { return builder.stop_requested(); };
     if (result.interrupted) {
