@@ -2,6 +2,8 @@
 # but tools/. Every .cpp in this folder is part of the library; PCL registration stays inside
 # registration.cpp.
 find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
+# oneTBB (Debian libtbb-dev): the ICP odometry's correspondence search runs in parallel.
+find_package(TBB REQUIRED)
 
 file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
@@ -24,7 +26,7 @@ topomap_module(mapping PUBLIC_HEADERS
   evaluation.hpp)
 target_link_libraries(topomap_mapping
   PUBLIC topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
-  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
 target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
@@ -38,4 +40,11 @@ if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_m
   add_executable(bench_map_query bench/bench_map_query.cpp)
   target_include_directories(bench_map_query PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+endif()
+
+# Odometry speed, icp against gicp (docs/benchmarks.md, "Lidar odometry"): a plain program, no framework.
+if(TOPOMAP_BUILD_BENCHMARKS)
+  add_executable(bench_odometry bench/bench_odometry.cpp)
+  target_include_directories(bench_odometry PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_odometry PRIVATE topomap_warnings topomap_mapping)
 endif()

@@ -31,8 +31,17 @@ struct MappingConfig {
   double keyframe_min_azimuth_coverage = 0.5;
 
   // Odometry from registration when the sequence has no poses
-  std::string registration = "gicp";  ///< gicp | icp
-  double odometry_voxel_size = 0.5;   ///< m
+  /// icp: scan-to-map ICP on a voxel-hash map (mapping/icp_odometry.hpp, after KISS-ICP);
+  /// gicp: PCL registration (method `registration`) onto the last 5 scans at `odometry_voxel_size`.
+  std::string odometry = "icp";
+  std::string registration = "gicp";       ///< gicp | icp (PCL's; loop verification and odometry: gicp)
+  double odometry_voxel_size = 0.5;        ///< m
+  double odometry_icp_voxel_size = 1.0;    ///< icp map voxel, m: scans kept at half, registered at 1.5 times
+  int odometry_max_points_per_voxel = 20;  ///< icp map: later points in a full voxel are dropped
+  double odometry_max_speed = 50.0;        ///< m/s: a registered motion faster than this is a failed frame
+  /// A failed frame (not converged, degenerate, too fast) keeps the constant-velocity prediction and is
+  /// reported; this many failed frames in a row end the run (the trajectory is lost).
+  int odometry_max_consecutive_failures = 5;
 
   // Loop closure
   bool loop_closure = true;

@@ -1,0 +1,112 @@
+// Odometry speed and agreement (docs/benchmarks.md, "Lidar odometry"): runs mapping::ScanOdometry with
+// `odometry: icp` and `odometry: gicp` over the same frames of a KITTI-layout sequence, interleaved, and
+// prints frames/s (median of the repeats), the motion difference icp vs gicp per frame pair and, when the
+// sequence has poses.txt, the KITTI-metric drift of each against it.
+//
+//   bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/kitti_sequence.hpp"
+#include "mapping/kitti_drift.hpp"
+#include "mapping/scan_odometry.hpp"
+
+namespace {
+
+using topomap::io::Poses;
+
+struct Run {
+  Poses poses;
+  topomap::mapping::OdometryStats stats;
+};
+
+Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, const std::string& method) {
+  topomap::mapping::MappingConfig config;
+  config.odometry = method;
+  topomap::mapping::ScanOdometry odometry(config, [](const std::string& line) { std::cerr << line << "\n"; });
+  Run run;
+  for (std::size_t i = 0; i < frames; ++i) {
+    const topomap::io::Frame frame = sequence.read(i);
+    run.poses.push_back(odometry.add(frame.cloud.points, i, frame.time));
+  }
+  run.stats = odometry.stats();
+  return run;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp]\n";
+    return 2;
+  }
+  const topomap::io::KittiSequence sequence(argv[1]);
+  std::size_t frames = sequence.size();
+  int repeats = 3;
+  std::vector<std::string> methods = {"icp", "gicp"};
+  for (int a = 2; a + 1 < argc; a += 2) {
+    const std::string key = argv[a], value = argv[a + 1];
+    if (key == "--frames")
+      frames = std::min<std::size_t>(frames, std::stoul(value));
+    else if (key == "--repeats")
+      repeats = std::max(1, std::stoi(value));
+    else if (key == "--methods") {
+      methods.clear();
+      for (std::size_t s = 0; s <= value.size();) {
+        const std::size_t e = std::min(value.find(',', s), value.size());
+        methods.push_back(value.substr(s, e - s));
+        s = e + 1;
+      }
+    } else {
+      std::cerr << "bench_odometry: unknown option " << key << "\n";
+      return 2;
+    }
+  }
+  std::map<std::string, std::vector<double>> fps;
+  std::map<std::string, Run> last;
+  for (int r = 0; r < repeats; ++r)
+    for (const auto& m : methods) {
+      last[m] = run_method(sequence, frames, m);
+      fps[m].push_back(static_cast<double>(frames) / last[m].stats.seconds);
+      std::printf("repeat %d %-4s %.2f frames/s, %zu failures, local map at most %zu points\n", r, m.c_str(),
+                  fps[m].back(), last[m].stats.failures, last[m].stats.max_map_points);
+    }
+  for (const auto& m : methods)
+    std::printf("%-4s median %.2f frames/s over %d runs\n", m.c_str(), median(fps[m]), repeats);
+  if (last.count("icp") && last.count("gicp")) {
+    double worst_t = 0.0, worst_r = 0.0;
+    for (std::size_t i = 1; i < frames; ++i) {
+      const auto motion = [&](const Poses& p) { return p[i - 1].inverse() * p[i]; };
+      const Eigen::Isometry3d d = motion(last["gicp"].poses).inverse() * motion(last["icp"].poses);
+      const double t = d.translation().norm(),
+                   rot = Eigen::AngleAxisd(d.rotation()).angle() * 57.29577951308232;
+      worst_t = std::max(worst_t, t);
+      worst_r = std::max(worst_r, rot);
+      if (frames <= 20)
+        std::printf("pair %zu-%zu: icp step %.3f m, gicp step %.3f m, difference %.2f cm %.4f deg\n", i - 1,
+                    i, motion(last["icp"].poses).translation().norm(),
+                    motion(last["gicp"].poses).translation().norm(), 100.0 * t, rot);
+    }
+    std::printf("icp vs gicp, worst frame pair: %.2f cm, %.4f deg\n", 100.0 * worst_t, worst_r);
+  }
+  if (sequence.has_poses()) {
+    const Poses truth(sequence.lidar_poses().begin(),
+                      sequence.lidar_poses().begin() + static_cast<long>(frames));
+    for (const auto& m : methods) {
+      const auto drift = topomap::mapping::kitti_drift(truth, last[m].poses);
+      std::printf("%-4s drift (KITTI metric, %zu segments): %.3f %% translation, %.5f deg/m rotation\n",
+                  m.c_str(), drift.segments, drift.translation_percent, drift.rotation_deg_per_m);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,97 @@
+#include "mapping/icp_odometry.hpp"
+
+#include <Eigen/Geometry>
+
+#include "mapping/icp_registration.hpp"
+#include "mapping/voxel_filter.hpp"
+
+namespace topomap::mapping {
+
+namespace {
+
+// The published method's constants (KISS-ICP): before any deviation is seen the threshold is 2 m;
+// deviations under 0.1 m do not count; correspondences up to 3 sigma, Geman-McClure scale sigma / 3.
+constexpr double kInitialThreshold = 2.0;  // m
+constexpr double kMinDeviation = 0.1;      // m
+constexpr double kCorrespondenceSigmas = 3.0;
+constexpr double kKernelSigmas = 1.0 / 3.0;
+/// Fewer registration points than this cannot be trusted to fix six degrees of freedom (a near-empty
+/// scan): the frame is reported.
+constexpr std::size_t kMinRegistrationPoints = 100;
+/// Weakest over strongest translation constraint (icp_registration.hpp) below which the scan is called
+/// degenerate: a featureless corridor measures about 0.001, a street 0.05 or more (docs/algorithm.md).
+constexpr double kMinConstraintRatio = 0.01;
+
+std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
+                                         const Eigen::Isometry3d& T) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(T * p);
+  return out;
+}
+
+/// Re-orthonormalises the rotation, which thousands of products would otherwise let drift.
+Eigen::Isometry3d orthonormalised(const Eigen::Isometry3d& T) {
+  Eigen::Isometry3d out = T;
+  out.linear() = Eigen::Quaterniond(T.rotation()).normalized().toRotationMatrix();
+  return out;
+}
+
+}  // namespace
+
+IcpOdometry::IcpOdometry(const MappingConfig& config)
+    : voxel_size_(config.odometry_icp_voxel_size),
+      min_range_(config.min_point_range),
+      max_range_(config.max_point_range),
+      map_(config.odometry_icp_voxel_size, static_cast<std::size_t>(config.odometry_max_points_per_voxel)),
+      threshold_(kInitialThreshold, kMinDeviation, config.max_point_range) {}
+
+IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>& scan_local) {
+  frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_);
+  const std::vector<Eigen::Vector3d> source = voxel_downsample(frame_, 1.5 * voxel_size_);
+  Step step;
+  step.T_predicted = T_world_last_ * velocity_;
+  step.T_world_scan = step.T_predicted;
+  step.threshold = threshold_.threshold();
+  if (scans_ == 0) return step;  // the first scan defines the world frame
+  if (source.size() < kMinRegistrationPoints) {
+    reject(step, "only " + std::to_string(source.size()) + " points after downsampling to " +
+                     std::to_string(1.5 * voxel_size_).substr(0, 4) + " m (at least " +
+                     std::to_string(kMinRegistrationPoints) + " are needed)");
+    return step;
+  }
+  IcpOptions options;
+  options.max_correspondence = kCorrespondenceSigmas * step.threshold;
+  options.kernel_scale = kKernelSigmas * step.threshold;
+  const IcpResult r = icp_to_map(source, map_, step.T_predicted, options);
+  step.iterations = r.iterations;
+  if (!r.converged) {
+    reject(step, "ICP did not converge (" + std::to_string(r.iterations) + " iterations, " +
+                     std::to_string(r.correspondences) + " correspondences)");
+  } else if (r.constraint_ratio < kMinConstraintRatio) {
+    reject(step,
+           "degenerate geometry: some direction of translation is observed by no surface "
+           "(constraint ratio " +
+               std::to_string(r.constraint_ratio) + ", a featureless corridor?)");
+  } else {
+    step.T_world_scan = orthonormalised(r.T_map_scan);
+  }
+  return step;
+}
+
+void IcpOdometry::reject(Step& step, const std::string& why) {
+  step.registered = false;
+  step.why = why;
+  step.T_world_scan = step.T_predicted;
+}
+
+void IcpOdometry::commit(const Step& step) {
+  if (step.registered && scans_ > 0) threshold_.update(step.T_predicted.inverse() * step.T_world_scan);
+  velocity_ = scans_ > 0 ? T_world_last_.inverse() * step.T_world_scan : Eigen::Isometry3d::Identity();
+  T_world_last_ = step.T_world_scan;
+  map_.add(transformed(frame_, step.T_world_scan));
+  map_.crop(step.T_world_scan.translation(), max_range_);
+  ++scans_;
+}
+
+}  // namespace topomap::mapping

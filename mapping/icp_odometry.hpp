@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// Scan-to-map lidar odometry after the published KISS-ICP method: each scan is voxel-downsampled twice
+/// (half the map voxel for the map, 1.5 map voxels for registration), predicted by constant velocity,
+/// registered by robust point-to-point ICP onto a voxel-hash local map of real points whose
+/// correspondence distance and kernel follow an adaptive threshold, then added to the map, which is
+/// cropped to the sensor's range around the new pose.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "mapping/adaptive_threshold.hpp"
+#include "mapping/config.hpp"
+#include "mapping/voxel_hash_map.hpp"
+
+namespace topomap::mapping {
+
+class IcpOdometry {
+ public:
+  explicit IcpOdometry(const MappingConfig& config);
+
+  struct Step {
+    Eigen::Isometry3d T_world_scan = Eigen::Isometry3d::Identity();
+    bool registered = true;  ///< false: the pose is the constant-velocity prediction, `why` says why
+    std::string why;
+    Eigen::Isometry3d T_predicted = Eigen::Isometry3d::Identity();
+    double threshold = 0.0;  ///< adaptive threshold used, metres
+    int iterations = 0;
+  };
+  /// Registers one scan (sensor frame, metres). `accept` is asked with the registered pose and may
+  /// refuse it (an implausible speed, say) by returning a reason; the prediction is used then.
+  template <typename Accept>
+  Step add(const std::vector<Eigen::Vector3d>& scan_local, const Accept& accept) {
+    Step step = register_scan(scan_local);
+    if (step.registered) {
+      const std::string why = accept(step.T_world_scan);
+      if (!why.empty()) reject(step, why);
+    }
+    commit(step);
+    return step;
+  }
+
+  const VoxelHashMap& map() const { return map_; }
+  double threshold() const { return threshold_.threshold(); }
+
+ private:
+  Step register_scan(const std::vector<Eigen::Vector3d>& scan_local);
+  static void reject(Step& step, const std::string& why);
+  void commit(const Step& step);
+
+  double voxel_size_, min_range_, max_range_;
+  VoxelHashMap map_;
+  AdaptiveThreshold threshold_;
+  std::vector<Eigen::Vector3d> frame_;  ///< the scan at map resolution, kept for commit()
+  Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< T_last_current of the last step
+  std::size_t scans_ = 0;
+};
+
+}  // namespace topomap::mapping

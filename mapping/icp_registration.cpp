@@ -1,0 +1,136 @@
+#include "mapping/icp_registration.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace topomap::mapping {
+
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+/// The normal equations of one Gauss-Newton step, summed over correspondences.
+struct LinearSystem {
+  Matrix6 JtJ = Matrix6::Zero();
+  Vector6 Jtr = Vector6::Zero();
+  std::size_t pairs = 0;
+  void add(const LinearSystem& other) {
+    JtJ += other.JtJ;
+    Jtr += other.Jtr;
+    pairs += other.pairs;
+  }
+};
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+/// Correspondences and the weighted normal equations for the scan points already moved to the map frame.
+/// The perturbation is on the left: p' = exp(dx) p, so d p' / d(rho, phi) = [I, -[p']x].
+LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
+                          const IcpOptions& options) {
+  const double max_d2 = options.max_correspondence * options.max_correspondence;
+  const double k2 = options.kernel_scale * options.kernel_scale;
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, moved.size(), 256), LinearSystem(),
+      [&](const tbb::blocked_range<std::size_t>& range, LinearSystem local) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const VoxelHashMap::Neighbour n = map.nearest(moved[i], max_d2);
+          if (n.squared_distance < 0.0) continue;
+          const Eigen::Vector3d r = moved[i] - n.point;
+          // Geman-McClure: rho(r) = (k^2 r^2 / 2) / (k^2 + r^2), weight = rho'(r) / r = (k^2 / (k^2 +
+          // r^2))^2.
+          const double s = k2 / (k2 + r.squaredNorm());
+          const double w = s * s;
+          Eigen::Matrix<double, 3, 6> J;
+          J.leftCols<3>().setIdentity();
+          J.rightCols<3>() = -skew(moved[i]);
+          local.JtJ.noalias() += w * J.transpose() * J;
+          local.Jtr.noalias() += w * J.transpose() * r;
+          ++local.pairs;
+        }
+        return local;
+      },
+      [](LinearSystem a, const LinearSystem& b) {
+        a.add(b);
+        return a;
+      });
+}
+
+Eigen::Isometry3d exp_se3_left(const Vector6& dx) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d phi = dx.tail<3>();
+  const double angle = phi.norm();
+  if (angle > 0.0) T.linear() = Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
+  T.translation() = dx.head<3>();
+  return T;
+}
+
+/// Normal of the map surface near `voxel` (the smallest principal axis of its points), or zero when
+/// the voxel holds too few points or they are not flat (a bush, a corner).
+Eigen::Vector3d surface_normal(const std::vector<Eigen::Vector3d>& points) {
+  constexpr std::size_t kMinPoints = 5;
+  constexpr double kMaxFlatness = 0.1;  // smallest / middle eigenvalue of a plane's scatter
+  if (points.size() < kMinPoints) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) C += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+  if (!(eig.eigenvalues()(1) > 0.0) || eig.eigenvalues()(0) > kMaxFlatness * eig.eigenvalues()(1))
+    return Eigen::Vector3d::Zero();
+  return eig.eigenvectors().col(0);
+}
+
+double constraint_ratio(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
+                        double max_correspondence) {
+  constexpr std::size_t kSamples = 2000;  // enough for the 3x3 scatter; bounded cost per frame
+  const std::size_t stride = std::max<std::size_t>(1, moved.size() / kSamples);
+  Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < moved.size(); i += stride) {
+    const VoxelHashMap::Neighbour n = map.nearest(moved[i]);
+    if (n.squared_distance < 0.0 || n.squared_distance > max_correspondence * max_correspondence) continue;
+    const Eigen::Vector3d normal = surface_normal(map.voxel_points(n.voxel));
+    N += normal * normal.transpose();
+  }
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvalues();
+  return ev(2) > 0.0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
+}
+
+}  // namespace
+
+IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMap& map,
+                     const Eigen::Isometry3d& guess, const IcpOptions& options) {
+  IcpResult result;
+  result.T_map_scan = guess;
+  std::vector<Eigen::Vector3d> moved(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i) moved[i] = guess * scan[i];
+  if (scan.empty() || map.empty()) return result;
+  for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
+    const LinearSystem system = build_system(moved, map, options);
+    result.correspondences = system.pairs;
+    if (system.pairs < 6) return result;  // nothing to solve with: not converged
+    const Vector6 dx = system.JtJ.ldlt().solve(-system.Jtr);
+    if (!dx.allFinite()) return result;
+    const Eigen::Isometry3d step = exp_se3_left(dx);
+    for (auto& p : moved) p = step * p;
+    result.T_map_scan = step * result.T_map_scan;
+    if (dx.norm() < options.convergence) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.iterations = std::min(result.iterations, options.max_iterations);
+  if (result.converged) result.constraint_ratio = constraint_ratio(moved, map, options.max_correspondence);
+  return result;
+}
+
+}  // namespace topomap::mapping

@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// Point-to-point ICP of a scan onto a VoxelHashMap: Gauss-Newton on SE(3) in double precision, each
+/// correspondence weighted by a Geman-McClure kernel, correspondences found in the 27 voxels around each
+/// point (in parallel with TBB). After convergence, how well the geometry constrains each translation
+/// direction is measured from the map's local surface normals: a featureless corridor leaves its axis
+/// unconstrained, which point-to-point ICP would not notice.
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <vector>
+
+#include "mapping/voxel_hash_map.hpp"
+
+namespace topomap::mapping {
+
+struct IcpOptions {
+  double max_correspondence = 1.0;  ///< metres; farther pairs are ignored
+  double kernel_scale = 0.3;        ///< metres; residuals much larger than this weigh little
+  int max_iterations = 500;
+  double convergence = 1e-4;  ///< stop when the update is below this (metres + radians)
+};
+
+struct IcpResult {
+  Eigen::Isometry3d T_map_scan = Eigen::Isometry3d::Identity();
+  bool converged = false;
+  int iterations = 0;
+  std::size_t correspondences = 0;  ///< in the last iteration
+  /// Weakest over strongest eigenvalue of sum(n n^T) over the final correspondences' surface normals
+  /// (translation block of the point-to-plane information): near 0 when some direction of translation
+  /// is observed by no surface (a corridor's axis). 0 when no normal could be estimated.
+  double constraint_ratio = 0.0;
+};
+
+/// Aligns `scan` (sensor frame, metres) onto `map` (world frame) from `guess` (T_map_scan).
+IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMap& map,
+                     const Eigen::Isometry3d& guess, const IcpOptions& options);
+
+}  // namespace topomap::mapping

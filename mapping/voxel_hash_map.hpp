@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// The local map of the ICP odometry: real measured points (world frame, metres) in a hash of voxels,
+/// at most a fixed number per voxel, cropped to a radius around the sensor. Nearest-neighbour queries
+/// look at the 27 voxels around a point, so nothing is rebuilt when points are added or removed.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+#include "mapping/cell_hash.hpp"
+
+namespace topomap::mapping {
+
+class VoxelHashMap {
+ public:
+  /// `voxel_size` (m): edge of a voxel; a query finds neighbours up to at least this far.
+  /// `max_points_per_voxel`: later points falling in a full voxel are dropped (bounded memory and time).
+  VoxelHashMap(double voxel_size, std::size_t max_points_per_voxel);
+
+  /// Adds points (world frame) while their voxel has room.
+  void add(const std::vector<Eigen::Vector3d>& points_world);
+  /// Drops every voxel whose first point lies farther than `radius` metres from `centre`.
+  void crop(const Eigen::Vector3d& centre, double radius);
+
+  struct Neighbour {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    double squared_distance = -1.0;  ///< m^2; negative: no map point in the 27 voxels around the query
+    Eigen::Vector3i voxel = Eigen::Vector3i::Zero();
+  };
+  /// The map point nearest `query` among the 27 voxels around the query's voxel, if nearer than
+  /// sqrt(max_squared_distance) metres.
+  Neighbour nearest(const Eigen::Vector3d& query,
+                    double max_squared_distance = std::numeric_limits<double>::infinity()) const;
+  /// The points of one voxel (empty if absent).
+  const std::vector<Eigen::Vector3d>& voxel_points(const Eigen::Vector3i& voxel) const;
+
+  Eigen::Vector3i voxel_of(const Eigen::Vector3d& p) const;
+  bool empty() const { return voxels_.empty(); }
+  std::size_t voxels() const { return voxels_.size(); }
+  std::size_t points() const { return points_; }
+  std::size_t max_points_per_voxel() const { return max_per_voxel_; }
+  double voxel_size() const { return voxel_size_; }
+  /// Every point, for inspection and tests (order unspecified).
+  std::vector<Eigen::Vector3d> all_points() const;
+
+ private:
+  double voxel_size_;
+  std::size_t max_per_voxel_;
+  std::size_t points_ = 0;
+  std::unordered_map<Eigen::Vector3i, std::vector<Eigen::Vector3d>, CellHash> voxels_;
+};
+
+}  // namespace topomap::mapping
