@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace topomap::mapping {
 
@@ -45,15 +46,27 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Voxel
           const VoxelHashMap::Neighbour n = map.nearest(moved[i], max_d2);
           if (n.squared_distance < 0.0) continue;
           const Eigen::Vector3d r = moved[i] - n.point;
-          // Geman-McClure: rho(r) = (k^2 r^2 / 2) / (k^2 + r^2), weight = rho'(r) / r = (k^2 / (k^2 +
-          // r^2))^2.
-          const double s = k2 / (k2 + r.squaredNorm());
-          const double w = s * s;
           Eigen::Matrix<double, 3, 6> J;
           J.leftCols<3>().setIdentity();
           J.rightCols<3>() = -skew(moved[i]);
-          local.JtJ.noalias() += w * J.transpose() * J;
-          local.Jtr.noalias() += w * J.transpose() * r;
+          if (n.normal.isZero()) {
+            // A voxel whose points do not tell its shape is left out: on the far ground such voxels
+            // hold a piece of one ring of an earlier scan, and pairs with the next scan's ring would
+            // pull the motion back towards zero.
+            if (!n.shaped) continue;
+            // Point to point (a pole, a bush, an edge). Geman-McClure: rho(r) = (k^2 r^2 / 2) / (k^2 + r^2),
+            // so the weight rho'(r) / r = (k^2 / (k^2 + r^2))^2.
+            const double s = k2 / (k2 + r.squaredNorm());
+            local.JtJ.noalias() += s * s * J.transpose() * J;
+            local.Jtr.noalias() += s * s * J.transpose() * r;
+          } else {
+            // Point to the voxel's plane, with the same kernel on the plane distance.
+            const double d = n.normal.dot(r);
+            const Eigen::Matrix<double, 1, 6> Jn = n.normal.transpose() * J;
+            const double s = k2 / (k2 + d * d);
+            local.JtJ.noalias() += s * s * Jn.transpose() * Jn;
+            local.Jtr.noalias() += s * s * d * Jn.transpose();
+          }
           ++local.pairs;
         }
         return local;
@@ -73,33 +86,15 @@ Eigen::Isometry3d exp_se3_left(const Vector6& dx) {
   return T;
 }
 
-/// Normal of the map surface near `voxel` (the smallest principal axis of its points), or zero when
-/// the voxel holds too few points or they are not flat (a bush, a corner).
-Eigen::Vector3d surface_normal(const std::vector<Eigen::Vector3d>& points) {
-  constexpr std::size_t kMinPoints = 5;
-  constexpr double kMaxFlatness = 0.1;  // smallest / middle eigenvalue of a plane's scatter
-  if (points.size() < kMinPoints) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) C += (p - mean) * (p - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
-  if (!(eig.eigenvalues()(1) > 0.0) || eig.eigenvalues()(0) > kMaxFlatness * eig.eigenvalues()(1))
-    return Eigen::Vector3d::Zero();
-  return eig.eigenvectors().col(0);
-}
-
 double constraint_ratio(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
                         double max_correspondence) {
   constexpr std::size_t kSamples = 2000;  // enough for the 3x3 scatter; bounded cost per frame
   const std::size_t stride = std::max<std::size_t>(1, moved.size() / kSamples);
   Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < moved.size(); i += stride) {
-    const VoxelHashMap::Neighbour n = map.nearest(moved[i]);
-    if (n.squared_distance < 0.0 || n.squared_distance > max_correspondence * max_correspondence) continue;
-    const Eigen::Vector3d normal = surface_normal(map.voxel_points(n.voxel));
-    N += normal * normal.transpose();
+    const VoxelHashMap::Neighbour n = map.nearest(moved[i], max_correspondence * max_correspondence);
+    if (n.squared_distance < 0.0) continue;
+    N += n.normal * n.normal.transpose();  // zero where the surface is not planar
   }
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvalues();
   return ev(2) > 0.0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
@@ -114,6 +109,7 @@ IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMa
   std::vector<Eigen::Vector3d> moved(scan.size());
   for (std::size_t i = 0; i < scan.size(); ++i) moved[i] = guess * scan[i];
   if (scan.empty() || map.empty()) return result;
+  double last_update = std::numeric_limits<double>::infinity();
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
     const LinearSystem system = build_system(moved, map, options);
     result.correspondences = system.pairs;
@@ -123,12 +119,16 @@ IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMa
     const Eigen::Isometry3d step = exp_se3_left(dx);
     for (auto& p : moved) p = step * p;
     result.T_map_scan = step * result.T_map_scan;
-    if (dx.norm() < options.convergence) {
+    last_update = dx.norm();
+    if (last_update < options.convergence) {
       result.converged = true;
       break;
     }
   }
   result.iterations = std::min(result.iterations, options.max_iterations);
+  // Correspondences that switch back and forth can keep the update above `convergence` for ever; an
+  // estimate whose last update moved it less than `settled` has nonetheless settled.
+  if (!result.converged && last_update < options.settled) result.converged = true;
   if (result.converged) result.constraint_ratio = constraint_ratio(moved, map, options.max_correspondence);
   return result;
 }

@@ -19,6 +19,7 @@ struct IcpOptions {
   double kernel_scale = 0.3;        ///< metres; residuals much larger than this weigh little
   int max_iterations = 500;
   double convergence = 1e-4;  ///< stop when the update is below this (metres + radians)
+  double settled = 1e-3;      ///< after max_iterations, converged if the last update was below this
 };
 
 struct IcpResult {

@@ -1,5 +1,7 @@
 #include "mapping/voxel_hash_map.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -19,21 +21,52 @@ Eigen::Vector3i VoxelHashMap::voxel_of(const Eigen::Vector3d& p) const {
           static_cast<int>(std::floor(s.z()))};
 }
 
+namespace {
+
+/// The shape of a voxel's points from their scatter (eigenvalues l0 <= l1 <= l2): fewer than
+/// kMinShapePoints, or a line (l1 < kMinSpread l2: one scan ring crossing the voxel, whose direction
+/// says nothing about the surface), is no shape; a plane (l0 < kMaxFlatness l1) gives its normal.
+void update_shape(std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& normal, bool& shaped) {
+  constexpr double kMaxFlatness = 0.1;
+  constexpr double kMinSpread = 0.1;
+  normal.setZero();
+  shaped = false;
+  if (points.size() < VoxelHashMap::kMinShapePoints) return;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) C.noalias() += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(C);
+  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+  if (!(ev(2) > 0.0) || ev(1) < kMinSpread * ev(2)) return;
+  shaped = true;
+  if (ev(0) <= kMaxFlatness * ev(1)) normal = eig.eigenvectors().col(0).normalized();
+}
+
+}  // namespace
+
 void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world) {
+  std::vector<Voxel*> changed;
   for (const auto& p : points_world) {
-    std::vector<Eigen::Vector3d>& voxel = voxels_[voxel_of(p)];
-    if (voxel.size() >= max_per_voxel_) continue;
-    if (voxel.empty()) voxel.reserve(max_per_voxel_);
-    voxel.push_back(p);
+    Voxel& voxel = voxels_[voxel_of(p)];
+    if (voxel.points.size() >= max_per_voxel_) continue;
+    if (voxel.points.empty()) voxel.points.reserve(max_per_voxel_);
+    voxel.points.push_back(p);
     ++points_;
+    changed.push_back(&voxel);  // pointers stay valid: unordered_map does not move its elements
   }
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+  for (Voxel* voxel : changed) update_shape(voxel->points, voxel->normal, voxel->shaped);
 }
 
 void VoxelHashMap::crop(const Eigen::Vector3d& centre, double radius) {
   const double r2 = radius * radius;
   for (auto it = voxels_.begin(); it != voxels_.end();) {
-    if ((it->second.front() - centre).squaredNorm() > r2) {
-      points_ -= it->second.size();
+    if ((it->second.points.front() - centre).squaredNorm() > r2) {
+      points_ -= it->second.points.size();
       it = voxels_.erase(it);
     } else {
       ++it;
@@ -50,43 +83,57 @@ VoxelHashMap::Neighbour VoxelHashMap::nearest(const Eigen::Vector3d& query,
   // voxel farther than the best point found so far cannot hold a nearer one and is not looked up.
   const Eigen::Vector3d below = query - centre.cast<double>() * voxel_size_;
   const Eigen::Vector3d above = Eigen::Vector3d::Constant(voxel_size_) - below;
+  // A voxel `n` steps away along an axis starts (n - 1) voxels past the query's voxel face.
   const auto visit = [&](const Eigen::Vector3i& offset) {
     double gap2 = 0.0;
     for (int k = 0; k < 3; ++k) {
-      const double gap = offset(k) < 0 ? below(k) : offset(k) > 0 ? above(k) : 0.0;
+      const int n = std::abs(offset(k));
+      const double gap = n == 0 ? 0.0 : (offset(k) < 0 ? below(k) : above(k)) + (n - 1) * voxel_size_;
       gap2 += gap * gap;
     }
     if (gap2 >= best_d2) return;
     const auto it = voxels_.find(centre + offset);
     if (it == voxels_.end()) return;
-    for (const auto& p : it->second) {
+    for (const auto& p : it->second.points) {
       const double d2 = (p - query).squaredNorm();
       if (d2 < best_d2) {
         best_d2 = d2;
         best.point = p;
         best.voxel = it->first;
         best.squared_distance = d2;
+        best.normal = it->second.normal;
+        best.shaped = it->second.shaped;
       }
     }
   };
   visit(Eigen::Vector3i::Zero());  // the query's own voxel first: its best point prunes the others
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz)
-        if (dx != 0 || dy != 0 || dz != 0) visit(Eigen::Vector3i(dx, dy, dz));
+  // Rings of voxels out to the search distance (at least the 26 neighbours, at most kMaxRings rings).
+  const double reach = std::sqrt(max_squared_distance) / voxel_size_;
+  const int rings = std::isfinite(reach) ? std::clamp(static_cast<int>(std::ceil(reach)), 1, kMaxRings) : 1;
+  for (int ring = 1; ring <= rings; ++ring)
+    for (int dx = -ring; dx <= ring; ++dx)
+      for (int dy = -ring; dy <= ring; ++dy)
+        for (int dz = -ring; dz <= ring; ++dz)
+          if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) == ring)
+            visit(Eigen::Vector3i(dx, dy, dz));
   return best;
 }
 
 const std::vector<Eigen::Vector3d>& VoxelHashMap::voxel_points(const Eigen::Vector3i& voxel) const {
   static const std::vector<Eigen::Vector3d> kNone;
   const auto it = voxels_.find(voxel);
-  return it == voxels_.end() ? kNone : it->second;
+  return it == voxels_.end() ? kNone : it->second.points;
+}
+
+Eigen::Vector3d VoxelHashMap::voxel_normal(const Eigen::Vector3i& voxel) const {
+  const auto it = voxels_.find(voxel);
+  return it == voxels_.end() ? Eigen::Vector3d::Zero() : it->second.normal;
 }
 
 std::vector<Eigen::Vector3d> VoxelHashMap::all_points() const {
   std::vector<Eigen::Vector3d> out;
   out.reserve(points_);
-  for (const auto& [key, voxel] : voxels_) out.insert(out.end(), voxel.begin(), voxel.end());
+  for (const auto& [key, voxel] : voxels_) out.insert(out.end(), voxel.points.begin(), voxel.points.end());
   return out;
 }
 

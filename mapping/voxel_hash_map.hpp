@@ -2,7 +2,9 @@
 /// \file
 /// The local map of the ICP odometry: real measured points (world frame, metres) in a hash of voxels,
 /// at most a fixed number per voxel, cropped to a radius around the sensor. Nearest-neighbour queries
-/// look at the 27 voxels around a point, so nothing is rebuilt when points are added or removed.
+/// look at the 27 voxels around a point, so nothing is rebuilt when points are added or removed. Each
+/// voxel also keeps the normal of its points when they lie on a plane (ICP uses the plane there: on a flat
+/// ground, point-to-point pairs between the rings of two scans would pull the motion back to zero).
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -19,6 +21,7 @@ class VoxelHashMap {
   /// `voxel_size` (m): edge of a voxel; a query finds neighbours up to at least this far.
   /// `max_points_per_voxel`: later points falling in a full voxel are dropped (bounded memory and time).
   VoxelHashMap(double voxel_size, std::size_t max_points_per_voxel);
+  static constexpr int kMaxRings = 3;
 
   /// Adds points (world frame) while their voxel has room.
   void add(const std::vector<Eigen::Vector3d>& points_world);
@@ -29,13 +32,20 @@ class VoxelHashMap {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();
     double squared_distance = -1.0;  ///< m^2; negative: no map point in the 27 voxels around the query
     Eigen::Vector3i voxel = Eigen::Vector3i::Zero();
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< of the point's voxel; zero: not planar
+    bool shaped = false;  ///< the voxel's points tell its shape (enough of them, not a single line)
   };
-  /// The map point nearest `query` among the 27 voxels around the query's voxel, if nearer than
-  /// sqrt(max_squared_distance) metres.
+  /// Fewer points than this in a voxel do not tell its shape (plane or not).
+  static constexpr std::size_t kMinShapePoints = 4;
+  /// The map point nearest `query`, if nearer than sqrt(max_squared_distance) metres, searched in the 27
+  /// voxels around the query's voxel, and in further rings of voxels (up to kMaxRings) when the distance
+  /// asked for exceeds a voxel: the wide search of the first frames, before the threshold has adapted.
   Neighbour nearest(const Eigen::Vector3d& query,
                     double max_squared_distance = std::numeric_limits<double>::infinity()) const;
   /// The points of one voxel (empty if absent).
   const std::vector<Eigen::Vector3d>& voxel_points(const Eigen::Vector3i& voxel) const;
+  /// The plane normal of one voxel's points (unit), or zero when absent, too few or not flat.
+  Eigen::Vector3d voxel_normal(const Eigen::Vector3i& voxel) const;
 
   Eigen::Vector3i voxel_of(const Eigen::Vector3d& p) const;
   bool empty() const { return voxels_.empty(); }
@@ -50,7 +60,12 @@ class VoxelHashMap {
   double voxel_size_;
   std::size_t max_per_voxel_;
   std::size_t points_ = 0;
-  std::unordered_map<Eigen::Vector3i, std::vector<Eigen::Vector3d>, CellHash> voxels_;
+  struct Voxel {
+    std::vector<Eigen::Vector3d> points;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    bool shaped = false;
+  };
+  std::unordered_map<Eigen::Vector3i, Voxel, CellHash> voxels_;
 };
 
 }  // namespace topomap::mapping

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <map>
 #include <string>
@@ -76,10 +77,16 @@ int main(int argc, char** argv) {
   std::map<std::string, Run> last;
   for (int r = 0; r < repeats; ++r)
     for (const auto& m : methods) {
+      const std::clock_t cpu_start = std::clock();
       last[m] = run_method(sequence, frames, m);
+      const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       fps[m].push_back(static_cast<double>(frames) / last[m].stats.seconds);
-      std::printf("repeat %d %-4s %.2f frames/s, %zu failures, local map at most %zu points\n", r, m.c_str(),
-                  fps[m].back(), last[m].stats.failures, last[m].stats.max_map_points);
+      std::printf(
+          "repeat %d %-4s %.2f frames/s (wall, odometry only), %.3f CPU s a frame (all threads, with "
+          "reading), "
+          "%zu failures, local map at most %zu points\n",
+          r, m.c_str(), fps[m].back(), cpu / static_cast<double>(frames), last[m].stats.failures,
+          last[m].stats.max_map_points);
     }
   for (const auto& m : methods)
     std::printf("%-4s median %.2f frames/s over %d runs\n", m.c_str(), median(fps[m]), repeats);
@@ -103,6 +110,13 @@ int main(int argc, char** argv) {
     const Poses truth(sequence.lidar_poses().begin(),
                       sequence.lidar_poses().begin() + static_cast<long>(frames));
     for (const auto& m : methods) {
+      for (std::size_t i = 1; frames <= 40 && i < frames; ++i) {
+        const Eigen::Isometry3d step = last[m].poses[i - 1].inverse() * last[m].poses[i];
+        const Eigen::Isometry3d e = (truth[i - 1].inverse() * truth[i]).inverse() * step;
+        std::printf("%-4s frame %zu: step %.3f m, error %.2f cm %.4f deg\n", m.c_str(), i,
+                    step.translation().norm(), 100.0 * e.translation().norm(),
+                    Eigen::AngleAxisd(e.rotation()).angle() * 57.29577951308232);
+      }
       const auto drift = topomap::mapping::kitti_drift(truth, last[m].poses);
       std::printf("%-4s drift (KITTI metric, %zu segments): %.3f %% translation, %.5f deg/m rotation\n",
                   m.c_str(), drift.segments, drift.translation_percent, drift.rotation_deg_per_m);

@@ -1,6 +1,12 @@
 # One test program per component: every test_*.cpp here.
 file(GLOB TOPOMAP_MAPPING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The odometry tests ray-cast their scans with the simulator's lidar.
+set(TOPOMAP_SIMULATED_SCAN_TESTS test_icp_odometry)
 foreach(source ${TOPOMAP_MAPPING_TESTS})
   get_filename_component(name ${source} NAME_WE)
-  topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping)
+  if(name IN_LIST TOPOMAP_SIMULATED_SCAN_TESTS)
+    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_simulate)
+  else()
+    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping)
+  endif()
 endforeach()
