@@ -12,6 +12,7 @@
 #include "io/trajectory_file.hpp"
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
+#include "mapping/kitti_drift.hpp"
 #include "mapping/map_file.hpp"
 #include "tools/build_signals.hpp"
 
@@ -92,7 +93,8 @@ void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::Topo
 }
 
 nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingStats& stats,
-                           const FrameRun& run) {
+                           const FrameRun& run, const mapping::OdometryStats* odometry,
+                           const io::Poses* truth) {
   nlohmann::json metrics;
   metrics["frames"] = run.frames.size();
   metrics["keyframes"] = map.keyframes.size();
@@ -119,6 +121,22 @@ nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingSt
   double volume = 0.0;
   for (const auto& p : map.polytopes) volume += p.volume_m3;
   metrics["total_volume_m3"] = volume;
+  if (odometry && odometry->frames > 0)
+    for (const auto& m : mapping::odometry_metrics(*odometry)) {
+      if (m.count)
+        metrics[m.key] = static_cast<std::size_t>(m.value);
+      else
+        metrics[m.key] = m.value;
+    }
+  if (truth) {
+    io::Poses true_poses;
+    for (const std::size_t f : run.frames) true_poses.push_back(truth->at(f));
+    const mapping::KittiDrift drift = mapping::kitti_drift(true_poses, run.T_odom);
+    if (drift.segments > 0) {
+      metrics["drift_translation_percent"] = drift.translation_percent;
+      metrics["drift_rotation_deg_per_m"] = drift.rotation_deg_per_m;
+    }
+  }
   return metrics;
 }
 

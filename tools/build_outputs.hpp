@@ -33,8 +33,12 @@ void write_map_and_trajectories(const BuildOutputs& outputs, const mapping::Topo
                                 const std::optional<io::Calibration>& calibration);
 
 /// The counters of a run as metrics.json holds them (docs/formats.md, "metrics.json").
+/// With `odometry` (a run that estimated its odometry): odometry_seconds, odometry_frames_per_second,
+/// odometry_failures. With `truth` (lidar poses by sequence position): drift_translation_percent and
+/// drift_rotation_deg_per_m of the run's odometry poses (KITTI metric), when the path is long enough.
 nlohmann::json run_metrics(const mapping::TopoMap& map, const mapping::MappingStats& stats,
-                           const FrameRun& run);
+                           const FrameRun& run, const mapping::OdometryStats* odometry = nullptr,
+                           const io::Poses* truth = nullptr);
 
 /// Adds the ground-truth figures (ate_*, gt_points_inside_*) for `truth`, reading world_surface.ply from
 /// `sequence_dir` when present. Returns false when a signal stopped it (the figures are then left out).

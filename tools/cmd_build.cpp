@@ -84,7 +84,8 @@ int run(const BuildOptions& opt) {
   std::optional<io::KittiSequence> truth;
   if (!opt.poses.empty() && fs::exists(fs::path(opt.sequence) / "poses.txt")) truth.emplace(opt.sequence);
   if (!sequence.has_poses())
-    std::cerr << "note: no poses: odometry from " << config.registration << " registration\n";
+    std::cerr << "note: no poses: odometry from " << (config.odometry == "icp" ? "icp" : config.registration)
+              << " registration\n";
   const auto [first, last] = frame_range(opt, sequence);
   const BuildOutputs outputs = output_paths(opt.out);
   prepare_output_folder(outputs);
@@ -119,7 +120,9 @@ int run(const BuildOptions& opt) {
   map.source = fs::absolute(opt.sequence).string();
   map.configuration_yaml = mapping::to_yaml(config);
   write_map_and_trajectories(outputs, map, run, sequence.calibration());
-  nlohmann::json metrics = run_metrics(map, stats, run);
+  nlohmann::json metrics =
+      run_metrics(map, stats, run, sequence.has_poses() ? nullptr : &scan_odometry.stats(),
+                  truth && truth->has_poses() ? &truth->lidar_poses() : nullptr);
   bool interrupted = run.interrupted;
   if (truth && truth->has_poses()) {
     if (interrupted) {
