@@ -1,5 +1,6 @@
 #include "mapping/icp_odometry.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "mapping/icp_registration.hpp"
@@ -19,7 +20,7 @@ constexpr double kKernelSigmas = 1.0 / 3.0;
 /// scan): the frame is reported.
 constexpr std::size_t kMinRegistrationPoints = 100;
 /// Weakest over strongest translation constraint (icp_registration.hpp) below which the scan is called
-/// degenerate: a featureless corridor measures about 0.001, a street 0.05 or more (docs/algorithm.md).
+/// degenerate: a featureless corridor measures 0.0001-0.007, a street 0.05 or more (docs/algorithm.md).
 constexpr double kMinConstraintRatio = 0.01;
 
 std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
@@ -55,8 +56,7 @@ IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>&
   step.threshold = threshold_.threshold();
   if (scans_ == 0) return step;  // the first scan defines the world frame
   if (source.size() < kMinRegistrationPoints) {
-    reject(step, "only " + std::to_string(source.size()) + " points after downsampling to " +
-                     std::to_string(1.5 * voxel_size_).substr(0, 4) + " m (at least " +
+    reject(step, "only " + std::to_string(source.size()) + " registration points in the scan (at least " +
                      std::to_string(kMinRegistrationPoints) + " are needed)");
     return step;
   }
@@ -68,13 +68,23 @@ IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>&
   if (!r.converged) {
     reject(step, "ICP did not converge (" + std::to_string(r.iterations) + " iterations, " +
                      std::to_string(r.correspondences) + " correspondences)");
-  } else if (r.constraint_ratio < kMinConstraintRatio) {
-    reject(step,
-           "degenerate geometry: some direction of translation is observed by no surface "
-           "(constraint ratio " +
-               std::to_string(r.constraint_ratio) + ", a featureless corridor?)");
   } else {
     step.T_world_scan = orthonormalised(r.T_map_scan);
+    if (r.constraint_ratio < kMinConstraintRatio) {
+      // Along each direction no surface observes, keep the predicted translation.
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(r.normal_scatter);
+      const double strongest = eig.eigenvalues()(2);
+      Eigen::Matrix3d weak = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < 3; ++k)
+        if (!(eig.eigenvalues()(k) >= kMinConstraintRatio * strongest))
+          weak += eig.eigenvectors().col(k) * eig.eigenvectors().col(k).transpose();
+      step.T_world_scan.translation() +=
+          weak * (step.T_predicted.translation() - step.T_world_scan.translation());
+      step.degenerate =
+          "degenerate geometry: some direction of translation is observed by no surface "
+          "(constraint ratio " +
+          std::to_string(r.constraint_ratio) + ", a featureless corridor?); the prediction is kept along it";
+    }
   }
   return step;
 }

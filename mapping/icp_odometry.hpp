@@ -24,6 +24,9 @@ class IcpOdometry {
     Eigen::Isometry3d T_world_scan = Eigen::Isometry3d::Identity();
     bool registered = true;  ///< false: the pose is the constant-velocity prediction, `why` says why
     std::string why;
+    /// Not empty when some direction of translation was observed by no surface (a corridor's axis):
+    /// the pose then takes the prediction along it and the registration elsewhere.
+    std::string degenerate;
     Eigen::Isometry3d T_predicted = Eigen::Isometry3d::Identity();
     double threshold = 0.0;  ///< adaptive threshold used, metres
     int iterations = 0;

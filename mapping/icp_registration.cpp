@@ -86,8 +86,8 @@ Eigen::Isometry3d exp_se3_left(const Vector6& dx) {
   return T;
 }
 
-double constraint_ratio(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
-                        double max_correspondence) {
+Eigen::Matrix3d normal_scatter(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
+                               double max_correspondence) {
   constexpr std::size_t kSamples = 2000;  // enough for the 3x3 scatter; bounded cost per frame
   const std::size_t stride = std::max<std::size_t>(1, moved.size() / kSamples);
   Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
@@ -96,8 +96,7 @@ double constraint_ratio(const std::vector<Eigen::Vector3d>& moved, const VoxelHa
     if (n.squared_distance < 0.0) continue;
     N += n.normal * n.normal.transpose();  // zero where the surface is not planar
   }
-  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(N).eigenvalues();
-  return ev(2) > 0.0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
+  return N;
 }
 
 }  // namespace
@@ -129,7 +128,12 @@ IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMa
   // Correspondences that switch back and forth can keep the update above `convergence` for ever; an
   // estimate whose last update moved it less than `settled` has nonetheless settled.
   if (!result.converged && last_update < options.settled) result.converged = true;
-  if (result.converged) result.constraint_ratio = constraint_ratio(moved, map, options.max_correspondence);
+  if (result.converged) {
+    result.normal_scatter = normal_scatter(moved, map, options.max_correspondence);
+    const Eigen::Vector3d ev =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(result.normal_scatter).eigenvalues();
+    result.constraint_ratio = ev(2) > 0.0 ? std::max(0.0, ev(0)) / ev(2) : 0.0;
+  }
   return result;
 }
 

@@ -31,6 +31,7 @@ struct IcpResult {
   /// (translation block of the point-to-plane information): near 0 when some direction of translation
   /// is observed by no surface (a corridor's axis). 0 when no normal could be estimated.
   double constraint_ratio = 0.0;
+  Eigen::Matrix3d normal_scatter = Eigen::Matrix3d::Zero();  ///< sum(n n^T) itself, world frame
 };
 
 /// Aligns `scan` (sensor frame, metres) onto `map` (world frame) from `guess` (T_map_scan).

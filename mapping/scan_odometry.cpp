@@ -57,6 +57,10 @@ Eigen::Isometry3d ScanOdometry::add(const std::vector<Eigen::Vector3d>& scan_loc
         icp_->add(scan_local, [&](const Eigen::Isometry3d& T) { return too_fast(T, dt); });
     T_world_current = step.T_world_scan;
     why = step.why;
+    if (!step.degenerate.empty()) {
+      ++stats_.degenerate;
+      report(frame, step.degenerate);
+    }
     stats_.max_map_points = std::max(stats_.max_map_points, icp_->map().points());
   } else {
     T_world_current = add_gicp(scan_local, why, dt);
@@ -73,18 +77,22 @@ Eigen::Isometry3d ScanOdometry::add(const std::vector<Eigen::Vector3d>& scan_loc
   return T_world_current;
 }
 
+void ScanOdometry::report(std::size_t frame, const std::string& what) {
+  const std::string line = "odometry: frame " + std::to_string(frame) + ": " + what;
+  ++reports_;
+  if (report_) {
+    report_(line);
+  } else if (reports_ <= kReportLinesShown) {
+    std::cerr << "\n" << line << "\n";
+    if (reports_ == kReportLinesShown)
+      std::cerr << "further odometry reports are counted (metrics.json odometry_failures), not listed\n";
+  }
+}
+
 void ScanOdometry::failed(std::size_t frame, const std::string& why) {
   ++stats_.failures;
   if (consecutive_failures_++ == 0) first_failed_frame_ = frame;
-  const std::string line =
-      "odometry: frame " + std::to_string(frame) + ": " + why + "; the constant-velocity prediction is kept";
-  if (report_) {
-    report_(line);
-  } else if (stats_.failures <= kReportLinesShown) {
-    std::cerr << "\n" << line << "\n";
-    if (stats_.failures == kReportLinesShown)
-      std::cerr << "further odometry failures are counted (metrics.json odometry_failures), not listed\n";
-  }
+  report(frame, why + "; the constant-velocity prediction is kept");
   if (consecutive_failures_ > static_cast<std::size_t>(config_.odometry_max_consecutive_failures)) {
     throw std::runtime_error("odometry lost at frame " + std::to_string(frame) + ": " +
                              std::to_string(consecutive_failures_) +

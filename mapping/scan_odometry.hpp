@@ -3,7 +3,9 @@
 /// Lidar odometry by registration, for sequences without poses. `odometry: icp` (the default): robust
 /// point-to-point ICP onto a voxel-hash local map (icp_odometry.hpp, after KISS-ICP); `odometry: gicp`:
 /// PCL registration onto the last few registered scans. Both start from a constant-velocity guess.
-/// A frame whose registration fails (no convergence, too few points, degenerate geometry, a speed above
+/// A frame whose geometry leaves a direction of translation unobserved (a corridor's axis) takes the
+/// prediction along it and is reported, not failed. A frame whose registration fails (no convergence, too
+/// few points, a speed above
 /// odometry_max_speed) keeps the prediction and is reported and counted; more than
 /// odometry_max_consecutive_failures in a row throw std::runtime_error: the trajectory is lost.
 
@@ -26,6 +28,7 @@ class IcpOdometry;
 struct OdometryStats {
   std::size_t frames = 0;          ///< scans given to add()
   std::size_t failures = 0;        ///< frames whose registration failed (the prediction was kept)
+  std::size_t degenerate = 0;      ///< icp: frames registered with a direction of translation unobserved
   double seconds = 0.0;            ///< wall time spent in add(), seconds
   std::size_t max_map_points = 0;  ///< icp: most points the local map held (its memory bound), else 0
 };
@@ -56,6 +59,7 @@ class ScanOdometry {
   Eigen::Isometry3d add_gicp(const std::vector<Eigen::Vector3d>& scan_local, std::string& why, double dt);
   std::string too_fast(const Eigen::Isometry3d& T_world_current, double dt) const;
   void failed(std::size_t frame, const std::string& why);
+  void report(std::size_t frame, const std::string& what);
 
   static constexpr std::size_t kLocalMapScans = 5;
   MappingConfig config_;
@@ -65,7 +69,7 @@ class ScanOdometry {
   Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< gicp: T_last_current of the last step
   std::optional<double> last_time_;
-  std::size_t consecutive_failures_ = 0, first_failed_frame_ = 0;
+  std::size_t consecutive_failures_ = 0, first_failed_frame_ = 0, reports_ = 0;
   OdometryStats stats_;
 };
 

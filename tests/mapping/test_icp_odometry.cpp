@@ -3,6 +3,7 @@
 // near-empty scan, an implausible speed) reported, and a run of them ending the trajectory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -90,6 +91,22 @@ TEST(IcpOdometry, FollowsADriveAlongTheStreetAtConstantVelocity) {
   EXPECT_GT(odometry.stats().seconds, 0.0);
 }
 
+TEST(ScanOdometry, GicpStaysSelectableAndAgreesWithIcp) {
+  const simulate::Bvh street = test::street_scene();
+  MappingConfig config;
+  config.odometry = "gicp";
+  ScanOdometry gicp(config, [](const std::string&) {});
+  ScanOdometry icp(icp_config(), [](const std::string&) {});
+  const Eigen::Isometry3d motion = test::pose(0.7, 0.05, 0.3);
+  for (ScanOdometry* odometry : {&gicp, &icp})
+    odometry->add(test::scan_of(street, Eigen::Isometry3d::Identity(), "hdl64", 1));
+  const std::vector<Eigen::Vector3d> second = test::scan_of(street, motion, "hdl64", 2);
+  const Eigen::Isometry3d by_gicp = gicp.add(second), by_icp = icp.add(second);
+  EXPECT_EQ(gicp.failed_registrations(), 0u);
+  EXPECT_LT((motion.inverse() * by_gicp).translation().norm(), 0.1);  // GICP on 0.5 m voxels
+  EXPECT_LT((by_gicp.inverse() * by_icp).translation().norm(), 0.1);
+}
+
 TEST(IcpToMap, ConvergesOntoTheMapFromAnOffsetGuess) {
   const simulate::Bvh street = test::street_scene();
   VoxelHashMap map(1.0, 20);
@@ -112,11 +129,18 @@ TEST(IcpOdometry, AFeaturelessCorridorIsReportedNotSilentlyTrusted) {
   config.odometry_max_consecutive_failures = 1000;  // count, do not stop
   std::vector<std::string> lines;
   ScanOdometry odometry(config, [&](const std::string& line) { lines.push_back(line); });
+  Eigen::Isometry3d last = Eigen::Isometry3d::Identity();
   for (int i = 0; i < 5; ++i)
-    odometry.add(test::scan_of(corridor, test::pose(1.0 * i, 0.0, 0.0), "vlp16", 20 + i, false));
-  EXPECT_EQ(odometry.failed_registrations(), 4u);  // every frame after the first
+    last = odometry.add(test::scan_of(corridor, test::pose(1.0 * i, 0.0, 0.0), "vlp16", 20 + i, false));
+  EXPECT_EQ(odometry.stats().degenerate, 4u);  // every frame after the first, reported
+  EXPECT_EQ(odometry.failed_registrations(), 0u);
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_NE(lines[0].find("frame 1: degenerate geometry"), std::string::npos) << lines[0];
+  // Along the axis the constant-velocity prediction (still: the first step is unknown), across it the
+  // registration: the sensor is placed 4 m short of its true x, visibly, not by a silent ICP guess.
+  EXPECT_LT(std::abs(last.translation().x()), 0.05);
+  EXPECT_LT(std::abs(last.translation().y()), 0.05);
+  EXPECT_LT(std::abs(last.translation().z()), 0.05);
 }
 
 TEST(IcpOdometry, ANearEmptyScanIsReported) {
