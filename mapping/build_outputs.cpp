@@ -12,6 +12,7 @@
 #include "io/trajectory_file.hpp"
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
+#include "mapping/kitti_drift.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/union_volume.hpp"
 
@@ -94,7 +95,8 @@ void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameR
   io::write_files_atomically(files);
 }
 
-nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run) {
+nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run,
+                           const OdometryStats* odometry, const io::Poses* truth) {
   nlohmann::json metrics;
   metrics["frames"] = run.frames.size();
   metrics["keyframes"] = map.keyframes.size();
@@ -122,6 +124,22 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
   for (const auto& p : map.polytopes) volume += p.volume_m3;
   metrics["total_volume_m3"] = volume;
   metrics["union_volume_m3"] = union_volume(map.polytopes).volume_m3;  // overlaps counted once
+  if (odometry && odometry->frames > 0)
+    for (const auto& m : odometry_metrics(*odometry)) {
+      if (m.count)
+        metrics[m.key] = static_cast<std::size_t>(m.value);
+      else
+        metrics[m.key] = m.value;
+    }
+  if (truth) {
+    io::Poses true_poses;
+    for (const std::size_t f : run.frames) true_poses.push_back(truth->at(f));
+    const KittiDrift drift = kitti_drift(true_poses, run.T_odom);
+    if (drift.segments > 0) {
+      metrics["drift_translation_percent"] = drift.translation_percent;
+      metrics["drift_rotation_deg_per_m"] = drift.rotation_deg_per_m;
+    }
+  }
   return metrics;
 }
 

@@ -30,7 +30,11 @@ BuildOutputs output_paths(const std::string& folder);
 void prepare_output_folder(const BuildOutputs& outputs);
 
 /// The counters of a run as metrics.json holds them (docs/formats.md, "metrics.json").
-nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run);
+/// With `odometry` (a run that estimated its odometry): odometry_seconds, odometry_frames_per_second,
+/// odometry_failures. With `truth` (lidar poses by sequence position): drift_translation_percent and
+/// drift_rotation_deg_per_m of the run's odometry poses (KITTI metric), when the path is long enough.
+nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run,
+                           const OdometryStats* odometry = nullptr, const io::Poses* truth = nullptr);
 
 /// Adds the ground-truth figures (ate_*, gt_points_inside_*) for `truth`, reading world_surface.ply from
 /// `sequence_dir` when present. Returns false when `stop` answered true (the figures are then left out).

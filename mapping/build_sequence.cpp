@@ -46,7 +46,9 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   std::optional<io::KittiSequence> truth;
   if (!request.poses.empty() && fs::exists(fs::path(request.sequence) / "poses.txt"))
     truth.emplace(request.sequence);
-  if (!sequence.has_poses()) say("note: no poses: odometry from " + config.registration + " registration\n");
+  if (!sequence.has_poses())
+    say("note: no poses: odometry from " +
+        (config.odometry == "icp" ? std::string("icp") : config.registration) + " registration\n");
   const auto [first, last] = frame_range(request, sequence);
   const BuildOutputs outputs = output_paths(request.out);
   prepare_output_folder(outputs);
@@ -81,7 +83,9 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
 
   map.source = fs::absolute(request.sequence).string();
   map.configuration_yaml = to_yaml(config);
-  nlohmann::json metrics = run_metrics(map, stats, run);
+  nlohmann::json metrics =
+      run_metrics(map, stats, run, sequence.has_poses() ? nullptr : &builder.odometry_stats(),
+                  truth && truth->has_poses() ? &truth->lidar_poses() : nullptr);
   metrics["loop_keyframes"] = builder.loops();  // [[old, new], ...]: what `topomap view` draws
   if (truth && truth->has_poses()) {
     const StopRequested stop = [&builder] { return builder.stop_requested(); };

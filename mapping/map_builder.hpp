@@ -85,6 +85,8 @@ class MapBuilder {
   const TopoMap& map() const { return manager_.map(); }
   TopoMap& map() { return manager_.map(); }
   const MappingStats& stats() const { return manager_.stats(); }
+  /// What the odometry fallback did (frames registered, seconds, failures); zero when every frame had a pose.
+  const OdometryStats& odometry_stats() const { return odometry_.stats(); }
   /// The accepted loop closures as (old, new) keyframe pairs, in the order they were accepted.
   const std::vector<std::pair<KeyframeId, KeyframeId>>& loops() const { return manager_.loops(); }
   const FrameRun& frames() const { return run_; }
