@@ -115,7 +115,7 @@ CHILD = """
 import sys, topomap
 print("start", flush=True)
 try:
-    topomap.build(sys.argv[1], sys.argv[2])
+    topomap.build(sys.argv[1], sys.argv[2], config=sys.argv[3])
 except KeyboardInterrupt:
     print("KeyboardInterrupt", flush=True)
 """
@@ -127,8 +127,12 @@ def test_ctrl_c_during_the_frames_stops_the_build(tmp_path):
     done = subprocess.run([os.environ["TOPOMAP_CLI"], "simulate", "--out", str(sequence), "--frames", "40"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    (sequence / "poses.txt").unlink()  # registration odometry: about 0.1 to 1 s per frame
-    child = subprocess.Popen([sys.executable, "-c", CHILD, str(sequence), str(tmp_path / "out")],
+    (sequence / "poses.txt").unlink()  # registration odometry
+    # GICP odometry (about 0.1 to 1 s a frame) keeps the loop running well past the signal; the default ICP
+    # would finish the 40 frames in about a second, before the signal arrives.
+    config = tmp_path / "gicp.yaml"
+    config.write_text("odometry: gicp\n")
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(sequence), str(tmp_path / "out"), str(config)],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=os.environ.copy())
     assert child.stdout.readline().strip() == "start"
     time.sleep(2.0)
