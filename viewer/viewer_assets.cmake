@@ -32,5 +32,9 @@ function(topomap_viewer_assets var)
     DEPENDS ${out}/viewer.js ${viewer}/src/viewer.html ${viewer}/src/viewer.css ${viewer}/embed_assets.cmake
     COMMENT "Embedding the viewer in the program"
     VERBATIM)
+  # The bundle is one string literal of about 580 kB: clang's -Wpedantic warns that the standard only
+  # requires compilers to accept 65536 characters (GCC and clang both take it). Generated text, so the
+  # warning is turned off for this one file rather than splitting the script.
+  set_source_files_properties(${out}/viewer_assets.cpp PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
   set(${var} ${out}/viewer_assets.cpp PARENT_SCOPE)
 endfunction()
