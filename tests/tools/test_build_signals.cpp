@@ -13,6 +13,21 @@
 namespace topomap::build_case {
 namespace {
 
+/// From the signal to the end of the process, seconds: the run must stop at its next check, not finish
+/// its frames or its evaluation. AddressSanitizer makes every step 2-3 times slower, and ctest -j2 runs
+/// another test beside this one on 2 cores (3.2 s was seen there once): the bound is wider in that build.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kPromptSeconds = 6.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kPromptSeconds = 6.0;
+#else
+constexpr double kPromptSeconds = 2.0;
+#endif
+#else
+constexpr double kPromptSeconds = 2.0;
+#endif
+
 TEST(BuildSignals, TheFirstSignalAsksToStopTheSecondEndsTheProcess) {
   EXPECT_EXIT(
       {
@@ -67,7 +82,7 @@ TEST_F(BuildInterrupt, BeforeTheFirstPolytopeThePreviousOutputsStay) {
   EXPECT_NE(o.output.find("interrupted before the first polytope: nothing written"), std::string::npos)
       << o.describe();
   EXPECT_TRUE(snapshot(out()) == previous_) << "the previous outputs changed";
-  EXPECT_LT(after, 2.0);
+  EXPECT_LT(after, kPromptSeconds);
 }
 
 /// A sequence with ground truth (poses.txt, world_surface.ply) built from --poses, so that the
@@ -101,7 +116,7 @@ TEST_F(BuildInterrupt, AfterAPolytopeTheMapIsWrittenAndTheEvaluationSkipped) {
                                    dir_, "skipped frame 1 ", &after);
   EXPECT_TRUE(o.exited(130)) << o.describe();
   EXPECT_NE(o.output.find("ground-truth evaluation skipped: interrupted"), std::string::npos) << o.describe();
-  EXPECT_LT(after, 2.0) << o.describe();
+  EXPECT_LT(after, kPromptSeconds) << o.describe();
   std::ifstream metrics_file(fs::path(out()) / "metrics.json");
   const nlohmann::json m = nlohmann::json::parse(metrics_file, nullptr, false);
   ASSERT_FALSE(m.is_discarded());
