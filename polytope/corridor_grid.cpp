@@ -71,41 +71,37 @@ bool CloudGrid::cell_range(const Eigen::Vector3d& min, const Eigen::Vector3d& ma
   return true;
 }
 
-void CloudGrid::crop(const Box& box, std::vector<Eigen::Vector3d>& out) const {
-  out.clear();
+template <class Visit>
+void CloudGrid::for_each_candidate(const Eigen::Vector3d& min, const Eigen::Vector3d& max,
+                                   Visit&& visit) const {
   Eigen::Array3i lo, hi;
-  if (!cell_range(box.min, box.max, lo, hi)) return;
+  if (!cell_range(min, max, lo, hi)) return;
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y) {
       const std::size_t row = static_cast<std::size_t>((z * cells_[1] + y) * cells_[0]);
-      // Cells lo.x..hi.x of one row are contiguous in sorted_.
       const std::uint32_t begin = cell_begin_[row + static_cast<std::size_t>(lo[0])];
       const std::uint32_t end = cell_begin_[row + static_cast<std::size_t>(hi[0]) + 1];
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const Eigen::Vector3d& p = sorted_[i];
-        if ((p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all()) out.push_back(p);
-      }
+      for (std::uint32_t i = begin; i < end; ++i) visit(sorted_[i]);
     }
+}
+
+void CloudGrid::crop(const Box& box, std::vector<Eigen::Vector3d>& out) const {
+  out.clear();
+  for_each_candidate(box.min, box.max, [&](const Eigen::Vector3d& p) {
+    if ((p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all()) out.push_back(p);
+  });
 }
 
 double CloudGrid::nearest_within(const Eigen::Vector3d& x, double radius, Eigen::Vector3d* nearest) const {
   double best = std::numeric_limits<double>::infinity();
-  Eigen::Array3i lo, hi;
   const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
-  if (!cell_range(x - r, x + r, lo, hi)) return best;
-  for (int z = lo[2]; z <= hi[2]; ++z)
-    for (int y = lo[1]; y <= hi[1]; ++y) {
-      const std::size_t row = static_cast<std::size_t>((z * cells_[1] + y) * cells_[0]);
-      const std::uint32_t begin = cell_begin_[row + static_cast<std::size_t>(lo[0])];
-      const std::uint32_t end = cell_begin_[row + static_cast<std::size_t>(hi[0]) + 1];
-      for (std::uint32_t i = begin; i < end; ++i) {
-        const double d = (sorted_[i] - x).norm();
-        if (d <= radius && d < best) {
-          best = d;
-          if (nearest) *nearest = sorted_[i];
-        }
-      }
+  for_each_candidate(x - r, x + r, [&](const Eigen::Vector3d& p) {
+    const double d = (p - x).norm();
+    if (d <= radius && d < best) {
+      best = d;
+      if (nearest) *nearest = p;
     }
+  });
   return best;
 }
 

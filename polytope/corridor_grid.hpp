@@ -29,6 +29,10 @@ class CloudGrid {
 
  private:
   /// Cell range [lo, hi] (inclusive, per axis) overlapping [min, max]; false when it misses the grid.
+  /// Calls visit(point) for every sorted point in the cells that meet [min, max] (a superset of the
+  /// points inside: callers test the exact condition). Each row's cells lo.x..hi.x are contiguous.
+  template <class Visit>
+  void for_each_candidate(const Eigen::Vector3d& min, const Eigen::Vector3d& max, Visit&& visit) const;
   bool cell_range(const Eigen::Vector3d& min, const Eigen::Vector3d& max, Eigen::Array3i& lo,
                   Eigen::Array3i& hi) const;
 
