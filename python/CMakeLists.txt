@@ -27,7 +27,7 @@ set_target_properties(topomap_io topomap_polytope topomap_posegraph topomap_mapp
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/topomap)
-pybind11_add_module(topomap_python MODULE module.cpp errors.cpp arrays.cpp polytope_binding.cpp
+pybind11_add_module(topomap_python MODULE NO_EXTRAS module.cpp errors.cpp arrays.cpp polytope_binding.cpp
                     map_binding.cpp build_binding.cpp)
 set_target_properties(topomap_python PROPERTIES OUTPUT_NAME _topomap LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(topomap_python PRIVATE ${PROJECT_SOURCE_DIR})
