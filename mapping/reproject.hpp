@@ -11,6 +11,9 @@ namespace topomap::mapping {
 
 struct ReprojectStats {
   std::size_t polytopes = 0;
+  /// Polytopes whose keyframes all moved by one rigid motion (within 1e-10 m over the polytope's box),
+  /// so their halfspaces and vertices were moved by it, and those rebuilt from their point references.
+  std::size_t polytopes_moved_rigidly = 0, polytopes_rebuilt = 0;
   /// Polytopes drawing on several keyframes whose points were found strictly inside after the move
   /// (their keyframes moved relative to each other), and those points. Zero when polytopes draw on their
   /// anchor keyframe only: such a polytope moves rigidly with its keyframe and stays free.
@@ -18,9 +21,13 @@ struct ReprojectStats {
   std::vector<PolytopeId> violated;  ///< to repair (polytope_factory.hpp: regenerate_polytope)
 };
 
-/// Sets keyframe k's pose to T_world_keyframe[k], rebuilds every polytope (halfspaces, vertices, volume)
-/// from its point references (map_geometry.hpp), and re-checks polytopes that draw on several
-/// keyframes against those keyframes' points. Edges are not updated (see connectivity.hpp).
+/// Sets keyframe k's pose to T_world_keyframe[k] and brings every polytope's derived geometry
+/// (halfspaces, vertices, interior point, volume) to the new poses. A polytope whose keyframes all moved
+/// by the same rigid motion D (the usual case: a polytope draws on its anchor keyframe only) is moved by
+/// D, which is exact and costs O(planes + vertices); the others are rebuilt from their point references
+/// (map_geometry.hpp) and re-checked against their keyframes' points. Requires what every map of this
+/// library satisfies: the derived geometry matches the keyframes' current T_world_keyframe (the factory,
+/// the map file reader and reproject itself leave it so). Edges are not updated (see connectivity.hpp).
 ReprojectStats reproject(TopoMap& map, const io::Poses& T_world_keyframe);
 
 }  // namespace topomap::mapping

@@ -1,10 +1,12 @@
 // Deformation speed (issue 14): after a pose-graph solve the whole map is re-expressed at the new keyframe
-// poses (reproject: every polytope's halfspaces, vertices and volume rebuilt from its point references)
-// and its edges rebuilt (update_connectivity). Synthetic maps of 1000 (40 x 25) and 10 000 (100 x 100)
-// polytopes, each a 10 x 10 x 3 m box cut by 34 ray planes through keyframe points (mapping/synthetic_map).
-// Target: all 1000 reprojected in at most 10 ms.
+// poses (reproject: a polytope on one keyframe is moved with it; one drawing on keyframes that moved
+// apart is rebuilt from its point references) and its edges rebuilt (update_connectivity). Synthetic maps of
+// 1000 (40 x 25) and 10 000 (100 x 100) polytopes, each a 10 x 10 x 3 m box cut by 34 ray planes through
+// keyframe points (mapping/synthetic_map). Target: all 1000 reprojected in at most 10 ms.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <map>
 
 #include "mapping/connectivity.hpp"
@@ -70,6 +72,30 @@ void BM_ReprojectAfterLoopMovingHalf(benchmark::State& state) {
   reproject_between(state, n / 2);
 }
 
+/// Every polytope also draws on the previous keyframe (config neighbour_keyframes: 1) and every keyframe
+/// moves by its own small motion, as after a real solve: all polytopes are rebuilt from their references.
+void BM_ReprojectAllRebuilt(benchmark::State& state) {
+  mp::TopoMap map = synthetic(static_cast<int>(state.range(0)));
+  for (auto& polytope : map.polytopes) {
+    if (polytope.anchor > 0) polytope.source_keyframes.push_back(polytope.anchor - 1);
+  }
+  topomap::io::Poses before, after;
+  for (const auto& kf : map.keyframes) {
+    Eigen::Isometry3d nudge = Eigen::Isometry3d::Identity();
+    nudge.translation() = Eigen::Vector3d(1e-3 * static_cast<double>(kf.id % 7), 0.0, 0.0);
+    before.push_back(kf.T_world_keyframe);
+    after.push_back(nudge * kf.T_world_keyframe);
+  }
+  bool flip = false;
+  std::size_t rebuilt = 0;
+  for (auto _ : state) {
+    rebuilt += mp::reproject(map, flip ? before : after).polytopes_rebuilt;
+    flip = !flip;
+  }
+  state.counters["rebuilt_per_run"] =
+      static_cast<double>(rebuilt) / static_cast<double>(std::max<std::int64_t>(1, state.iterations()));
+}
+
 void BM_UpdateConnectivity(benchmark::State& state) {
   mp::TopoMap map = synthetic(static_cast<int>(state.range(0)));
   mp::reproject(map, corrected(map, map.keyframes.size() / 2));
@@ -82,5 +108,6 @@ void BM_UpdateConnectivity(benchmark::State& state) {
 
 BENCHMARK(BM_ReprojectAll)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReprojectAfterLoopMovingHalf)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReprojectAllRebuilt)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UpdateConnectivity)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,0 +1,100 @@
+// reproject: the rigid fast path (every keyframe of a polytope moved by one motion) gives the polytope a
+// full rebuild from its point references gives, and polytopes whose keyframes moved apart are rebuilt.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "map_test_support.hpp"
+#include "mapping/reproject.hpp"
+
+namespace topomap::mapping {
+namespace {
+
+/// Geometry agreement bound between the moved and the rebuilt polytope, metres (both are exact up to
+/// rounding; the maps' coordinates are tens of metres).
+constexpr double kAgreement = 1e-9;
+
+Eigen::Isometry3d random_motion(std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-0.2, 0.2), shift(-2.0, 2.0);
+  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+  M.rotate(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(0.3, -0.2, 1.0).normalized()));
+  M.translation() = Eigen::Vector3d(shift(rng), shift(rng), 0.1 * shift(rng));
+  return M;
+}
+
+/// Each keyframe's new pose: its own random world-frame move (so no two keyframes move alike).
+io::Poses moved_poses(const TopoMap& map, std::mt19937& rng) {
+  io::Poses poses;
+  for (const Keyframe& kf : map.keyframes) poses.push_back(random_motion(rng) * kf.T_world_keyframe);
+  return poses;
+}
+
+/// The polytopes of `map` rebuilt from their references at the map's current poses.
+TopoMap rebuilt(TopoMap map) {
+  for (MapPolytope& p : map.polytopes) rebuild_polytope(map, p, PoseSet::optimised);
+  return map;
+}
+
+void expect_same_geometry(const MapPolytope& moved, const MapPolytope& reference) {
+  ASSERT_EQ(moved.A_world.rows(), reference.A_world.rows());
+  EXPECT_LT((moved.A_world - reference.A_world).cwiseAbs().maxCoeff(), kAgreement);
+  EXPECT_LT((moved.b_world - reference.b_world).cwiseAbs().maxCoeff(), kAgreement);
+  EXPECT_NEAR(moved.volume_m3, reference.volume_m3, kAgreement * (1.0 + reference.volume_m3));
+  ASSERT_EQ(moved.vertices_world.size(), reference.vertices_world.size());
+  for (const Eigen::Vector3d& v : moved.vertices_world) {
+    double nearest = 1e300;
+    for (const Eigen::Vector3d& w : reference.vertices_world) nearest = std::min(nearest, (v - w).norm());
+    EXPECT_LT(nearest, kAgreement) << "polytope " << moved.id;
+  }
+  EXPECT_LT((moved.aabb_min - reference.aabb_min).norm(), kAgreement);
+  EXPECT_LT((moved.aabb_max - reference.aabb_max).norm(), kAgreement);
+  EXPECT_TRUE(reference.contains(moved.interior_world, kAgreement));
+}
+
+TEST(Reproject, APolytopeOnOneKeyframeIsMovedRigidlyAndEqualsItsRebuild) {
+  std::mt19937 rng(7);
+  TopoMap map = testing::small_map();
+  const ReprojectStats stats = reproject(map, moved_poses(map, rng));
+  EXPECT_EQ(stats.polytopes, map.polytopes.size());
+  EXPECT_EQ(stats.polytopes_moved_rigidly, map.polytopes.size());
+  EXPECT_EQ(stats.polytopes_rebuilt, 0u);
+  const TopoMap reference = rebuilt(map);
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k)
+    expect_same_geometry(map.polytopes[k], reference.polytopes[k]);
+}
+
+TEST(Reproject, APolytopeWhoseKeyframesMovedApartIsRebuiltAndChecked) {
+  std::mt19937 rng(11);
+  TopoMap map = testing::small_map();
+  map.polytopes[1].source_keyframes.push_back(map.polytopes[0].anchor);
+  const ReprojectStats stats = reproject(map, moved_poses(map, rng));
+  EXPECT_EQ(stats.polytopes_rebuilt, 1u);
+  EXPECT_EQ(stats.polytopes_moved_rigidly, map.polytopes.size() - 1);
+  const TopoMap reference = rebuilt(map);
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k)
+    expect_same_geometry(map.polytopes[k], reference.polytopes[k]);
+}
+
+TEST(Reproject, KeyframesMovedTogetherKeepTheirSharedPolytopeRigid) {
+  std::mt19937 rng(3);
+  TopoMap map = testing::small_map();
+  map.polytopes[1].source_keyframes.push_back(map.polytopes[0].anchor);
+  const Eigen::Isometry3d M = random_motion(rng);
+  io::Poses poses;
+  for (const Keyframe& kf : map.keyframes) poses.push_back(M * kf.T_world_keyframe);
+  const ReprojectStats stats = reproject(map, poses);
+  EXPECT_EQ(stats.polytopes_moved_rigidly, map.polytopes.size());
+  EXPECT_EQ(stats.points_inside, 0u);
+  const TopoMap reference = rebuilt(map);
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k)
+    expect_same_geometry(map.polytopes[k], reference.polytopes[k]);
+}
+
+TEST(Reproject, AWrongNumberOfPosesIsRefused) {
+  TopoMap map = testing::small_map();
+  io::Poses poses(map.keyframes.size() + 1, Eigen::Isometry3d::Identity());
+  EXPECT_THROW(reproject(map, poses), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace topomap::mapping
