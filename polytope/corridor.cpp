@@ -89,8 +89,10 @@ CorridorPiece next_piece(const CorridorPiece& last, detail::PieceMaker& maker, c
       if (!(reach >= candidate.covered_to_arc_m)) continue;
     }
     if (!(candidate.covered_to_arc_m > exit + kMinProgress)) continue;
+    const auto lp_start = Clock::now();
     const double depth =
         lp.solve(last.polytope.A, last.polytope.b, candidate.polytope.A, candidate.polytope.b).depth;
+    maker.timings().overlap_ms += ms_since(lp_start);
     if (depth >= options.min_overlap_depth) return candidate;
     if (depth > best_depth) best_depth = depth, best = candidate;
   }
@@ -136,8 +138,8 @@ Corridor corridor(const std::vector<Eigen::Vector3d>& cloud, const std::vector<E
   detail::CloudGrid grid;
   grid.build(cloud, std::max(options.box_half.minCoeff(), corridor_limits::min_box_half_m));
   c.cloud_points = grid.size();
-  c.timings.index_ms = ms_since(start);
   detail::validate_input(grid, path, options);
+  c.timings.index_ms = ms_since(start);
   const Polyline line(path);
   detail::PieceMaker maker(grid, line, options, c.timings);
   DeepestPointLp lp;

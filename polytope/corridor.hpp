@@ -49,11 +49,16 @@ struct CorridorPiece {
   double overlap_depth = 0.0;
 };
 
+/// Wall-clock milliseconds of each stage of corridor(), summed over every polytope generated (the
+/// candidates that were not kept included); the profile docs/benchmarks.md quotes.
 struct CorridorTimings {
-  double index_ms = 0.0;      ///< building the cloud's grid index (the crop structure)
+  double index_ms = 0.0;      ///< building the cloud's grid index (the crop structure), checking the path
   double crop_ms = 0.0;       ///< cropping the local boxes from it
-  double generate_ms = 0.0;   ///< polytope::generate, shrinking, exits, overlaps
-  double check_ms = 0.0;      ///< the independent coverage check (and repairs)
+  double generate_ms = 0.0;   ///< polytope::generate, shrinking, exits, overlaps (the next five within it)
+  Timings stages;             ///< polytope::generate's own stages, summed
+  double shrink_ms = 0.0;     ///< moving the planes in by the margin (and its redundancy removal)
+  double overlap_ms = 0.0;    ///< the deepest-point LPs of consecutive candidates while choosing seeds
+  double check_ms = 0.0;      ///< the independent coverage check (and repairs), the final overlap LPs
   double total_ms = 0.0;      ///< everything in corridor(), from the raw cloud to the checked corridor
   std::size_t generated = 0;  ///< polytopes generated, the candidates that were not kept included
 };

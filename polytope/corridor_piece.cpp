@@ -40,6 +40,17 @@ std::string xyz_text(const Eigen::Vector3d& p) {
   return text;
 }
 
+void add_stages(const Timings& t, Timings& sum) {
+  sum.crop_ms += t.crop_ms;
+  sum.flip_ms += t.flip_ms;
+  sum.hull_ms += t.hull_ms;
+  sum.convexify_ms += t.convexify_ms;
+  sum.reduce_verify_repair_ms += t.reduce_verify_repair_ms;
+  sum.enlarge_ms += t.enlarge_ms;
+  sum.finish_ms += t.finish_ms;
+  sum.total_ms += t.total_ms;
+}
+
 }  // namespace
 
 std::string waypoint_name(const Polyline& path, std::size_t k) {
@@ -116,8 +127,13 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
     timings_.generate_ms += ms_since(t);
     return false;
   }
+  add_stages(piece.polytope.timings, timings_.stages);
   bool ok = true;
-  if (margin > 0.0) ok = shrink_polytope(piece.polytope, margin, seed, hull_);
+  if (margin > 0.0) {
+    const auto shrink_start = Clock::now();
+    ok = shrink_polytope(piece.polytope, margin, seed, hull_);
+    timings_.shrink_ms += ms_since(shrink_start);
+  }
   if (ok) ok = piece.polytope.contains(seed) && piece.polytope.plane_count() > 0;
   if (!ok) why = "nothing is left around it after shrinking by the margin " + num(margin) + " m";
   piece.seed = seed;

@@ -39,6 +39,7 @@ class PieceMaker {
   }
   /// False when no polytope with the margin fits at that point; `why` then says why, in metres.
   bool make(double s, CorridorPiece& piece, std::string& why);
+  CorridorTimings& timings() { return timings_; }
 
  private:
   const CloudGrid& grid_;

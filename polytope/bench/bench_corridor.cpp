@@ -2,7 +2,10 @@
 // polytope::corridor on the five maps of ../shared/bench/corridor in paper and large mode, interleaved,
 // against DecompUtil's corridors in reference/ (volume per polytope computed here from their halfspaces).
 //
-//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M]
+//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages]
+//
+// --stages also prints where the time goes: the median over the runs of each stage (wall ms, summed over
+// the polytopes generated), averaged over the five maps.
 //
 // The timer covers polytope::corridor() whole: sorting the raw cloud into the crop grid, checking the path,
 // cropping each local box, generating, shrinking, the overlap LPs and the coverage check. Not inside it:
@@ -78,12 +81,41 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+/// The stages of corridor() (wall ms, summed over every polytope generated) in a fixed order.
+constexpr int kStages = 13;
+const char* const kStageNames[kStages] = {"index+path check",   "crop",
+                                          "gen: crop+box pts",  "gen: flip",
+                                          "gen: hull",          "gen: convexify",
+                                          "gen: redund+verify", "gen: enlarge",
+                                          "gen: finish",        "shrink by margin",
+                                          "seed overlap LPs",   "exits, seeds, rest",
+                                          "coverage+final LPs"};
+
+std::vector<double> stages_of(const poly::CorridorTimings& t) {
+  const poly::Timings& g = t.stages;
+  const double rest = t.generate_ms - g.total_ms - t.shrink_ms - t.overlap_ms;
+  return {t.index_ms,
+          t.crop_ms,
+          g.crop_ms,
+          g.flip_ms,
+          g.hull_ms,
+          g.convexify_ms,
+          g.reduce_verify_repair_ms,
+          g.enlarge_ms,
+          g.finish_ms,
+          t.shrink_ms,
+          t.overlap_ms,
+          rest,
+          t.check_ms};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string dir = std::string(TOPOMAP_SHARED_DIR) + "/bench/corridor";
   int repeat = 11;
   poly::CorridorOptions base;
+  bool stages = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--dir" && i + 1 < argc) {
@@ -92,11 +124,14 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--margin" && i + 1 < argc) {
       base.margin = std::atof(argv[++i]);
+    } else if (a == "--stages") {
+      stages = true;
     } else if (a == "--box-half" && i + 3 < argc) {
       for (int k = 0; k < 3; ++k) base.box_half[k] = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr,
-                   "usage: bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M]\n");
+                   "usage: bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] "
+                   "[--stages]\n");
       return 2;
     }
   }
@@ -110,6 +145,8 @@ int main(int argc, char** argv) {
   const char* modes[] = {"paper", "large"};
   Row sum[2];
   Reference ref_sum;
+  std::vector<double> stage_sum[2];
+  for (auto& v : stage_sum) v.assign(kStages, 0.0);
   for (int map = 1; map <= 5; ++map) {
     const std::string m = std::to_string(map);
     const std::vector<Eigen::Vector3d> cloud = topomap::io::read_xyz(dir + "/maps/map_" + m + ".xyz").points;
@@ -117,6 +154,7 @@ int main(int argc, char** argv) {
     const Reference ref = read_reference(dir + "/reference/decomputil_map_" + m + ".txt");
     ref_sum.polytopes += ref.polytopes, ref_sum.facets += ref.facets, ref_sum.volume_m3 += ref.volume_m3;
     std::vector<double> ms[2], crop[2], cpu[2];
+    std::vector<std::vector<double>> stage_runs[2];
     poly::Corridor result[2];
     for (int r = 0; r < repeat; ++r)
       for (int mode = 0; mode < 2; ++mode) {
@@ -127,8 +165,14 @@ int main(int argc, char** argv) {
         cpu[mode].push_back(thread_cpu_ms() - cpu_start);
         ms[mode].push_back(result[mode].timings.total_ms);
         crop[mode].push_back(result[mode].timings.index_ms + result[mode].timings.crop_ms);
+        stage_runs[mode].push_back(stages_of(result[mode].timings));
       }
     for (int mode = 0; mode < 2; ++mode) {
+      for (int k = 0; k < kStages; ++k) {
+        std::vector<double> v;
+        for (const auto& run : stage_runs[mode]) v.push_back(run[static_cast<std::size_t>(k)]);
+        stage_sum[mode][static_cast<std::size_t>(k)] += median(v);
+      }
       const poly::Corridor& c = result[mode];
       Row row;
       row.polytopes = c.pieces.size();
@@ -166,6 +210,13 @@ int main(int argc, char** argv) {
         s.covered ? "all" : "NOT all", s.min_overlap, s.inside, s.volume_per / 5.0, s.repairs,
         s.generated / 5.0, ref_sum.polytopes / 5.0, ref_sum.facets / 5.0,
         ref_sum.volume_m3 / static_cast<double>(ref_sum.polytopes));
+  }
+  if (stages) {
+    std::printf(
+        "\n| stage (wall ms, mean over the maps of the median run) | paper | large |\n|---|---|---|\n");
+    for (int k = 0; k < kStages; ++k)
+      std::printf("| %s | %.2f | %.2f |\n", kStageNames[k], stage_sum[0][static_cast<std::size_t>(k)] / 5.0,
+                  stage_sum[1][static_cast<std::size_t>(k)] / 5.0);
   }
   return 0;
 }
