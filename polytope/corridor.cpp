@@ -77,16 +77,6 @@ std::string blocked_by(const detail::CloudGrid& grid, const Polyline& path, doub
   return "no seed gave a polytope that carries the path further";
 }
 
-/// True when the polytope seeded at `seed` is likely to hold `exit` (see kPredicted): exit lies in the
-/// seed's local box (with kBoxSlack beyond the margin) and no point is in the ball on the segment
-/// between them as diameter.
-bool likely_holds(const detail::CloudGrid& grid, const Eigen::Vector3d& exit, const Eigen::Vector3d& seed,
-                  const CorridorOptions& options) {
-  if (!(((seed - exit).cwiseAbs() - options.box_half).maxCoeff() < -options.margin - kBoxSlack)) return false;
-  const double r = 0.5 * (seed - exit).norm();
-  return grid.nearest_within(0.5 * (seed + exit), r) > r;
-}
-
 /// The seeds to try after the path left `last`, in order (see kPredicted).
 std::vector<double> next_seeds(const CorridorPiece& last, const Polyline& path,
                                const CorridorOptions& options, const detail::CloudGrid& grid) {
@@ -99,7 +89,7 @@ std::vector<double> next_seeds(const CorridorPiece& last, const Polyline& path,
     const double s = std::min(exit + f * ahead, path.length());
     if (static_cast<int>(seeds.size()) == kMaxPredicted) break;
     if (!seeds.empty() && seeds.back() == s) continue;
-    if (s > exit && likely_holds(grid, e, path.point_at(s), options)) seeds.push_back(s);
+    if (s > exit && detail::likely_holds(grid, e, path.point_at(s), options)) seeds.push_back(s);
   }
   for (const double f : kAhead)
     if (exit + f * ahead < path.length()) seeds.push_back(exit + f * ahead);
@@ -156,6 +146,17 @@ void finish(Corridor& c) {
 }
 
 }  // namespace
+
+namespace detail {
+
+bool likely_holds(const CloudGrid& grid, const Eigen::Vector3d& exit, const Eigen::Vector3d& seed,
+                  const CorridorOptions& options) {
+  if (!(((seed - exit).cwiseAbs() - options.box_half).maxCoeff() < -options.margin - kBoxSlack)) return false;
+  const double r = 0.5 * (seed - exit).norm();
+  return grid.nearest_within(0.5 * (seed + exit), r) > r;
+}
+
+}  // namespace detail
 
 void validate_corridor_input(const std::vector<Eigen::Vector3d>& cloud,
                              const std::vector<Eigen::Vector3d>& path, const CorridorOptions& options) {

@@ -29,6 +29,13 @@ void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& p
 /// it. Returns false when it is not (nothing is left of the polytope around the seed).
 bool shrink_polytope(Polytope& p, double margin, const Eigen::Vector3d& seed, ConvexHull3& hull);
 
+/// The seeding test (corridor.cpp, kPredicted): true when `exit` lies in the local box of `seed` at least
+/// the margin + 0.05 m inside, and no point of the cloud is in the closed ball with the segment exit-seed
+/// as diameter. A prediction that the polytope seeded there holds `exit`, not a guarantee: every
+/// candidate is still checked exactly.
+bool likely_holds(const CloudGrid& grid, const Eigen::Vector3d& exit, const Eigen::Vector3d& seed,
+                  const CorridorOptions& options);
+
 /// Makes the piece seeded at arc length s of the path. Keeps its buffers between calls.
 class PieceMaker {
  public:
