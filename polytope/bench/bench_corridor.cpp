@@ -88,12 +88,14 @@ const char* const kStageNames[kStages] = {"index+path check",   "crop",
                                           "gen: hull",          "gen: convexify",
                                           "gen: redund+verify", "gen: enlarge",
                                           "gen: finish",        "shrink by margin",
-                                          "seed overlap LPs",   "exits, seeds, rest",
+                                          "seed overlap LPs",   "seed tests, exits, rest",
                                           "coverage+final LPs"};
 
 std::vector<double> stages_of(const poly::CorridorTimings& t) {
   const poly::Timings& g = t.stages;
-  const double rest = t.generate_ms - g.total_ms - t.shrink_ms - t.overlap_ms;
+  // What no stage timer covers: the seeding tests, exits along the path, generate's call overhead.
+  const double rest =
+      t.total_ms - t.index_ms - t.crop_ms - g.total_ms - t.shrink_ms - t.overlap_ms - t.check_ms;
   return {t.index_ms,
           t.crop_ms,
           g.crop_ms,
