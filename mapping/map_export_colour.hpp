@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Colours of the map views: one distinct, deterministic colour per polytope.
+/// Colours of the map views: one distinct, deterministic colour per polytope, and the trajectories'.
 
 #include <cmath>
 #include <cstdio>
@@ -19,7 +19,11 @@ struct Rgb {
   }
 };
 
-constexpr Rgb kTrajectory{200, 20, 20};
+constexpr Rgb kTrajectory{200, 20, 20};          ///< optimised poses (after loop closure)
+constexpr Rgb kOdometryTrajectory{31, 95, 191};  ///< odometry poses (before loop closure)
+constexpr Rgb kGroundTruth{20, 150, 60};         ///< ground-truth trajectory
+constexpr Rgb kLoopEdge{170, 0, 170};            ///< loop-closure edges between keyframes
+constexpr Rgb kCorrection{120, 120, 120};        ///< odometry to optimised position of a keyframe
 
 /// Hues stepped by the golden angle, so that neighbouring ids differ clearly; saturation 0.55, value 0.9.
 inline Rgb polytope_colour(PolytopeId id) {

@@ -1,38 +1,38 @@
-// `topomap export MAP [--ply FILE] [--svg FILE] [--png FILE] [--json FILE] [--poses optimised|odometry]`:
-// views of a map file, and the whole map as JSON for planners (docs/formats.md). The PNG is the SVG rendered
-// by rsvg-convert (librsvg2-bin), which must be installed. Every view is made in memory first and then
-// written atomically (io::write_file_atomically): a failed render writes nothing, and a failed write leaves
-// the previous file byte-identical.
-#include <fcntl.h>
-#include <poll.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+// `topomap export MAP [--ply FILE] [--svg FILE] [--png FILE] [--json FILE] [--plot-trajectory FILE]
+// [--poses optimised|odometry] [--metrics FILE] [--ground-truth FILE]`: views of a map file, and the whole
+// map as JSON for planners (docs/formats.md). The PNGs are SVGs rendered by rsvg-convert (librsvg2-bin),
+// which must be installed. Every view is made in memory first and then written atomically
+// (io::write_file_atomically): a failed render writes nothing, and a failed write leaves the previous file
+// byte-identical.
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
-#include <csignal>
-#include <cstring>
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "io/atomic_file.hpp"
 #include "mapping/map_export.hpp"
+#include "mapping/map_export_loops.hpp"
+#include "mapping/map_export_png.hpp"
+#include "mapping/map_export_truth.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/map_json.hpp"
+#include "mapping/plot_trajectory_error.hpp"
 #include "tools/command_registry.hpp"
-
-extern char** environ;
 
 namespace {
 
+namespace fs = std::filesystem;
 namespace mp = topomap::mapping;
 
 struct Options {
-  std::string map, ply, svg, png, json;
+  std::string map, ply, svg, png, json, plot, metrics, ground_truth;
   std::string poses = "optimised";
 };
 
@@ -46,131 +46,90 @@ void report(const char* what, const std::string& path, const mp::ExportStats& st
   }
 }
 
-/// The pipe ends of a child's stdin, stdout and stderr, closed on destruction.
-struct Pipes {
-  int fd[3][2] = {{-1, -1}, {-1, -1}, {-1, -1}};
-  Pipes() {
-    for (auto& p : fd)
-      if (pipe2(p, O_CLOEXEC) != 0)
-        throw std::runtime_error(std::string("--png: pipe: ") + std::strerror(errno));
+/// What the top view shows besides footprints and trajectories.
+void report_top_view(const mp::ExportStats& stats, const mp::TopViewOptions& options) {
+  std::cout << "  " << stats.ids_labelled << " polytope ids labelled (the others would overlap), "
+            << stats.loop_edges_drawn << " loop-edge lines ("
+            << (options.loops
+                    ? std::to_string(options.loops->size()) + " loop closures from " + options.loops_source
+                    : options.loops_source)
+            << "), ground truth "
+            << (options.ground_truth ? options.ground_truth->file : "not drawn: " + options.no_ground_truth)
+            << "\n";
+  if (stats.side_by_side) {
+    std::cout << "  overlay: both trajectories";
+    if (stats.overlay_zoom > 1.0)
+      std::cout << ", zoomed " << stats.overlay_zoom << "x on keyframe " << stats.overlay_keyframe;
+    std::cout << "; the largest correction is " << stats.largest_correction_m << " m\n";
   }
-  ~Pipes() {
-    for (auto& p : fd)
-      for (int& end : p) close_end(end);
-  }
-  static void close_end(int& end) {
-    if (end >= 0) ::close(end);
-    end = -1;
-  }
-};
+}
 
-/// While alive, writing to a pipe whose reader has gone fails with EPIPE instead of killing the process.
-struct IgnoreSigpipe {
-  struct sigaction saved {};
-  IgnoreSigpipe() {
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;
-    sigemptyset(&ignore.sa_mask);
-    sigaction(SIGPIPE, &ignore, &saved);
-  }
-  ~IgnoreSigpipe() { sigaction(SIGPIPE, &saved, nullptr); }
-};
-
-/// The first bytes of every PNG file.
-constexpr char kPngSignature[] = "\x89PNG\r\n\x1a\n";
-
-/// Renders `svg` to PNG bytes with rsvg-convert, SVG on its stdin and PNG on its stdout, so that no file
-/// is written but the PNG itself (atomically, by the caller). Started without a shell. `png` names the
-/// output in messages.
-std::string render_png(const std::string& svg, const std::string& png) {
-  Pipes pipes;
-  int(&in)[2] = pipes.fd[0];
-  int(&out)[2] = pipes.fd[1];
-  int(&err)[2] = pipes.fd[2];
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-  posix_spawn_file_actions_adddup2(&actions, err[1], 2);
-  std::string program = "rsvg-convert", format = "--format=png";
-  char* argv[] = {program.data(), format.data(), nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, "rsvg-convert", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    throw std::runtime_error(
-        "--png " + png + ": needs rsvg-convert (Debian package librsvg2-bin), which could not be started: " +
-        std::strerror(spawned));
-  }
-  Pipes::close_end(in[0]);
-  Pipes::close_end(out[1]);
-  Pipes::close_end(err[1]);
-  const IgnoreSigpipe ignore_sigpipe;
-  fcntl(in[1], F_SETFL, O_NONBLOCK);
-  std::string bytes, messages;
-  std::size_t written = 0;
-  if (svg.empty()) Pipes::close_end(in[1]);
-  // Feed stdin and drain stdout and stderr together: either pipe filling up would otherwise stall both.
-  while (out[0] >= 0 || err[0] >= 0) {
-    pollfd fds[3] = {{in[1], POLLOUT, 0}, {out[0], POLLIN, 0}, {err[0], POLLIN, 0}};
-    if (::poll(fds, 3, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    if (in[1] >= 0 && (fds[0].revents & (POLLOUT | POLLERR | POLLHUP)) != 0) {
-      const ssize_t n = ::write(in[1], svg.data() + written, svg.size() - written);
-      if (n > 0) written += static_cast<std::size_t>(n);
-      if ((n < 0 && errno != EAGAIN && errno != EINTR) || written == svg.size()) Pipes::close_end(in[1]);
-    }
-    for (int k = 1; k < 3; ++k) {
-      int& fd = k == 1 ? out[0] : err[0];
-      if (fd < 0 || (fds[k].revents & (POLLIN | POLLERR | POLLHUP)) == 0) continue;
-      char buffer[65536];
-      const ssize_t n = ::read(fd, buffer, sizeof buffer);
-      if (n > 0) {
-        (k == 1 ? bytes : messages).append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || errno != EINTR) {
-        Pipes::close_end(fd);
-      }
-    }
-  }
-  Pipes::close_end(in[1]);  // a renderer still reading its input now sees the end of it
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  const bool exited = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!exited || bytes.compare(0, sizeof kPngSignature - 1, kPngSignature) != 0) {
-    while (!messages.empty() && messages.back() == '\n') messages.pop_back();
-    const std::string how = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                            : !exited           ? "exit status " + std::to_string(WEXITSTATUS(status))
-                                                : "its output is not a PNG";
-    throw std::runtime_error("--png " + png + ": rsvg-convert could not render the top view (" + how +
-                             (messages.empty() ? "" : ": " + messages) + "); nothing was written");
-  }
-  return bytes;
+/// ".png" or ".svg" (any case) at the end of `path`, as lower case; empty otherwise.
+std::string picture_kind(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".png" || ext == ".svg" ? ext : std::string();
 }
 
 int run(const Options& o) {
-  if (o.ply.empty() && o.svg.empty() && o.png.empty() && o.json.empty()) {
+  if (o.ply.empty() && o.svg.empty() && o.png.empty() && o.json.empty() && o.plot.empty()) {
     throw std::invalid_argument(
-        "nothing to export: give at least one of --ply FILE, --svg FILE, --png FILE, --json FILE");
+        "nothing to export: give at least one of --ply FILE, --svg FILE, --png FILE, --json FILE, "
+        "--plot-trajectory FILE");
   }
+  if (!o.plot.empty() && picture_kind(o.plot).empty())
+    throw std::invalid_argument("--plot-trajectory " + o.plot +
+                                ": expected a file name ending in .png or .svg");
   const mp::PoseSet poses = mp::parse_pose_set(o.poses, "--poses");
+  std::vector<topomap::io::NamedPath> inputs = {{"map", o.map}};
+  if (!o.metrics.empty()) inputs.push_back({"--metrics", o.metrics});
+  if (!o.ground_truth.empty()) inputs.push_back({"--ground-truth", o.ground_truth});
   std::vector<topomap::io::NamedPath> outputs;
   if (!o.ply.empty()) outputs.push_back({"--ply", o.ply});
   if (!o.svg.empty()) outputs.push_back({"--svg", o.svg});
   if (!o.png.empty()) outputs.push_back({"--png", o.png});
   if (!o.json.empty()) outputs.push_back({"--json", o.json});
-  topomap::io::require_distinct_paths({{"map", o.map}}, outputs);
+  if (!o.plot.empty()) outputs.push_back({"--plot-trajectory", o.plot});
+  topomap::io::require_distinct_paths(inputs, outputs);
   topomap::io::require_regular_file(o.map, "map");
   const mp::TopoMap map = mp::load_map(o.map);
+  const std::string map_name = fs::path(o.map).filename().string();
+  const bool top_view = !o.svg.empty() || !o.png.empty();
+
+  // The ground truth: --ground-truth, or the poses.txt of the sequence the map was built from.
+  std::string no_truth;
+  std::optional<mp::GroundTruth> truth;
+  if (top_view || !o.plot.empty() || !o.ground_truth.empty())
+    truth = mp::find_ground_truth(map, o.ground_truth, "--ground-truth", no_truth);
+  if (!o.plot.empty() && !truth) {
+    throw std::invalid_argument("--plot-trajectory " + o.plot + ": no ground truth to compare with (" +
+                                no_truth + "); give --ground-truth FILE, the KITTI poses of the sequence");
+  }
+  mp::TopViewOptions view;
+  view.map_name = map_name;
+  view.ground_truth = truth ? &*truth : nullptr;
+  view.no_ground_truth = no_truth;
+  if (top_view || !o.plot.empty()) {
+    mp::LoopRecords loops = mp::read_loop_records(o.map, o.metrics, map);
+    if (!loops.warning.empty()) std::cerr << "export: " << loops.warning << "\n";
+    view.loops = std::move(loops.loops);
+    view.loops_source = std::move(loops.source);
+  }
 
   // Everything is rendered before the first file is written: a failed PNG render leaves no new PLY or SVG.
   mp::ExportStats ply_stats, svg_stats;
+  mp::PlotStats plot_stats;
   const std::string ply = o.ply.empty() ? std::string() : mp::ply_document(map, poses, ply_stats);
-  const std::string svg = o.svg.empty() && o.png.empty() ? std::string() : mp::svg_document(map, svg_stats);
-  const std::string png = o.png.empty() ? std::string() : render_png(svg, o.png);
+  const std::string svg = top_view ? mp::svg_document(map, svg_stats, view) : std::string();
+  const std::string png =
+      o.png.empty() ? std::string() : mp::png_of_svg(svg, "--png " + o.png, "the top view");
   const std::string json = o.json.empty() ? std::string() : mp::map_document(map);
+  std::string plot =
+      o.plot.empty()
+          ? std::string()
+          : mp::trajectory_error_svg(map, *truth, map_name, view.loops ? &*view.loops : nullptr, plot_stats);
+  if (picture_kind(o.plot) == ".png")
+    plot = mp::png_of_svg(plot, "--plot-trajectory " + o.plot, "the trajectory error plot");
   if (!o.ply.empty()) {
     topomap::io::write_file_atomically(o.ply, ply);
     report("PLY", o.ply, ply_stats);
@@ -183,11 +142,19 @@ int run(const Options& o) {
     topomap::io::write_file_atomically(o.png, png);
     report("PNG", o.png, svg_stats);
   }
+  if (top_view) report_top_view(svg_stats, view);
   if (!o.json.empty()) {
     topomap::io::write_file_atomically(o.json, json);
     std::cout << "JSON " << o.json << ": " << map.polytopes.size() << " polytopes, " << map.edges.size()
               << " edges, " << map.keyframes.size() << " keyframes (schema version " << mp::kJsonSchemaVersion
               << ")\n";
+  }
+  if (!o.plot.empty()) {
+    topomap::io::write_file_atomically(o.plot, plot);
+    std::cout << "plot " << o.plot << ": position error of " << plot_stats.points
+              << " keyframes over the distance travelled, against " << truth->file << " (" << truth->note
+              << "): RMSE " << plot_stats.errors.odometry_rmse_m << " m odometry, "
+              << plot_stats.errors.optimised_rmse_m << " m optimised\n";
   }
   return 0;
 }
@@ -206,6 +173,16 @@ const bool registered = topomap::tools::register_command(
        sub.add_option("--poses", opt->poses,
                       "poses placing the PLY mesh: optimised (default, also optimized) or odometry")
            ->check(CLI::IsMember({"optimised", "optimized", "odometry"}));
+       sub.add_option("--plot-trajectory", opt->plot,
+                      "FILE.png or FILE.svg: keyframe position error (m) over distance travelled (m) against "
+                      "the ground truth, odometry and optimised poses");
+       sub.add_option(
+           "--ground-truth", opt->ground_truth,
+           "KITTI poses of the map's sequence, drawn in the top view and used by --plot-trajectory "
+           "(default: the sequence's poses.txt when it is there)");
+       sub.add_option("--metrics", opt->metrics,
+                      "metrics.json with the build's loop closures for the top view (default: the one beside "
+                      "the map)");
        return std::function<int()>([opt] { return run(*opt); });
      }});
 

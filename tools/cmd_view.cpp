@@ -5,17 +5,15 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "io/error.hpp"
+#include "mapping/map_export_loops.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/map_view_data.hpp"
 #include "tools/command_registry.hpp"
@@ -32,7 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mp = topomap::mapping;
-using topomap::io::IoError;
 
 struct Options {
   std::string map, out, metrics;
@@ -40,55 +37,6 @@ struct Options {
   std::vector<double> path;
   std::size_t points = 0;
 };
-
-/// Fills request.loops from metrics.json's `loop_keyframes` ([[old, new], ...], written by `topomap
-/// build`). Without --metrics, the metrics.json beside the map is used when there is one and it belongs
-/// to this map (same keyframe and polytope counts); an explicit file that does not is an error.
-void read_loops(const Options& o, const mp::TopoMap& map, mp::ViewRequest& request) {
-  const bool given = !o.metrics.empty();
-  const std::string file = given ? o.metrics : (fs::path(o.map).parent_path() / "metrics.json").string();
-  if (!given && !fs::exists(file)) {
-    request.loops_source = "no metrics.json beside the map: loop closures unknown";
-    return;
-  }
-  topomap::io::require_regular_file(file, given ? "--metrics" : "metrics.json beside the map");
-  std::ifstream in(file, std::ios::binary);
-  nlohmann::json metrics;
-  try {
-    in >> metrics;
-  } catch (const nlohmann::json::exception& e) {
-    throw IoError(file, std::string("is not JSON: ") + e.what());
-  }
-  if (!metrics.is_object()) throw IoError(file, "expected a JSON object (metrics.json of topomap build)");
-  for (const auto& [key, count] : {std::pair<const char*, std::size_t>{"keyframes", map.keyframes.size()},
-                                   {"polytopes", map.polytopes.size()}}) {
-    if (metrics.contains(key) && metrics[key] != count) {
-      const std::string why = "/" + std::string(key) + " is " + metrics[key].dump() + " but the map " +
-                              o.map + " has " + std::to_string(count) + ": not the metrics of this map";
-      if (given) throw IoError(file, why);
-      std::cerr << "view: " << file << ": " << why << "; loop closures not shown\n";
-      request.loops_source = file + " belongs to another build: loop closures unknown";
-      return;
-    }
-  }
-  if (!metrics.contains("loop_keyframes")) {
-    request.loops_source = file + " has no loop_keyframes (an older build): loop closures unknown";
-    return;
-  }
-  const nlohmann::json& loops = metrics["loop_keyframes"];
-  if (!loops.is_array()) throw IoError(file, "/loop_keyframes: expected an array of [old, new] keyframe ids");
-  std::vector<std::pair<mp::KeyframeId, mp::KeyframeId>> pairs;
-  for (std::size_t k = 0; k < loops.size(); ++k) {
-    const nlohmann::json& pair = loops[k];
-    if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number_unsigned() ||
-        !pair[1].is_number_unsigned())
-      throw IoError(file, "/loop_keyframes/" + std::to_string(k) +
-                              ": expected [old keyframe, new keyframe], found " + pair.dump());
-    pairs.emplace_back(pair[0].get<mp::KeyframeId>(), pair[1].get<mp::KeyframeId>());
-  }
-  request.loops = std::move(pairs);
-  request.loops_source = file;
-}
 
 /// `text` with & < > " as HTML character references.
 std::string html_escaped(const std::string& text) {
@@ -154,7 +102,11 @@ int run(const Options& o) {
     request.path = std::make_pair(Eigen::Vector3d(o.path[0], o.path[1], o.path[2]),
                                   Eigen::Vector3d(o.path[3], o.path[4], o.path[5]));
   }
-  read_loops(o, map, request);
+  // The build's loop closures: metrics.json (given, or the one beside the map), as export reads them.
+  mp::LoopRecords loops = mp::read_loop_records(o.map, o.metrics, map);
+  if (!loops.warning.empty()) std::cerr << "view: " << loops.warning << "\n";
+  request.loops = std::move(loops.loops);
+  request.loops_source = std::move(loops.source);
   mp::ViewStats stats;
   const std::string data = mp::view_data_json(map, request, stats);
 
