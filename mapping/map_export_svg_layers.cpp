@@ -141,6 +141,8 @@ void draw_title(std::ostream& out, const PixelFrame& frame, const std::string& t
 
 void draw_map_panel(std::ostream& out, const PixelFrame& frame, const Panel& panel, const Rgb& colour,
                     const TopViewOptions& options, ExportStats& stats) {
+  out << "<g class=\"panel\" data-poses=\"" << (panel.poses == PoseSet::odometry ? "odometry" : "optimised")
+      << "\">\n";
   draw_title(out, frame, panel.title);
   for (const auto& [id, polygon] : panel.footprints) {
     const std::string c = polytope_colour(id).hex();
@@ -154,10 +156,12 @@ void draw_map_panel(std::ostream& out, const PixelFrame& frame, const Panel& pan
   draw_start(out, frame, panel.trajectory);
   stats.ids_labelled = draw_ids(out, frame, panel);  // on top, so that nothing hides them
   draw_scale_bar(out, frame);
+  out << "</g>\n";
 }
 
 void draw_overlay_panel(std::ostream& out, const PixelFrame& frame, const Panel& before, const Panel& after,
                         const TopViewOptions& options, KeyframeId focus, ExportStats& stats) {
+  out << "<g class=\"panel\" data-poses=\"both\">\n";
   draw_title(out, frame, after.title);
   out << "<clipPath id=\"overlay-clip\"><rect x=\"" << svg::px(frame.origin.x()) << "\" y=\""
       << svg::px(frame.origin.y()) << "\" width=\"" << svg::px(frame.width) << "\" height=\""
@@ -183,6 +187,7 @@ void draw_overlay_panel(std::ostream& out, const PixelFrame& frame, const Panel&
   }
   out << "</g>\n";
   draw_scale_bar(out, frame);
+  out << "</g>\n";
 }
 
 double draw_legend(std::ostream& out, const Eigen::Vector2d& corner, const TopoMap& map,

@@ -165,7 +165,8 @@ TEST(MapExport, SvgDrawsBeforeAndAfterWhenPosesDiffer) {
   EXPECT_EQ(count(svg, "<polygon"), 2 * drifted.polytopes.size());
   EXPECT_EQ(count(svg, "before: odometry poses"), 1u);
   EXPECT_EQ(count(svg, "after: optimised poses"), 1u);
-  EXPECT_EQ(count(svg, "<polyline"), 2u);
+  // A trajectory in each of the two map panels, and both again in the overlay panel (no ground truth).
+  EXPECT_EQ(count(svg, "<polyline"), 4u);
 
   TopoMap corrected = drifted;
   for (Keyframe& kf : corrected.keyframes) kf.T_world_keyframe_odometry = kf.T_world_keyframe;
