@@ -84,6 +84,12 @@ int run(const Options& o) {
   std::vector<topomap::io::NamedPath> inputs = {{"map", o.map}};
   if (!o.metrics.empty()) inputs.push_back({"--metrics", o.metrics});
   if (!o.ground_truth.empty()) inputs.push_back({"--ground-truth", o.ground_truth});
+  const bool top_view = !o.svg.empty() || !o.png.empty();
+  // Read without being named: the build's metrics.json beside the map (loop closures), and the poses.txt
+  // of the map's sequence (ground truth, checked once the map says where that is).
+  if (o.metrics.empty() && (top_view || !o.plot.empty()))
+    inputs.push_back(
+        {"metrics.json beside the map", (fs::path(o.map).parent_path() / "metrics.json").string()});
   std::vector<topomap::io::NamedPath> outputs;
   if (!o.ply.empty()) outputs.push_back({"--ply", o.ply});
   if (!o.svg.empty()) outputs.push_back({"--svg", o.svg});
@@ -94,7 +100,9 @@ int run(const Options& o) {
   topomap::io::require_regular_file(o.map, "map");
   const mp::TopoMap map = mp::load_map(o.map);
   const std::string map_name = fs::path(o.map).filename().string();
-  const bool top_view = !o.svg.empty() || !o.png.empty();
+  if (o.ground_truth.empty() && !map.source.empty())
+    topomap::io::require_distinct_paths(
+        {{"the poses.txt of the map's sequence", (fs::path(map.source) / "poses.txt").string()}}, outputs);
 
   // The ground truth: --ground-truth, or the poses.txt of the sequence the map was built from.
   std::string no_truth;

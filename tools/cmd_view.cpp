@@ -89,7 +89,10 @@ std::string script_safe(const std::string& json) {
 int run(const Options& o) {
   const std::string out = o.out.empty() ? fs::path(o.map).replace_extension(".html").string() : o.out;
   std::vector<topomap::io::NamedPath> inputs = {{"map", o.map}};
-  if (!o.metrics.empty()) inputs.push_back({"--metrics", o.metrics});
+  inputs.push_back(o.metrics.empty()
+                       ? topomap::io::NamedPath{"metrics.json beside the map",
+                                                (fs::path(o.map).parent_path() / "metrics.json").string()}
+                       : topomap::io::NamedPath{"--metrics", o.metrics});
   topomap::io::require_distinct_paths(inputs, {{"--out", out}});
   topomap::io::require_regular_file(o.map, "map");
   const mp::TopoMap map = mp::load_map(o.map);

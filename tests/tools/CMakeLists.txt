@@ -64,3 +64,11 @@ if(TARGET topomap_mapping)
   topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json)
   add_dependencies(test_cli_basics topomap)
 endif()
+
+# export's pictures (top view, --plot-trajectory) read back: SVG as XML, PNG decoded with libpng (which
+# libpcl-dev brings, through libvtk9-dev).
+if(TARGET topomap_mapping)
+  find_package(PNG REQUIRED)
+  topomap_add_test(test_export_pictures SOURCES test_export_pictures.cpp LIBS topomap_mapping PNG::PNG)
+  add_dependencies(test_export_pictures topomap)
+endif()
