@@ -10,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/svg_elements.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/e2e_data.hpp"
 
@@ -165,6 +166,35 @@ TEST_F(LoopSequence, ExportWritesAMeshAndATopView) {
   const std::string ply = file_bytes(views.file("map.ply"));
   EXPECT_EQ(ply.rfind("ply", 0), 0u);
   EXPECT_NE(file_bytes(views.file("map.svg")).find("<svg"), std::string::npos);
+}
+
+// The map's sequence is still here: its poses.txt (camera poses, converted with its calib.txt) is the
+// ground truth of the top view and of the error plot, whose RMSE is metrics.json's ATE.
+TEST_F(LoopSequence, ExportDrawsTheSequencesGroundTruthAndPlotsTheErrorItsMetricsReport) {
+  const topomap::testing::TempDir views;
+  const std::string map = file("out/map.topomap"), log = views.file("export.log");
+  ASSERT_EQ(std::system((kTopomap + " export " + map + " --svg " + views.file("top.svg") +
+                         " --plot-trajectory " + views.file("error.svg") + " >" + log + " 2>&1")
+                            .c_str()),
+            0)
+      << file_bytes(log);
+  const nlohmann::json m = metrics();
+  const auto top = topomap::testing::svg_elements(file_bytes(views.file("top.svg")));
+  EXPECT_EQ(topomap::testing::of_class(top, "ground-truth").size(), 3u) << "before, after and overlay";
+  EXPECT_EQ(topomap::testing::of_class(top, "loop-edge").size(), 3 * m["loop_keyframes"].size());
+  const auto plot = topomap::testing::svg_elements(file_bytes(views.file("error.svg")));
+  const auto series = topomap::testing::of_class(plot, "series");
+  ASSERT_EQ(series.size(), 2u);
+  EXPECT_EQ(topomap::testing::point_count(series[0].attribute("points")), m["keyframes"].get<std::size_t>());
+  const std::string said = file_bytes(log);
+  double odometry = 0, optimised = 0;
+  const std::size_t at = said.find("RMSE ");
+  ASSERT_NE(at, std::string::npos) << said;
+  ASSERT_EQ(std::sscanf(said.c_str() + at, "RMSE %lf m odometry, %lf m optimised", &odometry, &optimised), 2)
+      << said;
+  EXPECT_NEAR(odometry, m["ate_odometry_m"].get<double>(), 1e-5 * m["ate_odometry_m"].get<double>());
+  EXPECT_NEAR(optimised, m["ate_optimized_m"].get<double>(), 1e-5 * m["ate_optimized_m"].get<double>());
+  EXPECT_NE(said.find("converted to lidar poses with calib.txt"), std::string::npos) << said;
 }
 
 TEST(EndToEnd, BadInputFailsWithoutOutput) {
