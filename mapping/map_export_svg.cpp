@@ -94,7 +94,8 @@ OverlayWindow overlay_window(const Panel& before, const Panel& after, const Eige
   }
   const Eigen::Vector2d extent = high - low;
   const double side = std::max(window.correction_m / kCorrectionShare, kSmallestWindow);
-  if (before.trajectory.empty() || side >= extent.maxCoeff()) {
+  constexpr double kNoCorrection = 1e-9;  // metres: the poses differ in rotation only; nothing to zoom on
+  if (before.trajectory.empty() || window.correction_m < kNoCorrection || side >= extent.maxCoeff()) {
     window.low = low, window.high = high;
     return window;
   }

@@ -48,7 +48,8 @@ void report(const char* what, const std::string& path, const mp::ExportStats& st
 
 /// What the top view shows besides footprints and trajectories.
 void report_top_view(const mp::ExportStats& stats, const mp::TopViewOptions& options) {
-  std::cout << "  " << stats.ids_labelled << " polytope ids labelled (the others would overlap one or leave the panel), "
+  std::cout << "  " << stats.ids_labelled
+            << " polytope ids labelled (the others would overlap one or leave the panel), "
             << stats.loop_edges_drawn << " loop-edge lines ("
             << (options.loops
                     ? std::to_string(options.loops->size()) + " loop closures from " + options.loops_source

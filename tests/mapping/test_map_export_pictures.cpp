@@ -137,6 +137,20 @@ TEST(TopView, OnePanelWithoutOverlayWhenThePosesAgree) {
   EXPECT_EQ(of_class(svg, "legend-entry").size(), 5u);  // one trajectory, keyframes, start, loops, polytopes
 }
 
+TEST(TopView, OverlayShowsTheWholeMapWhenNoKeyframeMoved) {
+  TopoMap map = testing::small_map();
+  for (Keyframe& k : map.keyframes) {  // the same positions, headings a little off: nothing to zoom on
+    k.T_world_keyframe_odometry = k.T_world_keyframe;
+    k.T_world_keyframe_odometry.rotate(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()));
+  }
+  ExportStats stats;
+  const auto svg = svg_elements(svg_document(map, stats, {}));
+  ASSERT_TRUE(stats.side_by_side);
+  EXPECT_EQ(stats.largest_correction_m, 0.0);
+  EXPECT_EQ(stats.overlay_zoom, 1.0);
+  EXPECT_EQ(of_class(svg, "panel").size(), 3u);
+}
+
 TEST(TopView, DenseMapsLabelOnlyTheIdsThatFit) {
   SyntheticMapOptions options;
   options.columns = 40;
