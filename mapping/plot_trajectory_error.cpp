@@ -121,6 +121,12 @@ std::string trajectory_error_svg(const TopoMap& map, const GroundTruth& truth, c
   };
   const Curve curves[] = {{"odometry", &e.odometry_m, e.odometry_rmse_m, kOdometryTrajectory},
                           {"optimised", &e.optimised_m, e.optimised_rmse_m, kTrajectory}};
+  // The legend, top left on a white box so that the curves under it do not cross its text.
+  const int rows = loops ? 3 : 2;
+  std::ostringstream legend;
+  legend << "<rect x=\"" << svg::px(kLeft + 4) << "\" y=\"" << svg::px(kTop + 4)
+         << "\" width=\"360\" height=\"" << svg::px(20.0 * rows + 8)
+         << "\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#bbb\"/>\n";
   int row = 0;
   for (const Curve& c : curves) {
     std::vector<Eigen::Vector2d> line;
@@ -128,26 +134,26 @@ std::string trajectory_error_svg(const TopoMap& map, const GroundTruth& truth, c
     out << "<polyline class=\"series\" data-series=\"" << c.name << "\" points=\"" << svg::points(line)
         << "\" fill=\"none\" stroke=\"" << c.colour.hex() << "\" stroke-width=\"1.8\"/>\n";
     const double y = kTop + 18 + 20 * row++;
-    out << "<g class=\"legend-entry\"><line x1=\"" << svg::px(kLeft + 12) << "\" y1=\"" << svg::px(y - 4)
-        << "\" x2=\"" << svg::px(kLeft + 40) << "\" y2=\"" << svg::px(y - 4) << "\" stroke=\""
-        << c.colour.hex() << "\" stroke-width=\"2.5\"/>"
-        << svg::text(
-               kLeft + 48, y,
-               std::string(c.name) + " poses (ATE: RMSE " + svg::fixed(c.rmse, c.rmse < 1 ? 3 : 2) + " m)",
-               "font-size=\"13\"")
-        << "</g>\n";
+    legend << "<g class=\"legend-entry\"><line x1=\"" << svg::px(kLeft + 12) << "\" y1=\"" << svg::px(y - 4)
+           << "\" x2=\"" << svg::px(kLeft + 40) << "\" y2=\"" << svg::px(y - 4) << "\" stroke=\""
+           << c.colour.hex() << "\" stroke-width=\"2.5\"/>"
+           << svg::text(
+                  kLeft + 48, y,
+                  std::string(c.name) + " poses (ATE: RMSE " + svg::fixed(c.rmse, c.rmse < 1 ? 3 : 2) + " m)",
+                  "font-size=\"13\"")
+           << "</g>\n";
   }
   if (loops) {
     const double y = kTop + 18 + 20 * row;
-    out << "<g class=\"legend-entry\"><line x1=\"" << svg::px(kLeft + 12) << "\" y1=\"" << svg::px(y - 4)
-        << "\" x2=\"" << svg::px(kLeft + 40) << "\" y2=\"" << svg::px(y - 4) << "\" stroke=\""
-        << kLoopEdge.hex() << "\" stroke-dasharray=\"2 3\" stroke-width=\"2\"/>"
-        << svg::text(kLeft + 48, y,
-                     "loop closures: " + std::to_string(loops->size()) + " (at the newer keyframe)",
-                     "font-size=\"13\"")
-        << "</g>\n";
+    legend << "<g class=\"legend-entry\"><line x1=\"" << svg::px(kLeft + 12) << "\" y1=\"" << svg::px(y - 4)
+           << "\" x2=\"" << svg::px(kLeft + 40) << "\" y2=\"" << svg::px(y - 4) << "\" stroke=\""
+           << kLoopEdge.hex() << "\" stroke-dasharray=\"2 3\" stroke-width=\"2\"/>"
+           << svg::text(kLeft + 48, y,
+                        "loop closures: " + std::to_string(loops->size()) + " (at the newer keyframe)",
+                        "font-size=\"13\"")
+           << "</g>\n";
   }
-  out << "</svg>\n";
+  out << legend.str() << "</svg>\n";
   return out.str();
 }
 
