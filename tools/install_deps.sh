@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpcl-dev libcgal-dev libqhull-dev libtbb-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  librsvg2-bin
+  librsvg2-bin libpng-dev libboost-dev
   python3-dev python3-numpy python3-pytest pybind11-dev
   nodejs chromium
 )
