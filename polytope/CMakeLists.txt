@@ -19,6 +19,7 @@ add_library(topomap_polytope STATIC
   enlarge.cpp
   observation.cpp
   options_check.cpp
+  plane_rebuild.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp
@@ -40,7 +41,8 @@ topomap_module(polytope PUBLIC_HEADERS
   corridor.hpp
   deepest_point.hpp
   halfspace_intersection.hpp
-  observation.hpp)
+  observation.hpp
+  plane_rebuild.hpp)
 target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r CGAL::CGAL)
 
 if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)
