@@ -45,14 +45,26 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
                      static_cast<long>(result.faces.size());
   if (euler != 2) return "V - E + F = " + std::to_string(euler) + ", not 2";
   if (!(result.volume_m3 > 0.0)) return "volume " + std::to_string(result.volume_m3) + " m^3, not positive";
-  // Every vertex inside every face's plane (in the interior point's frame, where offsets are small): with the
-  // closed surface above, the vertices and edges are those of a convex polytope, on whose edge graph a
-  // linear function has no local maximum but the global one.
-  for (int f : result.face_plane) {
-    const Plane& p = planes[static_cast<std::size_t>(f)];
+  // Locally convex at every edge: the vertex after b in the face across edge a -> b (the face that has b ->
+  // a) is inside this face's plane. A closed, connected, locally convex polyhedral surface bounds a convex
+  // polytope, on whose edge graph a linear function has no local maximum but the global one.
+  thread_local std::vector<std::pair<std::pair<int, int>, int>> after;  // (b, a) -> the vertex after a there
+  after.clear();
+  for (const std::vector<int>& face : result.faces)
+    for (std::size_t k = 0; k < face.size(); ++k)
+      after.push_back({{face[k], face[(k + 1) % face.size()]}, face[(k + 2) % face.size()]});
+  std::sort(after.begin(), after.end());
+  for (std::size_t f = 0; f < result.faces.size(); ++f) {
+    const std::vector<int>& face = result.faces[f];
+    const Plane& p = planes[static_cast<std::size_t>(result.face_plane[f])];
     const double depth = p.offset - p.n.dot(interior);
-    for (const Eigen::Vector3d& v : vertices)
-      if (p.n.dot(v - interior) > depth + tolerance) return "a vertex outside a face's plane";
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const std::pair<int, int> reverse(face[(k + 1) % face.size()], face[k]);
+      const auto it = std::lower_bound(after.begin(), after.end(), std::make_pair(reverse, -1));
+      if (it == after.end() || it->first != reverse) return "an edge on one face only";
+      if (p.n.dot(vertices[static_cast<std::size_t>(it->second)] - interior) > depth + tolerance)
+        return "a vertex outside a face's plane";
+    }
   }
   // Every other plane: its farthest vertex, found by climbing the edge graph (edges sorted by their first
   // vertex: vertex a's neighbours are first[a] .. first[a + 1]), from the last plane's farthest vertex.

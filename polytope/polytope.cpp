@@ -54,8 +54,8 @@ double order_face_loop(const Eigen::Vector3d& n, const std::vector<Eigen::Vector
   for (int v : face) centroid += vertices[v];
   centroid /= static_cast<double>(face.size());
   const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
-  std::vector<std::pair<double, int>> by_angle;
-  by_angle.reserve(face.size());
+  thread_local std::vector<std::pair<double, int>> by_angle;
+  by_angle.clear();
   for (int v : face) {
     const Eigen::Vector3d r = vertices[v] - centroid;
     by_angle.emplace_back(pseudo_angle(w.dot(r), u.dot(r)), v);
