@@ -68,16 +68,20 @@ const bool registered = register_command(
            ->required()
            ->check(CLI::ExistingDirectory);
        sub.add_option("--out", opt->out, "output folder")->required();
-       sub.add_option("--poses", opt->poses, "KITTI-format poses file to use as odometry (cam0 frame)")
+       sub.add_option("--poses", opt->poses,
+                      "KITTI-format poses file (cam0 frame) to use as odometry; the sequence's poses.txt is "
+                      "then the ground truth (default: the sequence's poses.txt when it has one, else "
+                      "odometry by registration, see the key odometry)")
            ->check(CLI::ExistingFile);
        sub.add_option("--config", opt->config,
-                      "YAML configuration (see config.yaml in an output folder; keys and ranges in "
-                      "docs/formats.md)")
+                      "YAML configuration (keys, units and ranges: docs/config.md; default: the built-in "
+                      "values, which --dump-config prints)")
            ->check(CLI::ExistingFile);
        sub.add_option("--first", opt->first, "first frame (position in the sequence, 0-based)")
            ->check(frame_number());
        sub.add_option("--last", opt->last, "last frame, inclusive (default: the sequence's last)")
-           ->check(frame_number());
+           ->check(frame_number())
+           ->default_str("");  // the unset marker is no number to show
        sub.add_flag("--quiet", opt->quiet, "no progress line");
        return std::function<int()>([opt] { return run(*opt); });
      }});

@@ -208,8 +208,10 @@ const bool registered = topomap::tools::register_command(
                       "consecutive polytopes overlap at least this deep when possible (m)")
            ->check(finite_in(1e-9, lim::max_min_overlap_m, "m"));
        sub.add_option("--mode", opt->mode, "paper or large");
-       sub.add_option("--out", opt->out, "write the corridor as JSON (docs/formats.md, atomically)");
-       sub.add_option("--ply", opt->ply, "write every polytope's faces as .ply (atomically)");
+       sub.add_option("--out", opt->out,
+                      "write the corridor as JSON (docs/formats.md, atomically; default: not written)");
+       sub.add_option("--ply", opt->ply,
+                      "write every polytope's faces as .ply (atomically; default: not written)");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
            ->check(finite_in(1, 1000));
        sub.add_flag("--json", opt->json, "print one JSON object");

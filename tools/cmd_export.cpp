@@ -198,11 +198,17 @@ const bool registered = topomap::tools::register_command(
      70, [](CLI::App& sub) {
        auto opt = std::make_shared<Options>();
        sub.add_option("map", opt->map, "map file written by topomap build")->required();
-       sub.add_option("--ply", opt->ply, "coloured polytope mesh plus trajectory (ASCII PLY)");
-       sub.add_option("--svg", opt->svg, "top view: footprints and trajectory, before/after deformation");
-       sub.add_option("--png", opt->png, "the top view rendered to PNG (needs rsvg-convert); no SVG is left");
-       sub.add_option("--json", opt->json,
-                      "the whole map (halfspaces, vertices, edges, poses) as JSON, optimised poses");
+       sub.add_option("--ply", opt->ply,
+                      "coloured polytope mesh plus trajectory (ASCII PLY; default: not written)");
+       sub.add_option("--svg", opt->svg,
+                      "top view: footprints and trajectory, before/after deformation (default: not written)");
+       sub.add_option(
+           "--png", opt->png,
+           "the top view rendered to PNG (needs rsvg-convert); no SVG is left (default: not written)");
+       sub.add_option(
+           "--json", opt->json,
+           "the whole map (halfspaces, vertices, edges, poses) as JSON, optimised poses (default: not "
+           "written)");
        sub.add_option("--poses", opt->poses,
                       "poses placing the PLY mesh: optimised (default, also optimized) or odometry")
            ->check(CLI::IsMember({"optimised", "optimized", "odometry"}));

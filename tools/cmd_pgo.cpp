@@ -218,7 +218,8 @@ const bool registered = topomap::tools::register_command(
        sub.footer(kFooter);
        auto opt = std::make_shared<Options>();
        sub.add_option("input", opt->input, "g2o file to optimise")->required()->check(CLI::ExistingFile);
-       sub.add_option("--out", opt->output, "write the optimised graph here (g2o; replaced atomically)");
+       sub.add_option("--out", opt->output,
+                      "write the optimised graph here (g2o; replaced atomically; default: not written)");
        sub.add_flag("--json", opt->json, "print one JSON object instead of text");
        sub.add_option("--iterations", opt->solver.max_iterations,
                       "iteration cap of each Levenberg-Marquardt solve; reaching it is exit status 4")
@@ -265,7 +266,7 @@ const bool registered = topomap::tools::register_command(
            ->capture_default_str();
        sub.add_option("--compare", opt->compare,
                       "g2o file with the same dimension and node ids whose vertices the result is "
-                      "compared with, as is and rigidly aligned")
+                      "compared with, as is and rigidly aligned (default: no comparison)")
            ->check(CLI::ExistingFile);
        sub.add_flag("--keep-unconverged", opt->keep_unconverged,
                     "write --out even when the solve stopped before converging (exit status still 4)");

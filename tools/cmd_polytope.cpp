@@ -238,7 +238,8 @@ const bool registered = topomap::tools::register_command(
                       "least fraction of the 36 10-degree azimuth sectors around the query holding a point")
            ->check(finite_in(0.0, 1.0));
        sub.add_flag("--json", opt->json, "print one JSON object");
-       sub.add_option("--ply", opt->ply, "write the polytope as .ply (atomically; not the --cloud file)");
+       sub.add_option("--ply", opt->ply,
+                      "write the polytope as .ply (atomically; not the --cloud file; default: not written)");
        return std::function<int()>([opt] { return run(*opt); });
      }});
 

@@ -185,7 +185,9 @@ const bool registered = topomap::tools::register_command(
        sub.add_option("map", opt->map, "map file written by topomap build")->required();
        sub.add_option("question", opt->question, "info | contains | connected | path | corridor | polytope")
            ->required();
-       sub.add_option("arguments", opt->arguments, "coordinates (metres, world frame) or polytope ids");
+       sub.add_option("arguments", opt->arguments,
+                      "coordinates (metres, world frame) or polytope ids, as the question needs (default: "
+                      "none, as info needs)");
        sub.add_flag("--json", opt->json, "one JSON object instead of text (docs/formats.md)");
        sub.add_option("--poses", opt->poses,
                       "poses placing 'polytope ID': optimised (default, also optimized) or odometry");

@@ -194,7 +194,8 @@ const bool registered = topomap::tools::register_command(
                       "optimised (also optimized) or odometry")
            ->check(CLI::IsMember({"both", "optimised", "optimized", "odometry"}));
        sub.add_option("--path", opt->path,
-                      "a path query from X1 Y1 Z1 to X2 Y2 Z2 (world frame, m): its waypoints and polytopes")
+                      "a path query from X1 Y1 Z1 to X2 Y2 Z2 (world frame, m): its waypoints and polytopes "
+                      "(default: none)")
            ->expected(6)
            ->check(topomap::tools::finite_in(-1e7, 1e7, "m"));
        sub.add_option("--points", opt->points,

@@ -41,8 +41,14 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   for (const auto& command : registered_commands()) {
     CLI::App* sub = app.add_subcommand(command.name, command.summary);
+    // Every option's help line shows the value it has when not given ("--frames UINT=500"): the value of
+    // its variable when the option is declared. Options without a meaningful value there (an output not
+    // written unless asked, a default computed later) say their default in the description instead.
+    sub->option_defaults()->always_capture_default();
     auto run = std::make_shared<std::function<int()>>();
     *run = command.setup(*sub);
+    for (CLI::Option* option : sub->get_options())
+      if (option->get_default_str() == "[]") option->default_str("");  // an empty list: nothing to show
     sub->callback([run, &action] { action = *run; });
   }
   if (argc <= 1) {

@@ -64,3 +64,7 @@ if(TARGET topomap_mapping)
   topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json)
   add_dependencies(test_cli_basics topomap)
 endif()
+
+# `topomap SUB --help` for every subcommand: each option with a value shows its default or is required.
+topomap_add_test(test_cli_help SOURCES test_cli_help.cpp)
+add_dependencies(test_cli_help topomap)
