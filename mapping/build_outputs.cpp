@@ -10,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/cloud_file.hpp"
 #include "io/trajectory_file.hpp"
+#include "mapping/build_folder.hpp"
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
 #include "mapping/kitti_drift.hpp"
@@ -23,6 +24,13 @@ namespace topomap::mapping {
 std::vector<std::string> BuildOutputs::all() const {
   std::vector<std::string> out = {map, config, metrics};
   out.insert(out.end(), trajectories.begin(), trajectories.end());
+  out.push_back(manifest);
+  return out;
+}
+
+std::vector<std::string> BuildOutputs::names() const {
+  std::vector<std::string> out;
+  for (const std::string& path : all()) out.push_back(fs::path(path).filename().string());
   return out;
 }
 
@@ -33,6 +41,7 @@ BuildOutputs output_paths(const std::string& folder) {
   out.map = (f / ("map" + std::string(kMapFileExtension))).string();
   out.config = (f / "config.yaml").string();
   out.metrics = (f / "metrics.json").string();
+  out.manifest = (f / "manifest.json").string();
   for (const char* poses : {"odometry", "optimized"})
     for (const char* format : {"kitti", "tum"})
       out.trajectories.push_back((f / ("trajectory_" + std::string(poses) + "_" + format + ".txt")).string());
@@ -78,9 +87,9 @@ io::Poses corrected_frame_poses(const TopoMap& map, const std::vector<std::size_
 }  // namespace
 
 void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
-                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics) {
-  std::vector<io::FileContents> files{{outputs.map, encode_map(map)},
-                                      {outputs.config, map.configuration_yaml}};
+                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics,
+                   const std::string& config_yaml) {
+  std::vector<io::FileContents> files{{outputs.map, encode_map(map)}, {outputs.config, config_yaml}};
   const io::Poses optimised = corrected_frame_poses(map, run.frames, run.T_odom);
   const io::Poses* poses[] = {&run.T_odom, &optimised};
   for (std::size_t k = 0; k < 2; ++k) {
@@ -92,6 +101,7 @@ void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameR
     files.push_back({outputs.trajectories[2 * k + 1], io::tum_trajectory_text(run.times, *poses[k])});
   }
   files.push_back({outputs.metrics, metrics.dump(2) + "\n"});
+  files.push_back({outputs.manifest, manifest_text(outputs.names())});  // renamed last: it lists the others
   io::write_files_atomically(files);
 }
 

@@ -18,8 +18,10 @@ namespace topomap::mapping {
 /// Every file `topomap build --out FOLDER` writes.
 struct BuildOutputs {
   std::string folder, map, config, metrics;
-  std::vector<std::string> trajectories;  ///< odometry, optimized: KITTI then TUM
-  std::vector<std::string> all() const;
+  std::vector<std::string> trajectories;   ///< odometry, optimized: KITTI then TUM
+  std::string manifest;                    ///< manifest.json: the names of all of them (mapping/build_folder)
+  std::vector<std::string> all() const;    ///< every path above but the folder
+  std::vector<std::string> names() const;  ///< their file names
 };
 
 BuildOutputs output_paths(const std::string& folder);
@@ -41,11 +43,13 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
 bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const io::KittiSequence& truth,
                               const std::string& sequence_dir, const StopRequested& stop);
 
-/// Writes the map, config.yaml, the four trajectories and metrics.json as one group
+/// Writes the map, config.yaml (`config_yaml`: the commented form, mapping::to_commented_yaml), the four
+/// trajectories, metrics.json and manifest.json as one group
 /// (io::write_files_atomically): all of them are made in memory and flushed to temporaries first, so a
 /// failure changes none of the previous outputs and a signal cannot leave the new map beside old metrics.
 /// Throws io::IoError naming the file.
 void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
-                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics);
+                   const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics,
+                   const std::string& config_yaml);
 
 }  // namespace topomap::mapping

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "mapping/build_folder.hpp"
 #include "mapping/build_outputs.hpp"
 
 namespace fs = std::filesystem;
@@ -29,7 +30,59 @@ std::pair<std::size_t, std::size_t> frame_range(const SequenceBuild& request,
   return {request.first, last};
 }
 
+/// Which poses the run uses; `truth` is the sequence's poses.txt when --poses named another file.
+PosesSource poses_source(const SequenceBuild& request, const MappingConfig& config,
+                         const io::KittiSequence& sequence) {
+  PosesSource source;
+  const fs::path sequence_poses = fs::path(request.sequence) / "poses.txt";
+  std::error_code error;
+  if (!request.poses.empty()) {
+    source.kind = PosesSource::Kind::file;
+    source.path = fs::absolute(request.poses).lexically_normal().string();
+    source.ground_truth =
+        fs::exists(sequence_poses, error) && fs::equivalent(request.poses, sequence_poses, error);
+  } else if (sequence.has_poses()) {
+    source.kind = PosesSource::Kind::sequence;
+    source.path = fs::absolute(sequence_poses).lexically_normal().string();
+    source.ground_truth = true;
+  } else {
+    source.kind = PosesSource::Kind::registration;
+    source.method = config.odometry;
+  }
+  return source;
+}
+
+nlohmann::json poses_source_json(const PosesSource& source) {
+  const char* kinds[] = {"file", "sequence", "registration"};
+  nlohmann::json j = {{"kind", kinds[static_cast<int>(source.kind)]}, {"ground_truth", source.ground_truth}};
+  if (source.kind == PosesSource::Kind::registration)
+    j["method"] = to_string(source.method);
+  else
+    j["path"] = source.path;
+  return j;
+}
+
 }  // namespace
+
+std::string PosesSource::describe() const {
+  switch (kind) {
+    case Kind::file:
+      return "poses: " + path + " (--poses)" +
+             (ground_truth ? ": the sequence's own poses.txt, its ground truth; the evaluation compares it "
+                             "with itself"
+                           : "; the sequence's poses.txt, when it has one, is the ground truth they are "
+                             "evaluated against");
+    case Kind::sequence:
+      return "poses: " + path +
+             ", the sequence's ground truth, used as odometry: the map is built on true poses and no "
+             "trajectory error is computed (--poses FILE builds on other poses and evaluates them against "
+             "it)";
+    case Kind::registration:
+      return "poses: estimated by " + to_string(method) +
+             " odometry (the sequence has no poses.txt; --poses FILE gives poses)";
+  }
+  return "";
+}
 
 SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallbacks& callbacks) {
   const auto say = [&callbacks](const std::string& text) {
@@ -46,12 +99,12 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   std::optional<io::KittiSequence> truth;
   if (!request.poses.empty() && fs::exists(fs::path(request.sequence) / "poses.txt"))
     truth.emplace(request.sequence);
-  if (!sequence.has_poses())
-    say("note: no poses: odometry from " +
-        (config.odometry == "icp" ? std::string("icp") : config.registration) + " registration\n");
+  const PosesSource poses = poses_source(request, config, sequence);
+  say(poses.describe() + "\n");
   const auto [first, last] = frame_range(request, sequence);
   const BuildOutputs outputs = output_paths(request.out);
   prepare_output_folder(outputs);
+  const FolderBefore before = look_at_folder(outputs.folder, outputs.manifest);
 
   MapBuilder builder(config, callbacks.frames);
   KittiFrameSource source(sequence, first, last);
@@ -86,6 +139,7 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   nlohmann::json metrics =
       run_metrics(map, stats, run, sequence.has_poses() ? nullptr : &builder.odometry_stats(),
                   truth && truth->has_poses() ? &truth->lidar_poses() : nullptr);
+  metrics["poses_source"] = poses_source_json(poses);
   metrics["loop_keyframes"] = builder.loops();  // [[old, new], ...]: what `topomap view` draws
   if (truth && truth->has_poses()) {
     const StopRequested stop = [&builder] { return builder.stop_requested(); };
@@ -98,7 +152,8 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
     }
   }
   // Everything is computed before anything is written: the outputs appear together or not at all.
-  write_outputs(outputs, map, run, sequence.calibration(), metrics);
+  write_outputs(outputs, map, run, sequence.calibration(), metrics, to_commented_yaml(config));
+  say(tidy_folder(outputs.folder, before, outputs.names()));
   result.written = true;
   result.map_path = outputs.map;
   result.metrics_json = metrics.dump(2) + "\n";
@@ -108,6 +163,7 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   result.loops = stats.loops_accepted;
   result.edges = map.edges.size();
   result.seconds = run.seconds;
+  result.poses_source = poses;
   return result;
 }
 

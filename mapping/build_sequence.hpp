@@ -33,6 +33,19 @@ struct SequenceCallbacks {
   std::function<void(const std::string&)> message;
 };
 
+/// Which poses placed the keyframes (metrics.json `poses_source`, docs/formats.md).
+struct PosesSource {
+  enum class Kind { file, sequence, registration };
+  Kind kind = Kind::registration;
+  std::string path;                             ///< file and sequence: the poses file, absolute
+  OdometryMethod method = OdometryMethod::icp;  ///< registration: the odometry that estimated them
+  /// The poses are the sequence's poses.txt, the file the evaluation takes as ground truth (`sequence`,
+  /// or `--poses` naming that very file): the map is then built on true poses.
+  bool ground_truth = false;
+  /// One line for the console: "poses: ... (why)".
+  std::string describe() const;
+};
+
 /// What was done.
 struct SequenceResult {
   bool written = false;      ///< false only when stopped before the first polytope: nothing written
@@ -41,6 +54,7 @@ struct SequenceResult {
   std::string metrics_json;  ///< the content of metrics.json (docs/formats.md), empty when not written
   std::size_t frames = 0, keyframes = 0, polytopes = 0, loops = 0, edges = 0;
   double seconds = 0.0;  ///< wall time of the frame loop
+  PosesSource poses_source;
 };
 
 /// Throws io::IoError for an unreadable sequence or configuration (naming file and line),

@@ -1,11 +1,25 @@
 #pragma once
 /// \file
-/// Every tunable of the mapping pipeline, with the defaults a user gets, and its YAML form.
+/// Every tunable of the mapping pipeline, with the defaults a user gets, and its YAML form. The keys,
+/// their ranges, units and meanings are one table (mapping/config_keys.cpp) that reading, writing,
+/// checking and docs/config.md share.
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace topomap::mapping {
+
+/// Odometry of a sequence without poses: scan-to-map ICP (mapping/icp_odometry.hpp) or PCL registration.
+enum class OdometryMethod { icp, gicp };
+/// PCL's registration method (loop verification; odometry with OdometryMethod::gicp).
+enum class RegistrationMethod { gicp, icp };
+/// Robust loss of loop-closure edges in the pose graph.
+enum class LoopLoss { cauchy, huber, none };
+/// The name of each value, as config.yaml spells it ("icp").
+std::string to_string(OdometryMethod method);
+std::string to_string(RegistrationMethod method);
+std::string to_string(LoopLoss loss);
 
 struct MappingConfig {
   // Keyframes and polytopes
@@ -33,9 +47,9 @@ struct MappingConfig {
   // Odometry from registration when the sequence has no poses
   /// icp: scan-to-map ICP on a voxel-hash map (mapping/icp_odometry.hpp, after KISS-ICP);
   /// gicp: PCL registration (method `registration`) onto the last 5 scans at `odometry_voxel_size`.
-  std::string odometry = "icp";
-  std::string registration = "gicp";       ///< gicp | icp (PCL's; loop verification and odometry: gicp)
-  double odometry_voxel_size = 0.5;        ///< m
+  OdometryMethod odometry = OdometryMethod::icp;
+  RegistrationMethod registration = RegistrationMethod::gicp;  ///< loop verification and odometry: gicp
+  double odometry_voxel_size = 0.5;                            ///< m
   double odometry_icp_voxel_size = 1.0;    ///< icp map voxel, m: scans kept at half, registered at 1.5 times
   int odometry_max_points_per_voxel = 20;  ///< icp map: later points in a full voxel are dropped
   double odometry_max_speed = 50.0;        ///< m/s: a registered motion faster than this is a failed frame
@@ -77,10 +91,10 @@ struct MappingConfig {
   double loop_descriptor_max_distance = 0.35;  ///< descriptor distance (in [0, 1]) of a match
   /// Half-width of the translation search around a descriptor match (the same place, so near zero), m.
   double loop_descriptor_search_xy = 8.0;
-  std::string loop_loss = "cauchy";  ///< cauchy | huber | none
-  double loop_loss_scale = 1.0;      ///< in whitened error units
-  double loop_reject_chi2 = 100.0;   ///< after the robust solve, loops with chi2 above this (10 sigma)
-                                     ///< are left out and the graph re-solved; 0 keeps every loop
+  LoopLoss loop_loss = LoopLoss::cauchy;
+  double loop_loss_scale = 1.0;     ///< in whitened error units
+  double loop_reject_chi2 = 100.0;  ///< after the robust solve, loops with chi2 above this (10 sigma)
+                                    ///< are left out and the graph re-solved; 0 keeps every loop
 
   // Edge uncertainties (standard deviations) that set the information matrices
   double odometry_sigma_translation = 0.05;  ///< m
@@ -95,15 +109,33 @@ struct MappingConfig {
 
   /// Throws std::invalid_argument naming the first invalid key and its valid range ("configuration:
   /// exit_margin must be a finite number in [0, 100] m; found inf"). Every key has a closed range
-  /// (docs/formats.md, "Configuration"); NaN and Inf are refused everywhere.
+  /// (docs/config.md); NaN and Inf are refused everywhere.
   void validate() const;
 };
 
-/// Reads a YAML file. An unreadable file, a syntax error, an unknown or repeated key, a wrong type and a
-/// value out of its range are errors (std::invalid_argument) that name the file, the line and the key.
-/// Keys missing from the file keep their defaults.
+/// Reads a YAML file. An unreadable file, a syntax error, an unknown or repeated key, a wrong type, a name
+/// that is not one of the allowed ones (they are listed) and a value out of its range are errors
+/// (std::invalid_argument) that name the file, the line and the key. Keys missing from the file keep
+/// their defaults.
 MappingConfig load_config(const std::string& path);
-/// The configuration as YAML text (every key), as written next to a map.
+/// The configuration as YAML text, one `key: value` line per key (numbers in their shortest exact
+/// form: 0.3, not 0.29999999999999999), as the map file keeps it.
 std::string to_yaml(const MappingConfig& config);
+/// The same keys and values, each preceded by a comment giving its meaning, unit, valid range and
+/// default, under section headings: `topomap build --dump-config` and config.yaml beside a map.
+/// load_config reads it back to the same configuration.
+std::string to_commented_yaml(const MappingConfig& config);
+
+/// One key as config.yaml and docs/config.md describe it.
+struct ConfigKeyInfo {
+  std::string section;        ///< "Loop closure"
+  std::string key;            ///< "loop_search_radius"
+  std::string meaning;        ///< one line
+  std::string unit;           ///< "m", "points", ...; empty when dimensionless (a ratio, a name, a flag)
+  std::string range;          ///< valid values: "[0.1, 1000]", "integer in [1, 100]", "icp, gicp"
+  std::string default_value;  ///< as YAML text: "10", "[-10, -10, -1.5]", "icp"
+};
+/// Every key, in the order of config.yaml.
+std::vector<ConfigKeyInfo> config_keys();
 
 }  // namespace topomap::mapping

@@ -34,8 +34,14 @@ posegraph::Matrix6d information(double sigma_translation, double sigma_rotation)
 }
 
 posegraph::RobustLoss loop_loss(const MappingConfig& config) {
-  if (config.loop_loss == "huber") return posegraph::RobustLoss::huber(config.loop_loss_scale);
-  if (config.loop_loss == "cauchy") return posegraph::RobustLoss::cauchy(config.loop_loss_scale);
+  switch (config.loop_loss) {
+    case LoopLoss::huber:
+      return posegraph::RobustLoss::huber(config.loop_loss_scale);
+    case LoopLoss::cauchy:
+      return posegraph::RobustLoss::cauchy(config.loop_loss_scale);
+    case LoopLoss::none:
+      break;
+  }
   return posegraph::RobustLoss::none();
 }
 }  // namespace

@@ -34,7 +34,7 @@ RegistrationResult register_clouds(const std::vector<Eigen::Vector3d>& source,
   if (src->size() < kMinPoints || tgt->size() < kMinPoints) return result;
 
   std::unique_ptr<pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>> reg;
-  if (options.method == "icp") {
+  if (options.method == RegistrationMethod::icp) {
     reg = std::make_unique<pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();
   } else {
     reg = std::make_unique<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();

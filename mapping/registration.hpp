@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "mapping/config.hpp"
+
 namespace topomap::mapping {
 
 struct RegistrationOptions {
-  std::string method = "gicp";      ///< gicp | icp
+  RegistrationMethod method = RegistrationMethod::gicp;
   double max_correspondence = 2.0;  ///< metres
   int max_iterations = 50;
   double voxel_size = 0.5;  ///< both clouds are downsampled to this first, metres

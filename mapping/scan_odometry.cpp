@@ -27,7 +27,7 @@ std::string number(double v) {
 
 ScanOdometry::ScanOdometry(const MappingConfig& config, Report report)
     : config_(config), report_(std::move(report)) {
-  if (config_.odometry == "icp") icp_ = std::make_unique<IcpOdometry>(config_);
+  if (config_.odometry == OdometryMethod::icp) icp_ = std::make_unique<IcpOdometry>(config_);
 }
 ScanOdometry::~ScanOdometry() = default;
 ScanOdometry::ScanOdometry(ScanOdometry&&) noexcept = default;
@@ -112,7 +112,7 @@ std::pair<std::optional<Eigen::Isometry3d>, std::string> ScanOdometry::register_
   options.voxel_size = config_.odometry_voxel_size;
   options.max_correspondence = 1.0;
   const RegistrationResult r = register_clouds(scan, target, guess, options);
-  if (!r.converged) return {std::nullopt, config_.registration + " registration did not converge"};
+  if (!r.converged) return {std::nullopt, to_string(config_.registration) + " registration did not converge"};
   return {r.T_target_source, ""};
 }
 

@@ -80,7 +80,7 @@ void bind_build(py::module_& m) {
       "build", &build, py::arg("sequence_dir"), py::arg("out_dir"), py::arg("config") = py::none(),
       py::arg("progress") = py::none(), py::arg("poses") = py::none(),
       R"(Builds the map of a KITTI-format sequence folder into out_dir, as `topomap build` does: map.topomap,
-the four trajectories, config.yaml and metrics.json. config: a YAML file (docs/formats.md) or None for the
+the four trajectories, config.yaml and metrics.json. config: a YAML file (docs/config.md) or None for the
 defaults; poses: a KITTI poses file to use as odometry (the folder's poses.txt is then the ground truth).
 progress(dict) is called after every frame that reached the map (frames_done, frames_total, frames_used,
 keyframes, polytopes, loops, elapsed_s, finished). Returns the content of metrics.json as a dict.

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,10 @@ struct Run {
 
 Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, const std::string& method) {
   topomap::mapping::MappingConfig config;
-  config.odometry = method;
+  if (method != "icp" && method != "gicp")
+    throw std::invalid_argument("--methods: '" + method + "' is not an odometry method (icp, gicp)");
+  config.odometry =
+      method == "icp" ? topomap::mapping::OdometryMethod::icp : topomap::mapping::OdometryMethod::gicp;
   topomap::mapping::ScanOdometry odometry(config, [](const std::string& line) { std::cerr << line << "\n"; });
   Run run;
   for (std::size_t i = 0; i < frames; ++i) {

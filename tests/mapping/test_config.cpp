@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "tests/support/temp_dir.hpp"
@@ -26,13 +27,13 @@ TEST(Config, RoundTripThroughYaml) {
   MappingConfig c;
   c.voxel_size = 0.125;
   c.box_min = Eigen::Vector3d(-8, -7, -1);
-  c.loop_loss = "huber";
+  c.loop_loss = LoopLoss::huber;
   c.loop_closure = false;
   const std::string path = dir.write("c.yaml", to_yaml(c));
   const MappingConfig back = load_config(path);
   EXPECT_EQ(back.voxel_size, 0.125);
   EXPECT_EQ(back.box_min, c.box_min);
-  EXPECT_EQ(back.loop_loss, "huber");
+  EXPECT_EQ(back.loop_loss, LoopLoss::huber);
   EXPECT_FALSE(back.loop_closure);
   EXPECT_EQ(to_yaml(back), to_yaml(c));
 }
@@ -48,6 +49,9 @@ TEST(Config, YamlNumbersAreTheShortestTextThatReadsBackExactly) {
   EXPECT_NE(yaml.find("voxel_size: 0.3\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("loop_sigma_translation: 0.1\n"), std::string::npos) << yaml;
   EXPECT_NE(yaml.find("box_min: [-10.1, -7, -1.5]"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("box_max: [10, 10, 1.5]"), std::string::npos) << yaml;  // not 1e+01
+  EXPECT_NE(yaml.find("max_point_range: 80\n"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("e+"), std::string::npos) << yaml;
   EXPECT_EQ(yaml.find("9999"), std::string::npos) << yaml;
   EXPECT_EQ(yaml.find("0000001"), std::string::npos) << yaml;
   const MappingConfig back = load_config(dir.write("c.yaml", yaml));
@@ -82,12 +86,16 @@ TEST(Config, UnknownKeyWrongTypeAndInvalidValueAreErrors) {
   EXPECT_NE(error_of(syntax).find(syntax + ":"), std::string::npos);
 }
 
-/// The keys of the configuration, as to_yaml writes them (one "key: value" line each).
+/// The keys of the configuration: the one table's, checked against the lines to_yaml writes.
 std::vector<std::string> every_key() {
-  std::istringstream yaml(to_yaml(MappingConfig()));
   std::vector<std::string> keys;
+  for (const ConfigKeyInfo& info : config_keys()) keys.push_back(info.key);
+  std::istringstream yaml(to_yaml(MappingConfig()));
+  std::vector<std::string> written;
   for (std::string line; std::getline(yaml, line);)
-    if (const auto colon = line.find(':'); colon != std::string::npos) keys.push_back(line.substr(0, colon));
+    if (const auto colon = line.find(':'); colon != std::string::npos)
+      written.push_back(line.substr(0, colon));
+  EXPECT_EQ(written, keys) << "to_yaml and config_keys() disagree";
   return keys;
 }
 
@@ -155,6 +163,93 @@ TEST(Config, AFileThatCannotBeReadSaysWhyWithoutALineZero) {
     EXPECT_EQ(error.find(":0:"), std::string::npos) << error;
     EXPECT_EQ(error.find("bad file"), std::string::npos) << error;
   }
+}
+
+TEST(Config, NamesBecomeEnumsAtLoadAndABadNameListsTheAllowedOnes) {
+  testing::TempDir dir;
+  const MappingConfig c =
+      load_config(dir.write("c.yaml", "odometry: gicp\nregistration: icp\nloop_loss: none\n"));
+  EXPECT_EQ(c.odometry, OdometryMethod::gicp);
+  EXPECT_EQ(c.registration, RegistrationMethod::icp);
+  EXPECT_EQ(c.loop_loss, LoopLoss::none);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"odometry: kiss\n", ":1: bad value for 'odometry': must be one of icp, gicp; found 'kiss'"},
+      {"voxel_size: 0.3\nregistration: ndt\n",
+       ":2: bad value for 'registration': must be one of gicp, icp; found 'ndt'"},
+      {"loop_loss: tukey\n",
+       ":1: bad value for 'loop_loss': must be one of cauchy, huber, none; found 'tukey'"},
+      {"loop_loss: Cauchy\n", "must be one of cauchy, huber, none; found 'Cauchy'"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string path = dir.write("bad.yaml", text);
+    const std::string wanted =
+        expected[0] == ':' ? path + expected : expected;  // ":LINE: ..." after the file
+    EXPECT_NE(error_of(path).find(wanted), std::string::npos) << text << " -> " << error_of(path);
+  }
+  // An enum holding no named value (a cast in code) is caught by validate, naming the key.
+  MappingConfig bad;
+  bad.loop_loss = static_cast<LoopLoss>(9);
+  try {
+    bad.validate();
+    ADD_FAILURE() << "an unnamed loop_loss was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loop_loss must be one of cauchy, huber, none"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Config, CommentedYamlGivesEveryKeyItsMeaningUnitRangeAndDefaultAndReadsBack) {
+  testing::TempDir dir;
+  MappingConfig c;
+  c.voxel_size = 0.2;
+  c.box_max = Eigen::Vector3d(12.5, 9, 2);
+  c.odometry = OdometryMethod::gicp;
+  c.loop_closure = false;
+  c.loop_loss = LoopLoss::huber;
+  c.solver_threads = 2;
+  c.loop_sigma_rotation = 0.02;
+  const std::string text = to_commented_yaml(c);
+  std::istringstream lines(text);
+  std::map<std::string, std::pair<std::string, std::string>> line_of;  // key -> (comment above, value)
+  std::string before, previous;                                        // the two lines above
+  for (std::string line; std::getline(lines, line); before = previous, previous = line) {
+    const auto colon = line.find(": ");
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    line_of[line.substr(0, colon)] = {before + "\n" + previous, line.substr(colon + 2)};
+  }
+  const MappingConfig defaults;
+  const std::vector<ConfigKeyInfo> keys = config_keys();
+  ASSERT_EQ(line_of.size(), keys.size()) << text;
+  for (const ConfigKeyInfo& info : keys) {
+    ASSERT_TRUE(line_of.count(info.key)) << info.key << " missing from\n" << text;
+    const auto& [comment, value] = line_of[info.key];
+    EXPECT_EQ(comment.rfind("# ", 0), 0u) << info.key << ": no comment above it";
+    EXPECT_NE(comment.find(info.meaning), std::string::npos) << comment;
+    EXPECT_NE(comment.find(info.range), std::string::npos) << comment;
+    const std::string tail = "range: " + info.range + "; default: " + info.default_value;
+    EXPECT_TRUE(comment.size() > tail.size() && comment.substr(comment.size() - tail.size()) == tail)
+        << comment << "\ndoes not end in " << tail;
+    if (!info.unit.empty()) {
+      EXPECT_NE(comment.find("\n#   unit: " + info.unit + "; range: "), std::string::npos) << comment;
+    }
+    EXPECT_FALSE(info.meaning.empty() || info.range.empty() || info.default_value.empty()) << info.key;
+  }
+  EXPECT_EQ(line_of["voxel_size"].second, "0.2");
+  EXPECT_EQ(line_of["box_max"].second, "[12.5, 9, 2]");
+  EXPECT_EQ(line_of["odometry"].second, "gicp");
+  EXPECT_EQ(line_of["loop_closure"].second, "false");
+  EXPECT_EQ(line_of["voxel_size"].first,
+            "# keyframe cloud resolution\n#   unit: m; range: [0.01, 10]; default: 0.3");
+  EXPECT_EQ(line_of["box_min"].first.substr(line_of["box_min"].first.find("\n")),
+            "\n#   unit: m; range: each in [-1000, 0); default: [-10, -10, -1.5]");
+  EXPECT_EQ(line_of["max_point_range"].second, "80");
+  EXPECT_EQ(line_of["loop_reject_chi2"].second, "100");
+  EXPECT_EQ(text.find("9999"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0000001"), std::string::npos) << text;
+  const MappingConfig back = load_config(dir.write("c.yaml", text));
+  EXPECT_EQ(to_yaml(back), to_yaml(c));
+  EXPECT_EQ(to_commented_yaml(back), text);
+  EXPECT_NE(to_yaml(back), to_yaml(defaults));
 }
 
 }  // namespace

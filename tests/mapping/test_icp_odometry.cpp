@@ -30,7 +30,7 @@ double angle_deg(const Eigen::Isometry3d& T) {
 
 MappingConfig icp_config() {
   MappingConfig config;
-  config.odometry = "icp";
+  config.odometry = OdometryMethod::icp;
   return config;
 }
 
@@ -94,7 +94,7 @@ TEST(IcpOdometry, FollowsADriveAlongTheStreetAtConstantVelocity) {
 TEST(ScanOdometry, GicpStaysSelectableAndAgreesWithIcp) {
   const simulate::Bvh street = test::street_scene();
   MappingConfig config;
-  config.odometry = "gicp";
+  config.odometry = OdometryMethod::gicp;
   ScanOdometry gicp(config, [](const std::string&) {});
   ScanOdometry icp(icp_config(), [](const std::string&) {});
   const Eigen::Isometry3d motion = test::pose(0.7, 0.05, 0.3);

@@ -65,7 +65,7 @@ TEST_P(RegisterClouds, RecoversAKnownMotion) {
   const std::vector<Eigen::Vector3d> target = seen_from(scene, Eigen::Isometry3d::Identity());
   const std::vector<Eigen::Vector3d> source = seen_from(scene, T_target_source);
   RegistrationOptions options;
-  options.method = GetParam();
+  options.method = GetParam() == "icp" ? RegistrationMethod::icp : RegistrationMethod::gicp;
   options.voxel_size = 0.3;
   const RegistrationResult r = register_clouds(source, target, pose(0.7, -0.2, 3.0), options);
   ASSERT_TRUE(r.converged);

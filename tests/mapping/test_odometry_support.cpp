@@ -154,9 +154,9 @@ TEST(KittiDrift, ShortPathsHaveNoSegmentAndLengthsMustAgree) {
 
 TEST(OdometryConfig, KeysAreRangeChecked) {
   MappingConfig c;
-  EXPECT_EQ(c.odometry, "icp");
+  EXPECT_EQ(c.odometry, OdometryMethod::icp);
   EXPECT_NO_THROW(c.validate());
-  c.odometry = "kiss";
+  c.odometry = static_cast<OdometryMethod>(7);  // no such method (a name not allowed: test_config.cpp)
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = MappingConfig();
   c.odometry_max_speed = 0.0;
@@ -171,7 +171,7 @@ TEST(OdometryConfig, KeysAreRangeChecked) {
   c.odometry_max_points_per_voxel = 0;
   EXPECT_THROW(c.validate(), std::invalid_argument);
   c = MappingConfig();
-  c.odometry = "gicp";
+  c.odometry = OdometryMethod::gicp;
   EXPECT_NE(to_yaml(c).find("odometry: gicp"), std::string::npos);
 }
 

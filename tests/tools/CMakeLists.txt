@@ -68,3 +68,11 @@ endif()
 # `topomap SUB --help` for every subcommand: each option with a value shows its default or is required.
 topomap_add_test(test_cli_help SOURCES test_cli_help.cpp)
 add_dependencies(test_cli_help topomap)
+
+# What `topomap build` says it did: poses_source, the end-of-run table, an existing --out, the default
+# results/<sequence>_<date-time> folder and its latest link.
+if(TARGET topomap_mapping)
+  topomap_add_test(test_build_report SOURCES test_build_report.cpp
+                   LIBS topomap_mapping nlohmann_json::nlohmann_json)
+  add_dependencies(test_build_report topomap)
+endif()

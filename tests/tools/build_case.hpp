@@ -113,7 +113,7 @@ class WithPreviousOutputs : public ::testing::Test {
     const Outcome made = run({"build", dir_.file("good"), "--out", out(), "--quiet"}, dir_);
     ASSERT_TRUE(made.exited(0)) << made.describe();
     previous_ = snapshot(out());
-    ASSERT_EQ(previous_.size(), 7u) << "map, config, metrics and four trajectories";
+    ASSERT_EQ(previous_.size(), 8u) << "map, config, metrics, four trajectories and the manifest";
   }
   std::string out() const { return dir_.file("out"); }
   /// The run failed with exit code 1, said `expected` (and what else is asserted by the caller), and left
