@@ -30,7 +30,7 @@ std::pair<std::size_t, std::size_t> frame_range(const SequenceBuild& request,
   return {request.first, last};
 }
 
-/// Which poses the run uses; `truth` is the sequence's poses.txt when --poses named another file.
+/// Which poses the run uses (metrics.json `poses_source`).
 PosesSource poses_source(const SequenceBuild& request, const MappingConfig& config,
                          const io::KittiSequence& sequence) {
   PosesSource source;

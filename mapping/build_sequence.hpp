@@ -2,8 +2,9 @@
 /// \file
 /// `topomap build` as one call: open a KITTI-format sequence, check the output folder, run every frame
 /// through a MapBuilder, and write the map, the trajectories (odometry and optimised, KITTI and TUM),
-/// config.yaml and metrics.json (with the ground-truth figures when the sequence has them), each
-/// atomically. The program and the Python module `topomap.build` are thin layers over it.
+/// config.yaml, metrics.json (with the ground-truth figures when the sequence has them) and manifest.json
+/// as one atomic group; files of an earlier build are replaced, others left (mapping/build_folder.hpp).
+/// The program and the Python module `topomap.build` are thin layers over it.
 
 #include <cstddef>
 #include <functional>
