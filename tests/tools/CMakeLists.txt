@@ -65,10 +65,22 @@ if(TARGET topomap_mapping)
   add_dependencies(test_cli_basics topomap)
 endif()
 
-# export's pictures (top view, --plot-trajectory) read back: SVG as XML, PNG decoded with libpng (which
-# libpcl-dev brings, through libvtk9-dev).
+# export's pictures (top view, --plot-trajectory) read back: SVG as XML, PNG decoded with libpng (libpng-dev,
+# tools/install_deps.sh).
 if(TARGET topomap_mapping)
   find_package(PNG REQUIRED)
   topomap_add_test(test_export_pictures SOURCES test_export_pictures.cpp LIBS topomap_mapping PNG::PNG)
   add_dependencies(test_export_pictures topomap)
+endif()
+
+# `topomap SUB --help` for every subcommand: each option with a value shows its default or is required.
+topomap_add_test(test_cli_help SOURCES test_cli_help.cpp)
+add_dependencies(test_cli_help topomap)
+
+# What `topomap build` says it did: poses_source, the end-of-run table, an existing --out, the default
+# results/<sequence>_<date-time> folder and its latest link.
+if(TARGET topomap_mapping)
+  topomap_add_test(test_build_report SOURCES test_build_report.cpp
+                   LIBS topomap_mapping nlohmann_json::nlohmann_json)
+  add_dependencies(test_build_report topomap)
 endif()
