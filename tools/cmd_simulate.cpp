@@ -49,8 +49,9 @@ int run(const SimulationOptions& options) {
   const auto s = topomap::simulate::simulate_sequence(options, callbacks);
   std::printf("simulate: trajectory %s, frames %zu..%zu, %.0f m driven\n", s.trajectory_source.c_str(),
               options.first, options.first + s.frames - 1, s.path_length);
-  std::printf("simulate: world %zu objects, %zu triangles; %zu surface samples at %.2f m\n", s.objects,
-              s.triangles, s.surface_points, options.surface_spacing);
+  std::printf(
+      "simulate: world %zu objects, %zu triangles, ground in %zu passes; %zu surface samples at %.2f m\n",
+      s.objects, s.triangles, s.ground_passes, s.surface_points, options.surface_spacing);
   std::printf(
       "simulate: odometry drift (KITTI metric, %zu segments): %.2f %% translation, %.4f deg/m rotation\n",
       s.drift.segments, s.drift.translation_percent, s.drift.rotation_deg_per_m);

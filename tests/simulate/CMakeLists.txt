@@ -5,3 +5,4 @@ topomap_add_test(test_odometry_drift SOURCES test_odometry_drift.cpp LIBS topoma
 topomap_add_test(test_simulator SOURCES test_simulator.cpp LIBS topomap_simulate topomap_io nlohmann_json::nlohmann_json)
 topomap_add_test(test_lidar SOURCES test_lidar.cpp LIBS topomap_simulate)
 topomap_add_test(test_surface_samples SOURCES test_surface_samples.cpp LIBS topomap_simulate topomap_io)
+topomap_add_test(test_ground_passes SOURCES test_ground_passes.cpp LIBS topomap_simulate topomap_io)

@@ -15,11 +15,14 @@ constexpr double kSpacing = 0.25;
 /// Flat ground at z = -1.73 over [-50, 50]^2 and one building 10 x 6 x 8 m at (20, 10), buried 0.5 m.
 World box_on_flat_ground() {
   World world;
-  world.ground = GroundHeightfield(Eigen::Vector2d(-50, -50), 2.0, 50, 50);
+  GroundHeightfield ground(Eigen::Vector2d(-50, -50), 2.0, 50, 50);
   for (int iy = 0; iy <= 50; ++iy)
-    for (int ix = 0; ix <= 50; ++ix) world.ground.set_vertex_height(ix, iy, -1.73);
+    for (int ix = 0; ix <= 50; ++ix) ground.set_vertex_height(ix, iy, -1.73);
   for (int iy = 0; iy < 50; ++iy)
-    for (int ix = 0; ix < 50; ++ix) world.ground.set_cell_present(ix, iy, true);
+    for (int ix = 0; ix < 50; ++ix) ground.set_cell_present(ix, iy, true);
+  world.grounds = {ground};
+  world.ground_begin_along = {0.0};
+  world.ground_of_pose = {0};
   world.boxes.push_back(
       {SurfaceLabel::building, Eigen::Vector2d(20, 10), Eigen::Vector3d(10, 6, 8.5), 0.0, -2.23});
   return world;

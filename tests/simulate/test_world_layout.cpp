@@ -63,18 +63,21 @@ TEST_F(LoopWorld, BuildingsKeepClearOfTheRoadAndOfEachOther) {
 TEST_F(LoopWorld, ObjectsReachBelowTheGroundSoNoGapShows) {
   for (const BoxObject& b : world.boxes) {
     for (const Eigen::Vector2d& c : footprint_of(b).corners()) {
-      const auto ground = world.ground.height_at(c.x(), c.y());
+      const auto ground = world.grounds.front().height_at(c.x(), c.y());
       ASSERT_TRUE(ground.has_value());
       EXPECT_LT(b.base_z, *ground);
     }
   }
   for (const PoleObject& p : world.poles)
-    EXPECT_LT(p.base_z, *world.ground.height_at(p.center_xy.x(), p.center_xy.y()));
+    EXPECT_LT(p.base_z, *world.grounds.front().height_at(p.center_xy.x(), p.center_xy.y()));
 }
 
 TEST_F(LoopWorld, GroundIsTheSensorHeightBelowEverySensorPose) {
+  // A flat loop driven again at the same height is one pass: one ground for every frame.
+  ASSERT_EQ(world.grounds.size(), 1u);
+  ASSERT_EQ(world.ground_of_pose, std::vector<std::uint32_t>(poses.size(), 0));
   for (const auto& T : poses) {
-    const auto ground = world.ground.height_at(T.translation().x(), T.translation().y());
+    const auto ground = world.grounds.front().height_at(T.translation().x(), T.translation().y());
     ASSERT_TRUE(ground.has_value());
     EXPECT_NEAR(T.translation().z() - *ground, options.sensor_height, 1e-6);
   }
@@ -82,9 +85,9 @@ TEST_F(LoopWorld, GroundIsTheSensorHeightBelowEverySensorPose) {
 
 TEST_F(LoopWorld, GroundCoversTheLidarRangeAroundThePath) {
   const Eigen::Vector3d p = poses[100].translation();
-  EXPECT_TRUE(world.ground.height_at(p.x() + 0.9 * options.ground_radius, p.y()).has_value() ||
-              world.ground.height_at(p.x() - 0.9 * options.ground_radius, p.y()).has_value());
-  EXPECT_FALSE(world.ground.height_at(p.x() + 3 * options.ground_radius + 200, p.y()).has_value());
+  EXPECT_TRUE(world.grounds.front().height_at(p.x() + 0.9 * options.ground_radius, p.y()).has_value() ||
+              world.grounds.front().height_at(p.x() - 0.9 * options.ground_radius, p.y()).has_value());
+  EXPECT_FALSE(world.grounds.front().height_at(p.x() + 3 * options.ground_radius + 200, p.y()).has_value());
 }
 
 TEST_F(LoopWorld, SameSeedSameWorldOtherSeedOtherWorld) {
@@ -117,7 +120,7 @@ TEST(KittiWorld, SensorIsTheKittiHeightAboveTheGroundExceptWhereTheTruthDisagree
     }
     if (other_pass_near) continue;
     const Eigen::Vector3d p = poses[i].translation();
-    const auto ground = world.ground.height_at(p.x(), p.y());
+    const auto ground = world.grounds[world.ground_of_pose[i]].height_at(p.x(), p.y());
     ASSERT_TRUE(ground.has_value()) << "frame " << i;
     EXPECT_NEAR(p.z() - *ground, options.sensor_height, 0.1) << "frame " << i;
     ++checked;

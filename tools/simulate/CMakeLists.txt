@@ -7,6 +7,7 @@ add_library(topomap_simulate STATIC
   bvh_query.cpp
   calibration.cpp
   ground.cpp
+  ground_passes.cpp
   lidar.cpp
   odometry_drift.cpp
   path_samples.cpp

@@ -39,7 +39,7 @@ namespace {
 
 struct VertexEstimate {
   double height = 0.0;
-  double nearest_distance = std::numeric_limits<double>::infinity();
+  double nearest_distance = std::numeric_limits<double>::infinity();  ///< to the nearest ground point
 };
 
 VertexEstimate estimate_vertex(const Eigen::Vector2d& xy, const std::vector<Eigen::Vector3d>& ground_points,
@@ -68,12 +68,14 @@ VertexEstimate estimate_vertex(const Eigen::Vector2d& xy, const std::vector<Eige
 
 }  // namespace
 
-GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points, double radius,
+GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points,
+                                          const std::vector<Eigen::Vector3d>& cover_points, double radius,
                                           double cell_size, double smoothing) {
-  if (ground_points.empty()) throw std::invalid_argument("ground_under_trajectory: no trajectory points");
-  Eigen::Vector2d lo = ground_points.front().head<2>();
+  if (ground_points.empty() || cover_points.empty())
+    throw std::invalid_argument("ground_under_trajectory: no trajectory points");
+  Eigen::Vector2d lo = cover_points.front().head<2>();
   Eigen::Vector2d hi = lo;
-  for (const Eigen::Vector3d& g : ground_points) {
+  for (const Eigen::Vector3d& g : cover_points) {
     lo = lo.cwiseMin(g.head<2>());
     hi = hi.cwiseMax(g.head<2>());
   }
@@ -88,7 +90,10 @@ GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& gr
       const Eigen::Vector2d xy = origin + cell_size * Eigen::Vector2d(ix, iy);
       const VertexEstimate estimate = estimate_vertex(xy, ground_points, smoothing);
       ground.set_vertex_height(ix, iy, estimate.height);
-      nearest[static_cast<std::size_t>(iy) * (nx + 1) + ix] = estimate.nearest_distance;
+      double cover2 = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& c : cover_points)
+        cover2 = std::min(cover2, (c.head<2>() - xy).squaredNorm());
+      nearest[static_cast<std::size_t>(iy) * (nx + 1) + ix] = std::sqrt(cover2);
     }
   }
   // A cell is ground when any corner is within the radius: the covered area is then a superset of the disc.

@@ -50,8 +50,17 @@ class GroundHeightfield {
 /// trajectory (sensor position minus its mounting height). Vertex heights are a Gaussian-weighted mean
 /// of those points' z, with standard deviation max(`smoothing`, half the distance to the nearest point):
 /// the ground follows the road closely and is smooth between roads, without steps. Cells farther than
-/// `radius` from every point are left out.
-GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points, double radius,
+/// `radius` from every point of `cover_points` are left out (the grid spans their bounding box plus
+/// `radius`, on a lattice of `cell_size` through the world origin, so that grounds made from different
+/// points share their vertices).
+GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points,
+                                          const std::vector<Eigen::Vector3d>& cover_points, double radius,
                                           double cell_size, double smoothing);
+
+/// The same with cover_points = ground_points.
+inline GroundHeightfield ground_under_trajectory(const std::vector<Eigen::Vector3d>& ground_points,
+                                                 double radius, double cell_size, double smoothing) {
+  return ground_under_trajectory(ground_points, ground_points, radius, cell_size, smoothing);
+}
 
 }  // namespace topomap::simulate

@@ -21,9 +21,10 @@ std::vector<PathSample> sample_path(const io::Poses& T_world_lidar, double step,
   const Eigen::Vector3d p_first = T_world_lidar.front().translation();
   const Eigen::Vector3d up_first = T_world_lidar.front().linear().col(2);
   for (double d = extension; d > 0.0; d -= step) {
-    out.push_back({p_first - d * Eigen::Vector3d(t_first.x(), t_first.y(), 0.0), t_first, up_first});
+    out.push_back({p_first - d * Eigen::Vector3d(t_first.x(), t_first.y(), 0.0), t_first, up_first, -d});
   }
-  out.push_back({p_first, t_first, up_first});
+  out.push_back({p_first, t_first, up_first, 0.0});
+  double driven = 0.0;   // distance from the first pose to pose i - 1
   double carried = 0.0;  // distance driven since the last sample
   for (std::size_t i = 1; i < T_world_lidar.size(); ++i) {
     const Eigen::Vector3d a = T_world_lidar[i - 1].translation();
@@ -34,14 +35,15 @@ std::vector<PathSample> sample_path(const io::Poses& T_world_lidar, double step,
                                         : heading_of(T_world_lidar[i]);
     double at = step - carried;
     const Eigen::Vector3d up = T_world_lidar[i - 1].linear().col(2);
-    for (; at <= length; at += step) out.push_back({a + (at / length) * (b - a), tangent, up});
+    for (; at <= length; at += step) out.push_back({a + (at / length) * (b - a), tangent, up, driven + at});
     carried = length - (at - step);
+    driven += length;
   }
   const Eigen::Vector2d t_last = heading_of(T_world_lidar.back());
   const Eigen::Vector3d p_last = T_world_lidar.back().translation();
   const Eigen::Vector3d up_last = T_world_lidar.back().linear().col(2);
   for (double d = step; d <= extension; d += step) {
-    out.push_back({p_last + d * Eigen::Vector3d(t_last.x(), t_last.y(), 0.0), t_last, up_last});
+    out.push_back({p_last + d * Eigen::Vector3d(t_last.x(), t_last.y(), 0.0), t_last, up_last, driven + d});
   }
   return out;
 }

@@ -17,6 +17,7 @@ struct PathSample {
   Eigen::Vector3d position;
   Eigen::Vector2d tangent;  ///< unit, x-y plane
   Eigen::Vector3d up;       ///< the sensor's z axis there (from the pose the sample was interpolated after)
+  double along = 0.0;       ///< distance driven from the first pose, metres (negative before it)
   Eigen::Vector2d left() const { return {-tangent.y(), tangent.x()}; }
 };
 

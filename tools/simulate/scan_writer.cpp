@@ -5,6 +5,8 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "io/cloud_file.hpp"
@@ -16,8 +18,10 @@ namespace {
 constexpr std::uint64_t kFrameStreamBase = 1000000;  // world and odometry streams use small ids
 }
 
-ScanWriter::ScanWriter(const Bvh& world_mesh, LidarModel lidar, std::uint64_t seed, std::string out_dir)
-    : mesh_(world_mesh),
+ScanWriter::ScanWriter(std::vector<const Bvh*> meshes, std::vector<std::uint32_t> mesh_of_frame,
+                       LidarModel lidar, std::uint64_t seed, std::string out_dir)
+    : meshes_(std::move(meshes)),
+      mesh_of_frame_(std::move(mesh_of_frame)),
       lidar_(std::move(lidar)),
       directions_lidar_(lidar_.ray_directions()),
       seed_(seed),
@@ -25,7 +29,12 @@ ScanWriter::ScanWriter(const Bvh& world_mesh, LidarModel lidar, std::uint64_t se
 
 io::PointCloud ScanWriter::scan(std::size_t frame, const Eigen::Isometry3d& T_world_lidar) const {
   Rng rng = Rng::stream(seed_, kFrameStreamBase + frame);
-  return cast_scan(mesh_, lidar_, directions_lidar_, T_world_lidar, rng);
+  if (frame >= mesh_of_frame_.size() || mesh_of_frame_[frame] >= meshes_.size()) {
+    throw std::out_of_range("simulate: frame " + std::to_string(frame) + " has no world mesh (" +
+                            std::to_string(mesh_of_frame_.size()) + " frames, " +
+                            std::to_string(meshes_.size()) + " meshes)");
+  }
+  return cast_scan(*meshes_[mesh_of_frame_[frame]], lidar_, directions_lidar_, T_world_lidar, rng);
 }
 
 ScanTotals ScanWriter::write_all(const io::Poses& T_world_lidar, unsigned threads,

@@ -21,10 +21,12 @@ struct ScanTotals {
 };
 
 /// Scans of one world and sensor. Frame i's range noise comes from its own random stream (seed, i), so a
-/// scan is the same whichever thread casts it and in whichever order.
+/// scan is the same whichever thread casts it and in whichever order. Frame i is cast through
+/// `meshes[mesh_of_frame[i]]` (the world as its pass sees it: obstacles and that pass's ground).
 class ScanWriter {
  public:
-  ScanWriter(const Bvh& world_mesh, LidarModel lidar, std::uint64_t seed, std::string out_dir);
+  ScanWriter(std::vector<const Bvh*> meshes, std::vector<std::uint32_t> mesh_of_frame, LidarModel lidar,
+             std::uint64_t seed, std::string out_dir);
 
   /// The scan of frame `frame` taken at T_world_lidar, points in the lidar frame.
   io::PointCloud scan(std::size_t frame, const Eigen::Isometry3d& T_world_lidar) const;
@@ -36,7 +38,8 @@ class ScanWriter {
                        const std::function<void(std::size_t, std::size_t)>& progress) const;
 
  private:
-  const Bvh& mesh_;
+  std::vector<const Bvh*> meshes_;
+  std::vector<std::uint32_t> mesh_of_frame_;
   LidarModel lidar_;
   std::vector<Eigen::Vector3d> directions_lidar_;
   std::uint64_t seed_;

@@ -106,9 +106,9 @@ World simulated_world(const io::Poses& T_world_lidar, const SimulationOptions& o
   return layout_world(T_world_lidar, world_options, options.seed);
 }
 
-Bvh world_mesh(const World& world) {
+Bvh world_mesh(const World& world, std::size_t pass) {
   std::vector<Patch> patches = obstacle_patches(world);
-  const std::vector<Patch> ground = ground_patches(world.ground);
+  const std::vector<Patch> ground = ground_patches(world.grounds.at(pass));
   patches.insert(patches.end(), ground.begin(), ground.end());
   return Bvh(triangulate(patches));
 }
@@ -125,8 +125,15 @@ SimulationSummary simulate_sequence(const SimulationOptions& options, const Simu
 
   const World world = simulated_world(truth, options);
   summary.objects = world.boxes.size() + world.poles.size() + world.trees.size();
-  const Bvh mesh = world_mesh(world);
-  summary.triangles = mesh.size();
+  // One mesh per pass: the obstacles with that pass's ground (a pass's frames see only their own ground).
+  std::vector<Bvh> meshes;
+  const std::size_t obstacle_triangles = triangulate(obstacle_patches(world)).size();
+  summary.triangles = obstacle_triangles;
+  for (std::size_t p = 0; p < world.grounds.size(); ++p) {
+    meshes.push_back(world_mesh(world, p));
+    summary.triangles += meshes.back().size() - obstacle_triangles;
+  }
+  summary.ground_passes = world.grounds.size();
 
   fs::create_directories(fs::path(options.out_dir) / "velodyne");
   const io::Poses odometry = simulate_odometry(truth, options.drift, options.seed);
@@ -153,7 +160,9 @@ SimulationSummary simulate_sequence(const SimulationOptions& options, const Simu
   summary.seconds_world = seconds_since(start);
 
   const auto scans_start = std::chrono::steady_clock::now();
-  ScanWriter writer(mesh, lidar, options.seed, options.out_dir);
+  std::vector<const Bvh*> mesh_pointers;
+  for (const Bvh& mesh : meshes) mesh_pointers.push_back(&mesh);
+  ScanWriter writer(mesh_pointers, world.ground_of_pose, lidar, options.seed, options.out_dir);
   remove_scans_from(options.out_dir, truth.size());
   const ScanTotals totals = writer.write_all(truth, options.threads, callbacks.progress);
   summary.points = totals.points;

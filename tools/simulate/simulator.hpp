@@ -44,8 +44,9 @@ struct SimulationOptions {
 struct SimulationSummary {
   std::string trajectory_source;
   std::size_t frames = 0;
-  std::size_t points = 0;     ///< over all scans
-  std::size_t triangles = 0;  ///< in the world mesh
+  std::size_t points = 0;         ///< over all scans
+  std::size_t triangles = 0;      ///< in the world meshes (the obstacles once, the ground of every pass)
+  std::size_t ground_passes = 0;  ///< passes with a ground of their own (ground_passes.hpp)
   std::size_t objects = 0;
   std::size_t surface_points = 0;
   double path_length = 0.0;  ///< metres driven
@@ -66,8 +67,9 @@ struct SimulationCallbacks {
 /// world parameters).
 World simulated_world(const io::Poses& T_world_lidar, const SimulationOptions& options);
 
-/// The ray-cast mesh of a world: obstacles and ground.
-Bvh world_mesh(const World& world);
+/// The ray-cast mesh of a world as pass `pass` sees it: obstacles and that pass's ground
+/// (world.grounds[pass]). Throws std::out_of_range for a pass the world does not have.
+Bvh world_mesh(const World& world, std::size_t pass = 0);
 
 /// Writes into options.out_dir (created if needed; old scans there are replaced):
 /// velodyne/NNNNNN.bin, calib.txt, times.txt, poses.txt (ground truth, cam0 frame), poses_odometry.txt

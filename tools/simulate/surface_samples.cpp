@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/simulate/ground_passes.hpp"
 #include "tools/simulate/patches.hpp"
 #include "tools/simulate/path_samples.hpp"
 
@@ -41,24 +42,21 @@ bool inside_a_crown(const Eigen::Vector3d& p, const World& world) {
   return false;
 }
 
-}  // namespace
-
-SurfaceSamples sample_surface(const World& world, const io::Poses& T_world_lidar, double spacing,
-                              double ground_radius) {
-  SurfaceSamples out;
-  out.spacing = spacing;
-  out.ground_radius = ground_radius;
-  for (const Patch& patch : obstacle_patches(world)) {
-    sample_patch(patch, spacing, [&](const Eigen::Vector3d& q) {
-      const std::optional<double> ground = world.ground.height_at(q.x(), q.y());
-      if (ground && q.z() < *ground) return;
-      if (patch.label == SurfaceLabel::trunk && inside_a_crown(q, world)) return;
-      out.points.push_back(q);
-      out.labels.push_back(patch.label);
-    });
+/// Whether pass p's ground is the one sampled at xy: the lowest of the grounds there (the first pass of
+/// equal height), so that no pass's free space, above its own ground, contains another pass's samples.
+bool lowest_at(const World& world, std::size_t p, const Eigen::Vector2d& xy, double z) {
+  for (std::size_t q = 0; q < world.grounds.size(); ++q) {
+    if (q == p) continue;
+    const std::optional<double> other = world.grounds[q].height_at(xy.x(), xy.y());
+    if (other && (*other < z || (*other == z && q < p))) return false;
   }
-  const PathIndex path(sample_path(T_world_lidar, 1.0, 0.0), 10.0);
-  const GroundHeightfield& g = world.ground;
+  return true;
+}
+
+/// Pass p's ground on an x-y grid of `spacing` in the cells within `ground_radius` of the path.
+void sample_ground(const World& world, std::size_t p, const PathIndex& path, double spacing,
+                   double ground_radius, SurfaceSamples& out) {
+  const GroundHeightfield& g = world.grounds[p];
   const int per_cell = std::max(1, static_cast<int>(std::ceil(g.cell_size() / spacing)));
   const double step = g.cell_size() / per_cell;
   for (int iy = 0; iy < g.cells_y(); ++iy) {
@@ -72,12 +70,35 @@ SurfaceSamples sample_surface(const World& world, const io::Poses& T_world_lidar
         for (int b = 0; b < per_cell; ++b) {
           const Eigen::Vector2d xy = g.origin_xy() + Eigen::Vector2d(ix * g.cell_size() + (a + 0.5) * step,
                                                                      iy * g.cell_size() + (b + 0.5) * step);
-          out.points.emplace_back(xy.x(), xy.y(), *g.height_at(xy.x(), xy.y()));
+          const double z = *g.height_at(xy.x(), xy.y());
+          if (!lowest_at(world, p, xy, z)) continue;
+          out.points.emplace_back(xy.x(), xy.y(), z);
           out.labels.push_back(SurfaceLabel::ground);
         }
       }
     }
   }
+}
+
+}  // namespace
+
+SurfaceSamples sample_surface(const World& world, const io::Poses& T_world_lidar, double spacing,
+                              double ground_radius) {
+  SurfaceSamples out;
+  out.spacing = spacing;
+  out.ground_radius = ground_radius;
+  for (const Patch& patch : obstacle_patches(world)) {
+    sample_patch(patch, spacing, [&](const Eigen::Vector3d& q) {
+      const std::optional<double> ground = lowest_ground_at(world.grounds, q.x(), q.y());
+      if (ground && q.z() < *ground) return;
+      if (patch.label == SurfaceLabel::trunk && inside_a_crown(q, world)) return;
+      out.points.push_back(q);
+      out.labels.push_back(patch.label);
+    });
+  }
+  const PathIndex path(sample_path(T_world_lidar, 1.0, 0.0), 10.0);
+  for (std::size_t p = 0; p < world.grounds.size(); ++p)
+    sample_ground(world, p, path, spacing, ground_radius, out);
   return out;
 }
 

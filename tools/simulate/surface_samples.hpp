@@ -19,9 +19,10 @@ struct SurfaceSamples {
   double ground_radius = 0.0;  ///< ground is sampled only within this distance of the path
 };
 
-/// Samples every obstacle face on a grid of at most `spacing` metres (parts buried in the ground or inside a
-/// tree's crown are left out) and the ground on an x-y grid of `spacing` within `ground_radius` of the
-/// sensor positions of T_world_lidar.
+/// Samples every obstacle face on a grid of at most `spacing` metres (parts buried under every pass's ground
+/// or inside a tree's crown are left out) and the ground on an x-y grid of `spacing` within `ground_radius`
+/// of the sensor positions of T_world_lidar. Where the passes' grounds overlap, only the lowest is sampled:
+/// a pass's free space lies above its own ground, which may be above another pass's ground but never below.
 SurfaceSamples sample_surface(const World& world, const io::Poses& T_world_lidar, double spacing,
                               double ground_radius);
 

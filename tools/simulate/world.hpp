@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The analytic description of a simulated outdoor world: a ground heightfield and simple obstacles.
+/// The analytic description of a simulated outdoor world: ground heightfields (one per pass of the
+/// trajectory, ground_passes.hpp) and simple obstacles.
 /// Frame: `world` = the lidar frame of the first simulated pose (x forward, y left, z up), metres.
 
 #include <Eigen/Core>
@@ -49,9 +50,11 @@ struct TreeObject {
 constexpr int kPoleSides = 12;
 constexpr int kTrunkSides = 8;
 
-/// Everything that rays can hit.
+/// Everything that rays can hit. The scan of pose i sees every obstacle and grounds[ground_of_pose[i]].
 struct World {
-  GroundHeightfield ground;
+  std::vector<GroundHeightfield> grounds;     ///< one per pass of the trajectory, in the order driven
+  std::vector<double> ground_begin_along;     ///< where each pass begins along the path, metres
+  std::vector<std::uint32_t> ground_of_pose;  ///< the pass of each pose the world was laid out for
   std::vector<BoxObject> boxes;
   std::vector<PoleObject> poles;
   std::vector<TreeObject> trees;

@@ -2,6 +2,7 @@
 
 #include "io/atomic_file.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -33,6 +34,28 @@ json ground_json(const GroundHeightfield& g) {
           {"triangulation", "cell (ix,iy) = triangles (v00,v10,v11) and (v00,v11,v01)"},
           {"vertex_heights", std::move(heights)},
           {"cells_present", std::move(present)}};
+}
+
+/// Every pass's ground with the frames that see it (first and last; none for a pass that only the path's
+/// extension beyond the last pose reaches).
+json grounds_json(const World& world) {
+  json passes = json::array();
+  for (std::size_t p = 0; p < world.grounds.size(); ++p) {
+    json frames = nullptr;
+    const auto& of = world.ground_of_pose;
+    const auto first = std::find(of.begin(), of.end(), p);
+    if (first != of.end()) {
+      const auto last = std::find_if(first, of.end(), [p](std::uint32_t q) { return q != p; });
+      frames = {first - of.begin(), last - of.begin() - 1};
+    }
+    passes.push_back(
+        {{"begin_along",
+          world.ground_begin_along[p] < -1e300 ? json(nullptr) : json(world.ground_begin_along[p])},
+         {"frames", std::move(frames)},
+         {"heightfield", ground_json(world.grounds[p])}});
+  }
+  return {{"passes", std::move(passes)},
+          {"rule", "a frame's scan sees every object and the ground of its pass (frames [first, last])"}};
 }
 
 json objects_json(const World& world) {
@@ -122,7 +145,7 @@ void write_world_json(const std::string& path, const World& world, const Sequenc
         {"kitti_translation_error_percent", d.drift_figures.translation_percent},
         {"kitti_rotation_error_deg_per_m", d.drift_figures.rotation_deg_per_m},
         {"kitti_segments", d.drift_figures.segments}}},
-      {"ground", ground_json(world.ground)},
+      {"ground", grounds_json(world)},
       {"objects", objects_json(world)}};
   io::write_file_atomically(path, doc.dump(1) + "\n");
 }
