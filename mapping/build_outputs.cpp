@@ -147,8 +147,6 @@ bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const
                               const std::string& sequence_dir, const StopRequested& stop) {
   const auto stop_requested = [&stop] { return stop && stop(); };
   const io::Poses& gt = truth.lidar_poses();
-  metrics["ate_odometry_m"] = ate_rmse(map, gt, PoseSet::odometry);
-  metrics["ate_optimized_m"] = ate_rmse(map, gt, PoseSet::optimised);
   const fs::path surface_path = fs::path(sequence_dir) / "world_surface.ply";
   if (!fs::exists(surface_path)) return true;
   if (stop_requested()) return false;

@@ -36,7 +36,8 @@ void prepare_output_folder(const BuildOutputs& outputs);
 nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const FrameRun& run,
                            const OdometryStats* odometry = nullptr, const io::Poses* truth = nullptr);
 
-/// Adds the ground-truth figures (ate_*, gt_points_inside_*) for `truth`, reading world_surface.ply from
+/// Adds the surface ground-truth figures (gt_points_inside_*; the trajectory's are in
+/// evaluation_metrics.hpp) for `truth`, reading world_surface.ply from
 /// `sequence_dir` when present. Returns false when `stop` answered true (the figures are then left out).
 bool add_ground_truth_metrics(nlohmann::json& metrics, const TopoMap& map, const io::KittiSequence& truth,
                               const std::string& sequence_dir, const StopRequested& stop);

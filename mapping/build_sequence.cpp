@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mapping/build_outputs.hpp"
+#include "mapping/evaluation_metrics.hpp"
 
 namespace fs = std::filesystem;
 
@@ -91,12 +92,16 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
     const StopRequested stop = [&builder] { return builder.stop_requested(); };
     if (result.interrupted) {
       say("ground-truth evaluation skipped: interrupted\n");
-    } else if (!add_ground_truth_metrics(metrics, map, *truth, request.sequence, stop)) {
-      say("interrupted: ground-truth evaluation stopped; its figures are left out of metrics.json\n");
-      result.interrupted = true;
-      metrics["interrupted"] = true;
+    } else {
+      add_trajectory_truth_metrics(metrics, map, run, builder.loops(), truth->lidar_poses());
+      if (!add_ground_truth_metrics(metrics, map, *truth, request.sequence, stop)) {
+        say("interrupted: ground-truth evaluation stopped; its figures are left out of metrics.json\n");
+        result.interrupted = true;
+        metrics["interrupted"] = true;
+      }
     }
   }
+  metrics["peak_rss_mb"] = peak_rss_mb();
   // Everything is computed before anything is written: the outputs appear together or not at all.
   write_outputs(outputs, map, run, sequence.calibration(), metrics);
   result.written = true;

@@ -51,8 +51,9 @@ int run(const BuildOptions& opt) {
   std::cout << "frames " << result.frames << ", keyframes " << result.keyframes << ", polytopes "
             << result.polytopes << ", loops " << result.loops << ", edges " << result.edges << ", "
             << result.seconds << " s\n";
-  for (const char* key :
-       {"ate_odometry_m", "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
+  for (const char* key : {"ate_keyframes_odometry_m", "ate_keyframes_optimized_m", "ate_frames_odometry_m",
+                          "ate_frames_optimized_m", "loops_false", "loop_max_error_m", "revisit_segments",
+                          "revisit_segments_closed", "gt_points_inside_before", "gt_points_inside_after"}) {
     if (metrics.contains(key)) std::cout << key << " " << metrics[key] << "\n";
   }
   std::cout << "wrote " << result.map_path << ", trajectories, config.yaml and metrics.json in " << opt.out

@@ -49,7 +49,7 @@ def test_build_makes_the_programs_map_and_metrics(sequence, cli_build, tmp_path)
     expected = json.loads((cli_build / "metrics.json").read_text())
     assert without_timings(metrics) == without_timings(expected)
     assert metrics["frames"] == FRAMES and metrics["polytopes"] >= 3 and not metrics["interrupted"]
-    assert "ate_optimized_m" in metrics, "the simulated sequence has ground truth"
+    assert "ate_keyframes_optimized_m" in metrics, "the simulated sequence has ground truth"
     assert json.loads((tmp_path / "py" / "metrics.json").read_text()) == metrics
     assert (tmp_path / "py" / "map.topomap").read_bytes() == (cli_build / "map.topomap").read_bytes()
     for name in ("config.yaml", "trajectory_odometry_kitti.txt", "trajectory_optimized_tum.txt"):
@@ -79,7 +79,7 @@ def test_an_exception_in_the_callback_stops_the_build_cleanly(sequence, tmp_path
     metrics = json.loads((tmp_path / "py" / "metrics.json").read_text())
     assert metrics["interrupted"] is True
     assert metrics["frames"] == 20
-    assert "ate_optimized_m" not in metrics, "the evaluation is skipped when interrupted"
+    assert "ate_keyframes_optimized_m" not in metrics, "the evaluation is skipped when interrupted"
     assert len(topomap.Map.load(tmp_path / "py" / "map.topomap")) == metrics["polytopes"] >= 1
 
 

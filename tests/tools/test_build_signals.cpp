@@ -106,7 +106,7 @@ TEST_F(BuildInterrupt, AfterAPolytopeTheMapIsWrittenAndTheEvaluationSkipped) {
   ASSERT_TRUE(whole.exited(0)) << whole.describe();
   std::ifstream whole_metrics(dir_.path() / "whole/metrics.json");
   const nlohmann::json evaluated = nlohmann::json::parse(whole_metrics, nullptr, false);
-  ASSERT_TRUE(evaluated.contains("ate_odometry_m") && evaluated.contains("gt_points_inside_after"))
+  ASSERT_TRUE(evaluated.contains("ate_keyframes_odometry_m") && evaluated.contains("gt_points_inside_after"))
       << evaluated.dump();
 
   write_evaluated_sequence(dir_.path() / "long", 2500);
@@ -122,7 +122,7 @@ TEST_F(BuildInterrupt, AfterAPolytopeTheMapIsWrittenAndTheEvaluationSkipped) {
   ASSERT_FALSE(m.is_discarded());
   EXPECT_TRUE(m["interrupted"].get<bool>());
   EXPECT_EQ(m["polytopes"], 1);
-  EXPECT_FALSE(m.contains("ate_odometry_m"));
+  EXPECT_FALSE(m.contains("ate_keyframes_odometry_m"));
   EXPECT_FALSE(m.contains("gt_points_inside_after"));
   EXPECT_LT(m["frames_unobserved"].get<int>(), 2500);  // it stopped inside the empty stretch
 }

@@ -62,9 +62,9 @@ TEST_F(LoopSequence, WritesEveryOutput) {
     EXPECT_TRUE(fs::exists(file("out/") + name)) << name;
   }
   const nlohmann::json m = metrics();
-  for (const char* key :
-       {"frames", "keyframes", "polytopes", "loops", "seconds", "frames_per_second", "ate_odometry_m",
-        "ate_optimized_m", "gt_points_inside_before", "gt_points_inside_after"}) {
+  for (const char* key : {"frames", "keyframes", "polytopes", "loops", "seconds", "frames_per_second",
+                          "ate_keyframes_odometry_m", "ate_keyframes_optimized_m", "gt_points_inside_before",
+                          "gt_points_inside_after"}) {
     EXPECT_TRUE(m.contains(key)) << key;
   }
   EXPECT_EQ(m["frames"], 850);
@@ -93,7 +93,15 @@ double mean_error(const std::string& estimate, const std::string& truth, std::si
 TEST_F(LoopSequence, LoopClosureReducesTrajectoryErrorAndPointsInside) {
   const nlohmann::json m = metrics();
   EXPECT_GE(m["loops"].get<int>(), 1);
-  EXPECT_LT(m["ate_optimized_m"].get<double>(), m["ate_odometry_m"].get<double>());
+  EXPECT_LT(m["ate_keyframes_optimized_m"].get<double>(), m["ate_keyframes_odometry_m"].get<double>());
+  EXPECT_LT(m["ate_frames_optimized_m"].get<double>(), m["ate_frames_odometry_m"].get<double>());
+  // Every loop is right, and the one revisit (frames 757-849 retrace frames 0-92) received one.
+  EXPECT_EQ(m["loops_false"], 0);
+  EXPECT_LT(m["loop_max_error_m"].get<double>(), 1.0);
+  EXPECT_EQ(m["loop_truth"].size(), m["loops"].get<std::size_t>());
+  EXPECT_EQ(m["revisit_segments"], 1);
+  EXPECT_EQ(m["revisit_segments_closed"], 1);
+  EXPECT_GT(m["peak_rss_mb"].get<double>(), 10.0);
   EXPECT_LE(m["gt_points_inside_after"].get<long>(), m["gt_points_inside_before"].get<long>());
   // On the revisit (frames 757-849 retrace frames 0-92) the loop pulls the drifted odometry back.
   const std::string truth = file("seq/poses.txt");
