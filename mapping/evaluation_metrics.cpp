@@ -31,7 +31,9 @@ void add_trajectory_truth_metrics(nlohmann::json& metrics, const TopoMap& map, c
                         {"frames", {loop.old_frame, loop.new_frame}},
                         {"true_distance_m", loop.true_distance_m},
                         {"error_m", loop.error_m},
-                        {"error_deg", loop.error_deg}});
+                        {"error_deg", loop.error_deg},
+                        {"error_xy_m", loop.error_xy_m},
+                        {"error_z_m", loop.error_z_m}});
     if (loop.error_m > kFalseLoopErrorM) ++false_loops;
     max_error = std::max(max_error, loop.error_m);
   }

@@ -75,6 +75,10 @@ std::vector<LoopTruth> loop_truth(const TopoMap& map,
     const Eigen::Isometry3d error =
         (Ta.inverse() * Tb).inverse() * (a.T_world_keyframe.inverse() * b.T_world_keyframe);
     loop.error_m = error.translation().norm();
+    // The error in the old keyframe's true frame (error is in the new keyframe's estimated frame).
+    const Eigen::Vector3d error_old = (Ta.inverse() * Tb).linear() * error.translation();
+    loop.error_xy_m = error_old.head<2>().norm();
+    loop.error_z_m = std::abs(error_old.z());
     loop.error_deg = Eigen::AngleAxisd(error.rotation()).angle() * kDegPerRad;
     out.push_back(loop);
   }

@@ -33,6 +33,10 @@ struct LoopTruth {
   /// Relative-pose error after optimisation: (T_true_old^-1 T_true_new)^-1 (T_old^-1 T_new) with the
   /// keyframes' optimised poses; its translation (metres) and rotation angle (degrees).
   double error_m = 0.0, error_deg = 0.0;
+  /// The translation error's horizontal and vertical parts (the old keyframe's true frame, z up):
+  /// where a ground truth disagrees with itself in height between two passes (KITTI 00, 08) and the
+  /// simulator's ground follows each pass, the scans cannot see that height, so it shows in error_z_m.
+  double error_xy_m = 0.0, error_z_m = 0.0;
 };
 
 /// The truth of every loop of `loops` (keyframe ids of `map`). Throws std::out_of_range for a keyframe

@@ -88,6 +88,13 @@ TEST(LoopTruth, MeasuresEachLoopAgainstTheTrueRelativePose) {
   loops = loop_truth(map, {{0, 1}}, s.truth);
   EXPECT_NEAR(loops[0].error_m, 3.0, 1e-9);
   EXPECT_NEAR(loops[0].error_deg, 10.0, 1e-9);
+  EXPECT_NEAR(loops[0].error_xy_m, 3.0, 1e-9);
+  EXPECT_NEAR(loops[0].error_z_m, 0.0, 1e-9);
+  // 0.8 m too high: all of it vertical.
+  map.keyframes[1].T_world_keyframe = s.truth[5] * Eigen::Translation3d(0.0, 0.0, 0.8);
+  loops = loop_truth(map, {{0, 1}}, s.truth);
+  EXPECT_NEAR(loops[0].error_z_m, 0.8, 1e-9);
+  EXPECT_NEAR(loops[0].error_xy_m, 0.0, 1e-9);
   EXPECT_THROW(loop_truth(map, {{0, 2}}, s.truth), std::out_of_range);
 }
 

@@ -62,7 +62,8 @@ GroundTrack ground_track(const io::Poses& T_world_lidar, const std::vector<doubl
   std::size_t step = 0;
   for (const PathSample& s : path)
     if (s.along < 0.0 && step++ % stride == 0) add(s.position - sensor_height * s.up, s.along);
-  constexpr double kThinXy = 1.0, kThinZ = 0.05;  // metres: a pose this close adds nothing to the ground
+  // Metres: a pose this close to the last point kept adds nothing to a ground of 2 m cells.
+  constexpr double kThinXy = 2.0, kThinZ = 0.05;
   for (std::size_t i = 0; i < T_world_lidar.size(); ++i) {
     // Straight down (world z), not along the sensor's tilted z axis: the height above the ground is
     // measured vertically, and on KITTI 08's 45 % ramp (frames 0-25) the two differ by 0.4 m.

@@ -38,7 +38,7 @@ struct GroundPassOptions {
 
 /// Ground points under the sensor (its position minus sensor_height straight down; the extensions': along
 /// the sensor's z axis, as the path samples have it) with their distances
-/// along the path: one per pose (a pose within 1 m in x-y and 0.05 m in height of the last one kept is
+/// along the path: one per pose (a pose within 2 m in x-y and 0.05 m in height of the last one kept is
 /// left out), so that every pose's own ground point is in its pass, and the path's extensions beyond the
 /// first and last pose (`path` samples with `along` outside the poses' range, every `stride`-th).
 struct GroundTrack {
