@@ -13,8 +13,10 @@ import pytest
 
 import topomap
 
-# Keys of metrics.json that are wall-clock times: they differ between any two runs.
-TIMING_KEYS = {"seconds", "frames_per_second", "polytope_seconds", "solve_seconds", "registration_seconds"}
+# Keys of metrics.json that are wall-clock times or the process's peak memory: they differ between any two
+# runs.
+TIMING_KEYS = {"seconds", "frames_per_second", "polytope_seconds", "solve_seconds", "registration_seconds",
+               "peak_rss_mb"}
 FRAMES = 60
 
 
