@@ -84,10 +84,20 @@ std::string build_summary(const nlohmann::json& m, const std::string& out) {
                           rounded(number(m, "solve_seconds")) + " s)");
   text += row("free space", rounded(number(m, "union_volume_m3")) + " m^3 covered (overlaps once; " +
                                 rounded(number(m, "total_volume_m3")) + " m^3 summed over polytopes)");
-  if (m.contains("ate_odometry_m")) {
-    text += row("ATE", "odometry " + rounded(number(m, "ate_odometry_m")) + " m, optimised " +
-                           rounded(number(m, "ate_optimized_m")) +
+  if (m.contains("ate_keyframes_optimized_m")) {
+    text += row("ATE", "odometry " + rounded(number(m, "ate_keyframes_odometry_m")) + " m, optimised " +
+                           rounded(number(m, "ate_keyframes_optimized_m")) +
                            " m (RMSE of the keyframe positions against the ground truth)");
+    if (m.contains("ate_frames_optimized_m"))
+      text += row("", "odometry " + rounded(number(m, "ate_frames_odometry_m")) + " m, optimised " +
+                          rounded(number(m, "ate_frames_optimized_m")) + " m (the same over every frame)");
+    if (m.contains("loops_false"))
+      text += row("loop truth", std::to_string(count(m, "loops_false")) + " of " +
+                                    std::to_string(count(m, "loops")) +
+                                    " loops off by more than 1 m after the solve (largest error " +
+                                    rounded(number(m, "loop_max_error_m")) + " m); " +
+                                    std::to_string(count(m, "revisit_segments_closed")) + " of " +
+                                    std::to_string(count(m, "revisit_segments")) + " revisits closed");
   } else {
     text += row("ATE", why_no_ate(m));
   }

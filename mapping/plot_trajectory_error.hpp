@@ -17,8 +17,8 @@ struct TrajectoryErrors {
   std::vector<double> distance_m;   ///< along the true path through the keyframes, from the first
   std::vector<double> odometry_m;   ///< |position - true position|, odometry poses
   std::vector<double> optimised_m;  ///< the same, optimised poses
-  double odometry_rmse_m = 0.0;     ///< root mean square of odometry_m: metrics.json's ate_odometry_m
-  double optimised_rmse_m = 0.0;    ///< of optimised_m: ate_optimized_m
+  double odometry_rmse_m = 0.0;   ///< root mean square of odometry_m: metrics.json's ate_keyframes_odometry_m
+  double optimised_rmse_m = 0.0;  ///< of optimised_m: ate_keyframes_optimized_m
 };
 
 /// Each pose set is placed in the truth's frame by matching its first keyframe (as ate_rmse does), so the

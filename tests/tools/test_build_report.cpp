@@ -70,7 +70,7 @@ TEST_F(BuildReport, PosesSourceSaysWhichPosesWereUsedAndWhetherTheyAreTheGroundT
   EXPECT_EQ(source["kind"], "file");
   EXPECT_EQ(source["path"], other);
   EXPECT_EQ(source["ground_truth"], false);
-  EXPECT_TRUE(metrics_of(dir_.file("file")).contains("ate_optimized_m"));
+  EXPECT_TRUE(metrics_of(dir_.file("file")).contains("ate_keyframes_optimized_m"));
 
   // --poses naming the sequence's own poses.txt (another spelling of it): ground truth again.
   const Outcome same =
@@ -121,8 +121,14 @@ TEST(BuildSummary, ATableWithDefinitionsAndDenominators) {
                             {"solve_seconds", 0.01234567},
                             {"union_volume_m3", 4173.61234},
                             {"total_volume_m3", 5230.0001},
-                            {"ate_odometry_m", 3.5812345},
-                            {"ate_optimized_m", 1.2345678},
+                            {"ate_keyframes_odometry_m", 3.5812345},
+                            {"ate_keyframes_optimized_m", 1.2345678},
+                            {"ate_frames_odometry_m", 3.4012345},
+                            {"ate_frames_optimized_m", 1.2012345},
+                            {"loops_false", 0},
+                            {"loop_max_error_m", 0.0923456},
+                            {"revisit_segments", 2},
+                            {"revisit_segments_closed", 1},
                             {"gt_points_inside_before", 1234},
                             {"gt_points_inside_after", 56},
                             {"gt_points_inside_true_poses", 3},
@@ -136,6 +142,9 @@ TEST(BuildSummary, ATableWithDefinitionsAndDenominators) {
         "        time  123 s, 13.8 frames/s", "  free space  4174 m^3 covered",
         "         ATE  odometry 3.58 m, optimised 1.23 m (RMSE of the keyframe positions against the ground "
         "truth)",
+        "odometry 3.40 m, optimised 1.20 m (the same over every frame)",
+        "  loop truth  0 of 4 loops off by more than 1 m after the solve (largest error 0.0923 m); 1 of 2 "
+        "revisits closed",
         "odometry poses 1234 of 100000 (1.23 %)", "optimised poses 56 of 100000 (0.0560 %)",
         "true poses 3 of 100000 (0.00300 %)", "       wrote  OUT: map.topomap"})
     EXPECT_NE(text.find(expected), std::string::npos) << "no '" << expected << "' in\n" << text;
