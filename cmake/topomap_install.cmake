@@ -8,22 +8,36 @@ include(CMakePackageConfigHelpers)
 
 set(TOPOMAP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/topomap)
 
-# topomap_module(NAME PUBLIC_HEADERS h...): the in-tree alias topomap::NAME, the export name, the include
-# folders for the build and the install trees, and the install of the library and of its public headers
-# (the others are internal: not installed, not to be included by users; docs/api.md).
+# topomap_module(NAME [HEADER_DIR DIR] PUBLIC_HEADERS h...): the in-tree alias topomap::NAME, the export name,
+# the include folders for the build and the install trees, and the install of the library and of its public
+# headers into include/topomap/DIR (DIR defaults to NAME; mapping's groups pass mapping/GROUP). The other
+# headers are internal: not installed, not to be included by users (docs/api.md). The static libraries are
+# recorded in the global property TOPOMAP_STATIC_LIBRARIES (python/ makes them position independent).
 function(topomap_module name)
-  cmake_parse_arguments(ARG "" "" "PUBLIC_HEADERS" ${ARGN})
+  cmake_parse_arguments(ARG "" "HEADER_DIR" "PUBLIC_HEADERS" ${ARGN})
+  if(NOT ARG_HEADER_DIR)
+    set(ARG_HEADER_DIR ${name})
+  endif()
   set(target topomap_${name})
   add_library(topomap::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  get_target_property(type ${target} TYPE)
+  set(scope PUBLIC)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(scope INTERFACE)
+  else()
+    set_property(GLOBAL APPEND PROPERTY TOPOMAP_STATIC_LIBRARIES ${target})
+  endif()
   # Headers are included as "MODULE/header.hpp" (inside the tree and by users alike) or, installed, as
   # <topomap/MODULE/header.hpp>.
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/topomap>
-                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/topomap>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   install(TARGETS ${target} EXPORT topomapTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(FILES ${ARG_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/topomap/${name})
-  set_property(GLOBAL APPEND PROPERTY TOPOMAP_PUBLIC_HEADERS ${ARG_PUBLIC_HEADERS})
+  if(ARG_PUBLIC_HEADERS)
+    install(FILES ${ARG_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/topomap/${ARG_HEADER_DIR})
+    set_property(GLOBAL APPEND PROPERTY TOPOMAP_PUBLIC_HEADERS ${ARG_PUBLIC_HEADERS})
+  endif()
 endfunction()
 
 # Writes the package files; called once at the end of the top-level CMakeLists.txt.

@@ -22,9 +22,10 @@ set(TOPOMAP_PYTHON_INSTALL_DIR ${topomap_python_default_dir}
     CACHE STRING "Folder under the install prefix that receives the topomap Python package")
 
 # The static libraries go into a shared module: their code must be position independent (a property of
-# the libraries, so the program and the tests link the same objects).
-set_target_properties(topomap_io topomap_polytope topomap_posegraph topomap_mapping
-                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# the libraries, so the program and the tests link the same objects). Every library made by topomap_module
+# (cmake/topomap_install.cmake), mapping's groups included.
+get_property(topomap_static_libraries GLOBAL PROPERTY TOPOMAP_STATIC_LIBRARIES)
+set_target_properties(${topomap_static_libraries} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(package_dir ${CMAKE_BINARY_DIR}/python/topomap)
 pybind11_add_module(topomap_python MODULE module.cpp errors.cpp arrays.cpp polytope_binding.cpp
