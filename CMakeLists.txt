@@ -64,6 +64,10 @@ endforeach()
 add_subdirectory(tools)
 topomap_install_package()
 
+# Code the tests, the benchmarks and the fuzz build share (the synthetic map): not part of the product.
+if(TOPOMAP_BUILD_TESTS OR TOPOMAP_BUILD_BENCHMARKS OR TOPOMAP_BUILD_FUZZERS)
+  add_subdirectory(tests/support)
+endif()
 if(TOPOMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

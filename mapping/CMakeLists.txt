@@ -42,7 +42,8 @@ if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_m
   find_package(benchmark REQUIRED)
   add_executable(bench_map_query bench/bench_map_query.cpp)
   target_include_directories(bench_map_query PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+  target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping topomap_test_support
+                                        benchmark::benchmark)
 endif()
 
 # Deformation speed (reproject, connectivity; 1000 and 10 000 polytopes) and place recognition speed.
@@ -51,7 +52,8 @@ if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_r
   foreach(bench bench_reproject bench_place)
     add_executable(${bench} bench/${bench}.cpp)
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${bench} PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+    target_link_libraries(${bench} PRIVATE topomap_warnings topomap_mapping topomap_test_support
+                                            benchmark::benchmark)
   endforeach()
 endif()
 

@@ -10,7 +10,7 @@
 #include "mapping/connectivity.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/map_query.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace {
 

@@ -1,15 +1,15 @@
 // Deformation speed (issue 14): after a pose-graph solve the whole map is re-expressed at the new keyframe
 // poses (reproject: every polytope's halfspaces, vertices and volume rebuilt from its point references)
 // and its edges rebuilt (update_connectivity). Synthetic maps of 1000 (40 x 25) and 10 000 (100 x 100)
-// polytopes, each a 10 x 10 x 3 m box cut by 34 ray planes through keyframe points (mapping/synthetic_map).
-// Target: all 1000 reprojected in at most 10 ms.
+// polytopes, each a 10 x 10 x 3 m box cut by 34 ray planes through keyframe points
+// (tests/support/synthetic_map). Target: all 1000 reprojected in at most 10 ms.
 #include <benchmark/benchmark.h>
 
 #include <map>
 
 #include "mapping/connectivity.hpp"
 #include "mapping/reproject.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace {
 

@@ -55,7 +55,7 @@ topomap_add_fuzzer(pcd LIBS topomap_io)
 
 # The program that made corpus/map_file (built on request only: ninja make_map_seeds).
 add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/synthetic_map.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/synthetic_map.cpp
   ${PROJECT_SOURCE_DIR}/mapping/connectivity.cpp
   ${PROJECT_SOURCE_DIR}/mapping/map_geometry.cpp
   ${PROJECT_SOURCE_DIR}/mapping/map_geometry_mesh.cpp

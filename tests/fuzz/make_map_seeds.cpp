@@ -10,8 +10,8 @@
 
 #include "mapping/map_file.hpp"
 #include "mapping/map_geometry.hpp"
-#include "mapping/synthetic_map.hpp"
 #include "tests/fuzz/checksum_fixup.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace {
 

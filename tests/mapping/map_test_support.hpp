@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "mapping/map_geometry.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping::testing {
 

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "mapping/connectivity.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -10,7 +10,7 @@
 #include "mapping/connectivity.hpp"
 #include "mapping/map_query.hpp"
 #include "mapping/map_query_report.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {
 namespace {

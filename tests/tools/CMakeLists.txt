@@ -37,7 +37,7 @@ topomap_add_test(test_option_checks SOURCES test_option_checks.cpp LIBS CLI11::C
 
 # export, query and simulate given bad input: clear refusals, no signal, no hang, no file lost.
 if(TARGET topomap_mapping)
-  topomap_add_test(test_cli_trust SOURCES test_cli_trust.cpp LIBS topomap_mapping)
+  topomap_add_test(test_cli_trust SOURCES test_cli_trust.cpp LIBS topomap_mapping topomap_test_support)
   add_dependencies(test_cli_trust topomap)
 endif()
 
@@ -55,12 +55,13 @@ endif()
 # `query MAP corridor` on a synthetic map.
 if(TARGET topomap_mapping)
   topomap_add_test(test_corridor_command SOURCES test_corridor_command.cpp
-                   LIBS topomap_mapping nlohmann_json::nlohmann_json)
+                   LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
   add_dependencies(test_corridor_command topomap)
 endif()
 
 # --version, the bare program, and `topomap view` without a browser (tests/viewer/ has the browser).
 if(TARGET topomap_mapping)
-  topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json)
+  topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp
+                   LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
   add_dependencies(test_cli_basics topomap)
 endif()

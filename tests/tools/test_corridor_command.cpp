@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "mapping/map_file.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/cli_run.hpp"
 

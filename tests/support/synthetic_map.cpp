@@ -1,4 +1,4 @@
-#include "mapping/synthetic_map.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 #include <cmath>
 #include <random>
