@@ -1,18 +1,27 @@
-# topomap_mapping: the deformable topological map and the pipeline that builds it (map_builder,
-# build_sequence). Uses polytope/, posegraph/ and io/; used by tools/, python/ and library users. Every .cpp in this folder is part of the library; PCL registration stays inside
-# registration.cpp.
-find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
-# oneTBB (Debian libtbb-dev): the ICP odometry's correspondence search runs in parallel.
-find_package(TBB REQUIRED)
+# mapping/: the deformable topological map and the pipeline that builds it, one folder and one static
+# library per concern (docs/architecture.md draws the graph; every arrow points down this list):
+#   model     keyframes, polytopes as point references, the map             (nothing of mapping/)
+#   config    MappingConfig and its YAML                                       (nothing of mapping/)
+#   mapfile   the map file: layout, decoder, encoder, atomic save              -> model
+#   geometry  meshes, volumes, overlap edges, reproject, union volume          -> model
+#   query     containing polytope, path, corridor, reports, JSON for planners  -> geometry, model
+#   export    PLY/OBJ/SVG and the viewer's data                                -> query, geometry, model
+#   odometry  voxel filter, ICP odometry, PCL GICP registration                -> config
+#   place     Scan Context, ring-key index, correlative match, loop closure    -> odometry, config, model
+#   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
+#                                                                                 geometry, config, model
+# Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
+foreach(group model)
+  add_subdirectory(${group})
+endforeach()
 
+# The files not yet moved into a group.
 file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
-# The headers a user of topomap::mapping includes (installed); the others are internal.
+find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
+find_package(TBB REQUIRED)
 topomap_module(mapping PUBLIC_HEADERS
   config.hpp
-  keyframe.hpp
-  map_polytope.hpp
-  topo_map.hpp
   keyframe_manager.hpp
   scan_odometry.hpp
   reproject.hpp
@@ -28,13 +37,12 @@ topomap_module(mapping PUBLIC_HEADERS
   map_builder.hpp
   build_sequence.hpp)
 target_link_libraries(topomap_mapping
-  PUBLIC topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
+  PUBLIC topomap_mapping_model topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
 target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
                                               ${PCL_KDTREE_LIBRARIES})
-# GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).

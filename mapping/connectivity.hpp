@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 #include "polytope/deepest_point.hpp"
 
 namespace topomap::mapping {

@@ -8,7 +8,7 @@
 
 #include "io/kitti_files.hpp"
 #include "mapping/map_geometry.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

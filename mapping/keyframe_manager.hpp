@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mapping/config.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::posegraph {
 class PoseGraph;

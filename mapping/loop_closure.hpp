@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mapping/config.hpp"
+#include "mapping/model/topo_map.hpp"
 #include "mapping/ring_key_index.hpp"
-#include "mapping/topo_map.hpp"
 
 namespace topomap::mapping {
 

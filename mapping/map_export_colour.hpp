@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "mapping/map_polytope.hpp"
+#include "mapping/model/map_polytope.hpp"
 
 namespace topomap::mapping {
 

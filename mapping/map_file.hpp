@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "mapping/map_polytope.hpp"
+#include "mapping/model/map_polytope.hpp"
 
 namespace topomap::mapping::map_file {
 

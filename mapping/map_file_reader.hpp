@@ -11,7 +11,7 @@
 
 #include "mapping/map_file_bytes.hpp"
 #include "mapping/map_file_layout.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping::map_file {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "mapping/map_geometry_mesh.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

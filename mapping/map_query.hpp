@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

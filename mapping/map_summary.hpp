@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

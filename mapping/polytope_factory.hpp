@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "mapping/config.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

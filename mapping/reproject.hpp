@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "io/kitti_files.hpp"
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 

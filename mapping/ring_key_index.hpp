@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "mapping/keyframe.hpp"
+#include "mapping/model/keyframe.hpp"
 #include "mapping/scan_context.hpp"
 
 namespace topomap::mapping {

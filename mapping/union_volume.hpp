@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "mapping/map_polytope.hpp"
+#include "mapping/model/map_polytope.hpp"
 
 namespace topomap::mapping {
 

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 #include "mapping/voxel_filter.hpp"
 
 namespace topomap::mapping::testing {

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "mapping/keyframe.hpp"
+#include "mapping/model/keyframe.hpp"
 
 namespace topomap::mapping {
 

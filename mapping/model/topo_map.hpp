@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "mapping/keyframe.hpp"
-#include "mapping/map_polytope.hpp"
+#include "mapping/model/keyframe.hpp"
+#include "mapping/model/map_polytope.hpp"
 
 namespace topomap::mapping {
 

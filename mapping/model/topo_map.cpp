@@ -1,4 +1,4 @@
-#include "mapping/topo_map.hpp"
+#include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {
 
