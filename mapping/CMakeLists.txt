@@ -11,7 +11,7 @@
 #   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
 #                                                                                 geometry, config, model
 # Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
-foreach(group model)
+foreach(group model config)
   add_subdirectory(${group})
 endforeach()
 
@@ -21,7 +21,6 @@ add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
 find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
 find_package(TBB REQUIRED)
 topomap_module(mapping PUBLIC_HEADERS
-  config.hpp
   keyframe_manager.hpp
   scan_odometry.hpp
   reproject.hpp
@@ -37,7 +36,7 @@ topomap_module(mapping PUBLIC_HEADERS
   map_builder.hpp
   build_sequence.hpp)
 target_link_libraries(topomap_mapping
-  PUBLIC topomap_mapping_model topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
+  PUBLIC topomap_mapping_model topomap_mapping_config topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
 target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})

@@ -10,7 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/cloud_file.hpp"
 #include "io/trajectory_file.hpp"
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/evaluation.hpp"
 #include "mapping/kitti_drift.hpp"
 #include "mapping/map_file.hpp"

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/map_builder.hpp"
 
 namespace topomap::mapping {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mapping/adaptive_threshold.hpp"
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/voxel_hash_map.hpp"
 
 namespace topomap::mapping {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::posegraph {

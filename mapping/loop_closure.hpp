@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/model/topo_map.hpp"
 #include "mapping/ring_key_index.hpp"
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "io/kitti_sequence.hpp"
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/frame_source.hpp"
 #include "mapping/keyframe_manager.hpp"
 #include "mapping/scan_odometry.hpp"

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 
 namespace topomap::mapping {
 

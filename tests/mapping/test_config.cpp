@@ -1,5 +1,5 @@
 // The mapping configuration: YAML round trip and errors that name the file, line and key.
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 
 #include <gtest/gtest.h>
 

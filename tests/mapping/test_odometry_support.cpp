@@ -9,7 +9,7 @@
 #include <string>
 
 #include "mapping/adaptive_threshold.hpp"
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 #include "mapping/kitti_drift.hpp"
 #include "mapping/voxel_hash_map.hpp"
 

@@ -1,4 +1,4 @@
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 
 #include <yaml-cpp/yaml.h>
 
