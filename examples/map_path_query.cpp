@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <exception>
 
-#include "mapping/map_file.hpp"
 #include "mapping/map_query.hpp"
+#include "mapping/mapfile/map_file.hpp"
 
 namespace mp = topomap::mapping;
 

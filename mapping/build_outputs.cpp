@@ -13,7 +13,7 @@
 #include "mapping/config/config.hpp"
 #include "mapping/evaluation.hpp"
 #include "mapping/kitti_drift.hpp"
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "mapping/union_volume.hpp"
 
 namespace fs = std::filesystem;

@@ -17,11 +17,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # The map file's decoder and encoder without the rest of topomap_mapping: its sources compiled again here,
 # because the whole library would also build PCL registration and the polytope generator for nothing.
 add_library(topomap_fuzz_map_file STATIC
-  ${PROJECT_SOURCE_DIR}/mapping/map_file_bytes.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_file_read.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_file_read_header.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_file_read_polytopes.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_file_write.cpp)
+  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_bytes.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read_header.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read_polytopes.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_write.cpp)
 target_include_directories(topomap_fuzz_map_file PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(topomap_fuzz_map_file PUBLIC topomap_io Eigen3::Eigen nlohmann_json::nlohmann_json
                                             PRIVATE topomap_warnings)

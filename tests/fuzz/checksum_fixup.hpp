@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "mapping/map_file_bytes.hpp"
-#include "mapping/map_file_layout.hpp"
+#include "mapping/mapfile/map_file_bytes.hpp"
+#include "mapping/mapfile/map_file_layout.hpp"
 
 namespace topomap::fuzz {
 

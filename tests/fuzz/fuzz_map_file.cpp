@@ -8,7 +8,7 @@
 #include <string>
 
 #include "io/error.hpp"
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/fuzz/check.hpp"
 #include "tests/fuzz/checksum_fixup.hpp"
 

@@ -8,8 +8,8 @@
 #include <limits>
 #include <string>
 
-#include "mapping/map_file.hpp"
 #include "mapping/map_geometry.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/fuzz/checksum_fixup.hpp"
 #include "tests/support/synthetic_map.hpp"
 

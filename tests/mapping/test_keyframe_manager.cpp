@@ -10,7 +10,7 @@
 
 #include "mapping/connectivity.hpp"
 #include "mapping/evaluation.hpp"
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "mapping/polytope_factory.hpp"
 #include "mapping/reproject.hpp"
 

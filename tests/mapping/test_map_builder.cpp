@@ -12,7 +12,7 @@
 
 #include "io/cloud_file.hpp"
 #include "mapping/build_sequence.hpp"
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {

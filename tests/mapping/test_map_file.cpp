@@ -14,9 +14,9 @@
 
 #include "io/error.hpp"
 #include "map_test_support.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_file_bytes.hpp"
-#include "mapping/map_file_layout.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/mapfile/map_file_bytes.hpp"
+#include "mapping/mapfile/map_file_layout.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {

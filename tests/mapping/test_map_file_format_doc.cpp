@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "mapping/map_file.hpp"
-#include "mapping/map_file_layout.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/mapfile/map_file_layout.hpp"
 
 namespace topomap::mapping {
 namespace {

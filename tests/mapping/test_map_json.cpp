@@ -7,10 +7,10 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "mapping/map_file.hpp"
 #include "mapping/map_json.hpp"
 #include "mapping/map_query.hpp"
 #include "mapping/map_query_report.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/mapping/map_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
 

@@ -10,7 +10,7 @@
 #include <regex>
 #include <string>
 
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/support/synthetic_map.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/cli_run.hpp"

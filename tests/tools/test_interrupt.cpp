@@ -16,7 +16,7 @@
 #include <random>
 #include <thread>
 
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/e2e_data.hpp"
 

@@ -2,7 +2,7 @@
 // references into the keyframes, unit normals, and a non-empty interior.
 #include <cmath>
 
-#include "mapping/map_file_reader.hpp"
+#include "mapping/mapfile/map_file_reader.hpp"
 
 namespace topomap::mapping::map_file {
 

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "mapping/map_file_bytes.hpp"
-#include "mapping/map_file_layout.hpp"
+#include "mapping/mapfile/map_file_bytes.hpp"
+#include "mapping/mapfile/map_file_layout.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping::map_file {

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "io/error.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_file_reader.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/mapfile/map_file_reader.hpp"
 
 namespace topomap::mapping {
 

@@ -2,9 +2,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "mapping/map_file.hpp"
-#include "mapping/map_file_bytes.hpp"
-#include "mapping/map_file_layout.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/mapfile/map_file_bytes.hpp"
+#include "mapping/mapfile/map_file_layout.hpp"
 
 namespace topomap::mapping {
 

@@ -5,7 +5,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
-#include "mapping/map_file.hpp"
+#include "mapping/mapfile/map_file.hpp"
 
 namespace topomap::mapping {
 

@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "io/error.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_file_reader.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/mapfile/map_file_reader.hpp"
 
 namespace topomap::mapping::map_file {
 

@@ -1,4 +1,4 @@
-#include "mapping/map_file_bytes.hpp"
+#include "mapping/mapfile/map_file_bytes.hpp"
 
 namespace topomap::mapping::map_file {
 
