@@ -12,9 +12,9 @@
 #include "io/trajectory_file.hpp"
 #include "mapping/config/config.hpp"
 #include "mapping/evaluation.hpp"
+#include "mapping/geometry/union_volume.hpp"
 #include "mapping/kitti_drift.hpp"
 #include "mapping/mapfile/map_file.hpp"
-#include "mapping/union_volume.hpp"
 
 namespace fs = std::filesystem;
 

@@ -5,7 +5,7 @@
 #include <unordered_map>
 
 #include "mapping/cell_hash.hpp"
-#include "mapping/reproject.hpp"
+#include "mapping/geometry/reproject.hpp"
 
 namespace topomap::mapping {
 

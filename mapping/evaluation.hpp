@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "io/kitti_files.hpp"
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {

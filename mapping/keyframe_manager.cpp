@@ -6,10 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mapping/connectivity.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/geometry/reproject.hpp"
 #include "mapping/loop_closure.hpp"
 #include "mapping/polytope_factory.hpp"
-#include "mapping/reproject.hpp"
 #include "mapping/ring_key_index.hpp"
 #include "mapping/voxel_filter.hpp"
 #include "polytope/observation.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "mapping/map_geometry_mesh.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
 #include "mapping/map_json_polytope.hpp"
 
 namespace topomap::mapping {

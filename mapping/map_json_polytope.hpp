@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "mapping/map_geometry_mesh.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
 #include "mapping/map_json_polytope.hpp"
 #include "polytope/deepest_point.hpp"
 

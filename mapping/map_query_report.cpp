@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mapping/geometry/union_volume.hpp"
 #include "mapping/map_json.hpp"
 #include "mapping/map_json_polytope.hpp"
 #include "mapping/map_summary.hpp"
-#include "mapping/union_volume.hpp"
 
 namespace topomap::mapping {
 

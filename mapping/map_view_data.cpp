@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "mapping/map_json.hpp"
 #include "mapping/map_json_polytope.hpp"
 #include "mapping/map_query.hpp"

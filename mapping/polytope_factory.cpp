@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "polytope/polytope.hpp"
 
 namespace topomap::mapping {

@@ -3,7 +3,7 @@
 /// The deepest point of an intersection of halfspaces: max s s.t. a_k.x + s <= b_k (unit normals a_k),
 /// an LP in the four variables (x, s), solved exactly by an active-set simplex with Bland's rule. The one
 /// solver of this problem in topomap: a polytope's Chebyshev ball (polytope/chebyshev.hpp), a map
-/// polytope's interior point and the overlap of two polytopes (mapping/connectivity) all use it.
+/// polytope's interior point and the overlap of two polytopes (mapping/geometry/connectivity) all use it.
 
 #include <Eigen/Core>
 #include <vector>

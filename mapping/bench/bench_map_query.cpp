@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <random>
 
-#include "mapping/connectivity.hpp"
+#include "mapping/geometry/connectivity.hpp"
 #include "mapping/map_query.hpp"
 #include "mapping/mapfile/map_file.hpp"
 #include "tests/support/synthetic_map.hpp"

@@ -7,8 +7,8 @@
 
 #include <map>
 
-#include "mapping/connectivity.hpp"
-#include "mapping/reproject.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/geometry/reproject.hpp"
 #include "tests/support/synthetic_map.hpp"
 
 namespace {

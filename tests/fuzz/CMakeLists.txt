@@ -56,9 +56,9 @@ topomap_add_fuzzer(pcd LIBS topomap_io)
 # The program that made corpus/map_file (built on request only: ninja make_map_seeds).
 add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/synthetic_map.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/connectivity.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_geometry.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/map_geometry_mesh.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/geometry/connectivity.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/geometry/map_geometry.cpp
+  ${PROJECT_SOURCE_DIR}/mapping/geometry/map_geometry_mesh.cpp
   ${PROJECT_SOURCE_DIR}/mapping/model/topo_map.cpp)
 target_link_libraries(make_map_seeds PRIVATE topomap_warnings topomap_fuzz_map_file topomap_polytope)
 set_target_properties(make_map_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

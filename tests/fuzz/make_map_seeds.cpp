@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "mapping/mapfile/map_file.hpp"
 #include "tests/fuzz/checksum_fixup.hpp"
 #include "tests/support/synthetic_map.hpp"

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 #include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping::testing {

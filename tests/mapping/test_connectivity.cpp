@@ -5,7 +5,7 @@
 #include <set>
 #include <utility>
 
-#include "mapping/connectivity.hpp"
+#include "mapping/geometry/connectivity.hpp"
 #include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {

@@ -8,11 +8,11 @@
 
 #include "tests/support/temp_dir.hpp"
 
-#include "mapping/connectivity.hpp"
 #include "mapping/evaluation.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/geometry/reproject.hpp"
 #include "mapping/mapfile/map_file.hpp"
 #include "mapping/polytope_factory.hpp"
-#include "mapping/reproject.hpp"
 
 namespace topomap::mapping {
 namespace {

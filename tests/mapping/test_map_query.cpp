@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "mapping/connectivity.hpp"
+#include "mapping/geometry/connectivity.hpp"
 #include "mapping/map_query.hpp"
 #include "mapping/map_query_report.hpp"
 #include "tests/support/synthetic_map.hpp"

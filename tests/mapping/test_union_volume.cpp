@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "mapping/map_geometry_mesh.hpp"
-#include "mapping/union_volume.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
+#include "mapping/geometry/union_volume.hpp"
 
 namespace topomap::mapping {
 namespace {

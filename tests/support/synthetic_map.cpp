@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "mapping/connectivity.hpp"
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 
 namespace topomap::mapping {
 

@@ -1,8 +1,8 @@
-#include "mapping/reproject.hpp"
+#include "mapping/geometry/reproject.hpp"
 
 #include <stdexcept>
 
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 
 namespace topomap::mapping {
 

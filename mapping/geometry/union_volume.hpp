@@ -8,8 +8,8 @@
 /// splits Q into the disjoint convex pieces Q n h_1 n ... n h_{k-1} n not(h_k), k = 1..m; a piece whose
 /// deepest point (polytope/deepest_point.hpp) is shallower than kUnionPieceDepth is dropped, and only the
 /// earlier polytopes whose bounding boxes meet P_i are subtracted. The volume of each final piece is that
-/// of its halfspace mesh (mapping/map_geometry_mesh.hpp). tests/mapping/test_union_volume.cpp checks it
-/// against boxes whose union is known by hand and against an independent Monte Carlo count.
+/// of its halfspace mesh (mapping/geometry/map_geometry_mesh.hpp). tests/mapping/test_union_volume.cpp checks
+/// it against boxes whose union is known by hand and against an independent Monte Carlo count.
 
 #include <cstddef>
 #include <vector>

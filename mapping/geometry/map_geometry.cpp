@@ -1,4 +1,4 @@
-#include "mapping/map_geometry.hpp"
+#include "mapping/geometry/map_geometry.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "mapping/map_geometry_mesh.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
 #include "mapping/model/topo_map.hpp"
 
 namespace topomap::mapping {

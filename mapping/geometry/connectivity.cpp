@@ -1,4 +1,4 @@
-#include "mapping/connectivity.hpp"
+#include "mapping/geometry/connectivity.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -1,9 +1,9 @@
-#include "mapping/union_volume.hpp"
+#include "mapping/geometry/union_volume.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "mapping/map_geometry_mesh.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
 #include "polytope/deepest_point.hpp"
 
 namespace topomap::mapping {

@@ -1,4 +1,4 @@
-#include "mapping/map_geometry_mesh.hpp"
+#include "mapping/geometry/map_geometry_mesh.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
