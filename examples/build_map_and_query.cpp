@@ -11,7 +11,7 @@
 #include "io/kitti_sequence.hpp"
 #include "mapping/frame_source.hpp"
 #include "mapping/map_builder.hpp"
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace mp = topomap::mapping;
 

@@ -9,8 +9,8 @@
 #include <cstdlib>
 #include <exception>
 
-#include "mapping/map_query.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace mp = topomap::mapping;
 

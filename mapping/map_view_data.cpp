@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "mapping/geometry/map_geometry.hpp"
-#include "mapping/map_json.hpp"
-#include "mapping/map_json_polytope.hpp"
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_json.hpp"
+#include "mapping/query/map_json_polytope.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace topomap::mapping {
 

@@ -8,9 +8,9 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_report.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_report.hpp"
 #include "python/bindings.hpp"
 
 namespace topomap::python {

@@ -19,7 +19,7 @@
 #include "io/cloud_file.hpp"
 #include "io/error.hpp"
 #include "io/text_parsing.hpp"
-#include "mapping/map_query_corridor.hpp"
+#include "mapping/query/map_query_corridor.hpp"
 #include "polytope/corridor.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"

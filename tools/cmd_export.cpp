@@ -21,8 +21,8 @@
 
 #include "io/atomic_file.hpp"
 #include "mapping/map_export.hpp"
-#include "mapping/map_json.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_json.hpp"
 #include "tools/command_registry.hpp"
 
 extern char** environ;

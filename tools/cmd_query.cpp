@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_json.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_corridor.hpp"
-#include "mapping/map_query_report.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_json.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_corridor.hpp"
+#include "mapping/query/map_query_report.hpp"
 #include "tools/command_registry.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "mapping/geometry/connectivity.hpp"
-#include "mapping/map_query.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_query.hpp"
 #include "tests/support/synthetic_map.hpp"
 
 namespace {

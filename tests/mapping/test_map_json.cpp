@@ -1,4 +1,4 @@
-// The JSON for planners (mapping/map_json.hpp): the export read back with a JSON library against the
+// The JSON for planners (mapping/query/map_json.hpp): the export read back with a JSON library against the
 // binary map it came from, the polytope answer under both pose sets, and the path answer's corridor.
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "mapping/map_json.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_report.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_json.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_report.hpp"
 #include "tests/mapping/map_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
 

@@ -8,8 +8,8 @@
 #include <random>
 
 #include "mapping/geometry/connectivity.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_report.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_report.hpp"
 #include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {

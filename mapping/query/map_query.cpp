@@ -1,4 +1,4 @@
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_query.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <limits>
 #include <queue>
 
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace topomap::mapping {
 

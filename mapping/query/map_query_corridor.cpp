@@ -1,9 +1,9 @@
-#include "mapping/map_query_corridor.hpp"
+#include "mapping/query/map_query_corridor.hpp"
 
 #include <cstdio>
 
 #include "mapping/geometry/map_geometry_mesh.hpp"
-#include "mapping/map_json_polytope.hpp"
+#include "mapping/query/map_json_polytope.hpp"
 #include "polytope/deepest_point.hpp"
 
 namespace topomap::mapping {

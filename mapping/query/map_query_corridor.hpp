@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace topomap::mapping {
 

@@ -1,4 +1,4 @@
-#include "mapping/map_summary.hpp"
+#include "mapping/query/map_summary.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "mapping/map_query_report.hpp"
+#include "mapping/query/map_query_report.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "mapping/geometry/union_volume.hpp"
-#include "mapping/map_json.hpp"
-#include "mapping/map_json_polytope.hpp"
-#include "mapping/map_summary.hpp"
+#include "mapping/query/map_json.hpp"
+#include "mapping/query/map_json_polytope.hpp"
+#include "mapping/query/map_summary.hpp"
 
 namespace topomap::mapping {
 

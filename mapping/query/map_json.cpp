@@ -1,11 +1,11 @@
-#include "mapping/map_json.hpp"
+#include "mapping/query/map_json.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
 #include "mapping/geometry/map_geometry_mesh.hpp"
-#include "mapping/map_json_polytope.hpp"
+#include "mapping/query/map_json_polytope.hpp"
 
 namespace topomap::mapping {
 

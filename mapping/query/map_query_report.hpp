@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "mapping/map_query.hpp"
+#include "mapping/query/map_query.hpp"
 
 namespace topomap::mapping {
 
