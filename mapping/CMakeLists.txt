@@ -11,7 +11,7 @@
 #   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
 #                                                                                 geometry, config, model
 # Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
-foreach(group model config mapfile geometry query)
+foreach(group model config mapfile geometry query export)
   add_subdirectory(${group})
 endforeach()
 
@@ -23,13 +23,12 @@ find_package(TBB REQUIRED)
 topomap_module(mapping PUBLIC_HEADERS
   keyframe_manager.hpp
   scan_odometry.hpp
-  map_export.hpp
   evaluation.hpp
   frame_source.hpp
   map_builder.hpp
   build_sequence.hpp)
 target_link_libraries(topomap_mapping
-  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
+  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
 target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})

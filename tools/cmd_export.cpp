@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_export.hpp"
+#include "mapping/export/map_export.hpp"
 #include "mapping/mapfile/map_file.hpp"
 #include "mapping/query/map_json.hpp"
 #include "tools/command_registry.hpp"

@@ -16,7 +16,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/error.hpp"
-#include "mapping/map_view_data.hpp"
+#include "mapping/export/map_view_data.hpp"
 #include "mapping/mapfile/map_file.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"

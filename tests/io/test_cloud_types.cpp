@@ -99,8 +99,8 @@ TEST(PlyTypes, DoubleKeepsItsPrecisionAndIntensityIsRead) {
   EXPECT_EQ(cloud.intensity[0], 200.0f);
 }
 
-/// The header mapping/map_export.cpp writes for `topomap export --ply`: double x y z, uchar colours, then
-/// triangle and trajectory-edge elements that the cloud reader must step over.
+/// The header mapping/export/map_export.cpp writes for `topomap export --ply`: double x y z, uchar colours,
+/// then triangle and trajectory-edge elements that the cloud reader must step over.
 TEST(PlyTypes, ReadsTheFileTopomapExportWrites) {
   TempDir dir;
   const std::string text =

@@ -12,8 +12,8 @@
 
 #include "io/error.hpp"
 #include "map_test_support.hpp"
+#include "mapping/export/map_export.hpp"
 #include "mapping/geometry/map_geometry_mesh.hpp"
-#include "mapping/map_export.hpp"
 #include "tests/support/error_of.hpp"
 #include "tests/support/file_size_limit.hpp"
 #include "tests/support/temp_dir.hpp"

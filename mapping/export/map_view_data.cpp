@@ -1,4 +1,4 @@
-#include "mapping/map_view_data.hpp"
+#include "mapping/export/map_view_data.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_export.hpp"
-#include "mapping/map_export_colour.hpp"
+#include "mapping/export/map_export.hpp"
+#include "mapping/export/map_export_colour.hpp"
 
 namespace topomap::mapping {
 

@@ -1,11 +1,11 @@
-#include "mapping/map_export.hpp"
+#include "mapping/export/map_export.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_export_colour.hpp"
+#include "mapping/export/map_export_colour.hpp"
 
 namespace topomap::mapping {
 
