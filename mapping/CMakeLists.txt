@@ -11,30 +11,22 @@
 #   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
 #                                                                                 geometry, config, model
 # Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
-foreach(group model config mapfile geometry query export)
+foreach(group model config mapfile geometry query export odometry)
   add_subdirectory(${group})
 endforeach()
 
 # The files not yet moved into a group.
 file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
-find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
-find_package(TBB REQUIRED)
 topomap_module(mapping PUBLIC_HEADERS
   keyframe_manager.hpp
-  scan_odometry.hpp
   evaluation.hpp
   frame_source.hpp
   map_builder.hpp
   build_sequence.hpp)
 target_link_libraries(topomap_mapping
-  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
-  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
-target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
-                                              ${PCL_KDTREE_LIBRARIES})
-set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_mapping_odometry topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
+  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).
 if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_map_query.cpp)

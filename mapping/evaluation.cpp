@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "mapping/cell_hash.hpp"
 #include "mapping/geometry/reproject.hpp"
+#include "mapping/odometry/cell_hash.hpp"
 
 namespace topomap::mapping {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "mapping/cell_hash.hpp"
 #include "mapping/correlative_match.hpp"
-#include "mapping/registration.hpp"
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/cell_hash.hpp"
+#include "mapping/odometry/registration.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping {
 

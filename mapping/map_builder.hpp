@@ -19,7 +19,7 @@
 #include "mapping/config/config.hpp"
 #include "mapping/frame_source.hpp"
 #include "mapping/keyframe_manager.hpp"
-#include "mapping/scan_odometry.hpp"
+#include "mapping/odometry/scan_odometry.hpp"
 
 namespace topomap::mapping {
 

@@ -15,7 +15,7 @@
 
 #include "io/kitti_sequence.hpp"
 #include "mapping/kitti_drift.hpp"
-#include "mapping/scan_odometry.hpp"
+#include "mapping/odometry/scan_odometry.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mapping/model/topo_map.hpp"
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping::testing {
 

@@ -1,5 +1,5 @@
-// The ICP odometry (mapping/icp_odometry.hpp through ScanOdometry): known rigid motions between simulated
-// scans, including a 1 m, 10 deg jump from a still prediction; failures (a featureless corridor, a
+// The ICP odometry (mapping/odometry/icp_odometry.hpp through ScanOdometry): known rigid motions between
+// simulated scans, including a 1 m, 10 deg jump from a still prediction; failures (a featureless corridor, a
 // near-empty scan, an implausible speed) reported, and a run of them ending the trajectory.
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "mapping/icp_registration.hpp"
-#include "mapping/scan_odometry.hpp"
+#include "mapping/odometry/icp_registration.hpp"
+#include "mapping/odometry/scan_odometry.hpp"
 #include "tests/mapping/odometry_scenes.hpp"
 
 namespace topomap::mapping {

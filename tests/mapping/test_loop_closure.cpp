@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mapping/registration.hpp"
+#include "mapping/odometry/registration.hpp"
 #include "street_scene.hpp"
 
 namespace topomap::mapping {

@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "mapping/adaptive_threshold.hpp"
 #include "mapping/config/config.hpp"
 #include "mapping/kitti_drift.hpp"
-#include "mapping/voxel_hash_map.hpp"
+#include "mapping/odometry/adaptive_threshold.hpp"
+#include "mapping/odometry/voxel_hash_map.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -1,5 +1,5 @@
 // Odometry by registration: a synthetic known motion, and the real KITTI scans' known forward motion.
-#include "mapping/scan_odometry.hpp"
+#include "mapping/odometry/scan_odometry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Voxel downsampling keeps real points, one per voxel, deterministically.
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "mapping/voxel_hash_map.hpp"
+#include "mapping/odometry/voxel_hash_map.hpp"
 
 namespace topomap::mapping {
 

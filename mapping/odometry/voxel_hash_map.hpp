@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "mapping/cell_hash.hpp"
+#include "mapping/odometry/cell_hash.hpp"
 
 namespace topomap::mapping {
 

@@ -1,4 +1,4 @@
-#include "mapping/adaptive_threshold.hpp"
+#include "mapping/odometry/adaptive_threshold.hpp"
 
 #include <algorithm>
 #include <cmath>

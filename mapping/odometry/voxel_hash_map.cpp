@@ -1,4 +1,4 @@
-#include "mapping/voxel_hash_map.hpp"
+#include "mapping/odometry/voxel_hash_map.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -1,6 +1,6 @@
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
-#include "mapping/cell_hash.hpp"
+#include "mapping/odometry/cell_hash.hpp"
 
 #include <cmath>
 #include <cstdint>

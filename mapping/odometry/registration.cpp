@@ -1,12 +1,12 @@
 // PCL's registration headers are heavy: they are included here only.
-#include "mapping/registration.hpp"
+#include "mapping/odometry/registration.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/icp.h>
 
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping {
 

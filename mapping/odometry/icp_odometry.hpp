@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "mapping/adaptive_threshold.hpp"
 #include "mapping/config/config.hpp"
-#include "mapping/voxel_hash_map.hpp"
+#include "mapping/odometry/adaptive_threshold.hpp"
+#include "mapping/odometry/voxel_hash_map.hpp"
 
 namespace topomap::mapping {
 

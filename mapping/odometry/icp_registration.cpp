@@ -1,4 +1,4 @@
-#include "mapping/icp_registration.hpp"
+#include "mapping/odometry/icp_registration.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>

@@ -1,4 +1,4 @@
-#include "mapping/scan_odometry.hpp"
+#include "mapping/odometry/scan_odometry.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "mapping/icp_odometry.hpp"
-#include "mapping/registration.hpp"
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/icp_odometry.hpp"
+#include "mapping/odometry/registration.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping {
 

@@ -1,10 +1,10 @@
-#include "mapping/icp_odometry.hpp"
+#include "mapping/odometry/icp_odometry.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "mapping/icp_registration.hpp"
-#include "mapping/voxel_filter.hpp"
+#include "mapping/odometry/icp_registration.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping {
 
