@@ -11,7 +11,7 @@
 #   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
 #                                                                                 geometry, config, model
 # Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
-foreach(group model config mapfile geometry query export odometry)
+foreach(group model config mapfile geometry query export odometry place)
   add_subdirectory(${group})
 endforeach()
 
@@ -25,7 +25,7 @@ topomap_module(mapping PUBLIC_HEADERS
   map_builder.hpp
   build_sequence.hpp)
 target_link_libraries(topomap_mapping
-  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_mapping_odometry topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
+  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_mapping_odometry topomap_mapping_place topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
   PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).

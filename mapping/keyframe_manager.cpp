@@ -8,10 +8,10 @@
 
 #include "mapping/geometry/connectivity.hpp"
 #include "mapping/geometry/reproject.hpp"
-#include "mapping/loop_closure.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/place/loop_closure.hpp"
+#include "mapping/place/ring_key_index.hpp"
 #include "mapping/polytope_factory.hpp"
-#include "mapping/ring_key_index.hpp"
 #include "polytope/observation.hpp"
 #include "posegraph/pose_graph.hpp"
 #include "posegraph/solver.hpp"

@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "mapping/ring_key_index.hpp"
+#include "mapping/place/ring_key_index.hpp"
 
 namespace {
 

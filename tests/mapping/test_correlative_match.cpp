@@ -1,5 +1,5 @@
 // Correlative matching finds an alignment that an initial guess misses by many metres and degrees.
-#include "mapping/correlative_match.hpp"
+#include "mapping/place/correlative_match.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Loop closure on its own: candidate selection (gap, radius widened by drift, nearest first, budget),
 // registration recovering a known motion with each back end, and verification accepting a revisit with
 // drifted estimates while refusing a different place. Until now only the end-to-end sequence covered these.
-#include "mapping/loop_closure.hpp"
+#include "mapping/place/loop_closure.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,12 +2,12 @@
 // revisit in the reverse direction is retrieved and verified with the right pose, the candidate budget is
 // honoured, and a revisit whose odometry is 30 m off (out of every position search) is still found from
 // the descriptor alone and verified before it counts.
-#include "mapping/scan_context.hpp"
+#include "mapping/place/scan_context.hpp"
 
 #include <gtest/gtest.h>
 
-#include "mapping/loop_closure.hpp"
-#include "mapping/ring_key_index.hpp"
+#include "mapping/place/loop_closure.hpp"
+#include "mapping/place/ring_key_index.hpp"
 #include "street_scene.hpp"
 
 namespace topomap::mapping {

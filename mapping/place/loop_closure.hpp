@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Loop closure: candidate keyframes for the current one, from its position estimate and from its place
-/// descriptor (mapping/ring_key_index.hpp), verified by registering their clouds.
+/// descriptor (mapping/place/ring_key_index.hpp), verified by registering their clouds.
 
 #include <optional>
 #include <string>
@@ -9,7 +9,7 @@
 
 #include "mapping/config/config.hpp"
 #include "mapping/model/topo_map.hpp"
-#include "mapping/ring_key_index.hpp"
+#include "mapping/place/ring_key_index.hpp"
 
 namespace topomap::mapping {
 

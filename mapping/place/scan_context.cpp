@@ -1,4 +1,4 @@
-#include "mapping/scan_context.hpp"
+#include "mapping/place/scan_context.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Retrieval of place candidates: every keyframe's Scan Context (mapping/scan_context.hpp), searched by
+/// Retrieval of place candidates: every keyframe's Scan Context (mapping/place/scan_context.hpp), searched by
 /// its ring key first (yaw-invariant, a few tens of numbers) and then compared in full over the column
 /// shifts for the few nearest. The ring-key search is brute force: at 5000 keyframes of 20 rings it is
 /// 100 000 multiply-adds a query, some tens of microseconds (docs/benchmarks.md), below a tree's gain.
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mapping/model/keyframe.hpp"
-#include "mapping/scan_context.hpp"
+#include "mapping/place/scan_context.hpp"
 
 namespace topomap::mapping {
 

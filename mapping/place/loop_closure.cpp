@@ -1,13 +1,13 @@
-#include "mapping/loop_closure.hpp"
+#include "mapping/place/loop_closure.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
-#include "mapping/correlative_match.hpp"
 #include "mapping/odometry/cell_hash.hpp"
 #include "mapping/odometry/registration.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/place/correlative_match.hpp"
 
 namespace topomap::mapping {
 

@@ -1,4 +1,4 @@
-#include "mapping/ring_key_index.hpp"
+#include "mapping/place/ring_key_index.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "mapping/correlative_match.hpp"
+#include "mapping/place/correlative_match.hpp"
 
 #include <algorithm>
 #include <cmath>
