@@ -9,8 +9,8 @@
 #include <exception>
 
 #include "io/kitti_sequence.hpp"
-#include "mapping/frame_source.hpp"
-#include "mapping/map_builder.hpp"
+#include "mapping/pipeline/frame_source.hpp"
+#include "mapping/pipeline/map_builder.hpp"
 #include "mapping/query/map_query.hpp"
 
 namespace mp = topomap::mapping;

@@ -11,22 +11,25 @@
 #   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
 #                                                                                 geometry, config, model
 # Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
-foreach(group model config mapfile geometry query export odometry place)
+foreach(group model config mapfile geometry query export odometry place pipeline)
   add_subdirectory(${group})
 endforeach()
 
-# The files not yet moved into a group.
-file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
-topomap_module(mapping PUBLIC_HEADERS
-  keyframe_manager.hpp
-  evaluation.hpp
-  frame_source.hpp
-  map_builder.hpp
-  build_sequence.hpp)
-target_link_libraries(topomap_mapping
-  PUBLIC topomap_mapping_model topomap_mapping_config topomap_mapping_mapfile topomap_mapping_geometry topomap_mapping_query topomap_mapping_export topomap_mapping_odometry topomap_mapping_place topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
-  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp)
+# topomap::mapping, what tools/, python/, the examples and an installed package's users link: every group
+# (and, as before the split, polytope/, posegraph/ and io/).
+add_library(topomap_mapping INTERFACE)
+topomap_module(mapping)
+target_link_libraries(topomap_mapping INTERFACE
+  topomap_mapping_model
+  topomap_mapping_config
+  topomap_mapping_mapfile
+  topomap_mapping_geometry
+  topomap_mapping_query
+  topomap_mapping_export
+  topomap_mapping_odometry
+  topomap_mapping_place
+  topomap_mapping_pipeline
+  topomap_polytope topomap_posegraph topomap_io)
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).
 if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_map_query.cpp)

@@ -5,7 +5,7 @@
 // written when it has a polytope), and is then raised again. Errors keep the program's messages.
 #include <optional>
 
-#include "mapping/build_sequence.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
 #include "python/bindings.hpp"
 
 namespace topomap::python {

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "mapping/build_sequence.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
 
 namespace topomap::tools {
 

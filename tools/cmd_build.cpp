@@ -6,7 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "mapping/build_sequence.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
 #include "tools/build_frames.hpp"
 #include "tools/build_signals.hpp"
 #include "tools/command_registry.hpp"

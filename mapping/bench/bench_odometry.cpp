@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "io/kitti_sequence.hpp"
-#include "mapping/kitti_drift.hpp"
 #include "mapping/odometry/scan_odometry.hpp"
+#include "mapping/pipeline/kitti_drift.hpp"
 
 namespace {
 

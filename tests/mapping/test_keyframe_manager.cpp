@@ -1,6 +1,6 @@
 // The pipeline on a synthetic corridor: keyframes when the sensor leaves its polytope, overlapping
 // polytopes free of every wall point, and a deformation that moves polytopes with their keyframes.
-#include "mapping/keyframe_manager.hpp"
+#include "mapping/pipeline/keyframe_manager.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,11 +8,11 @@
 
 #include "tests/support/temp_dir.hpp"
 
-#include "mapping/evaluation.hpp"
 #include "mapping/geometry/connectivity.hpp"
 #include "mapping/geometry/reproject.hpp"
 #include "mapping/mapfile/map_file.hpp"
-#include "mapping/polytope_factory.hpp"
+#include "mapping/pipeline/evaluation.hpp"
+#include "mapping/pipeline/polytope_factory.hpp"
 
 namespace topomap::mapping {
 namespace {

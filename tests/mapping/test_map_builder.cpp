@@ -1,7 +1,7 @@
 // mapping::MapBuilder: frames from a KITTI folder, pushed one at a time, or queued by another thread make
 // the same map; progress is reported; a stop ends the run with the frames processed; a source that
 // observed nothing is an error that says so.
-#include "mapping/map_builder.hpp"
+#include "mapping/pipeline/map_builder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "io/cloud_file.hpp"
-#include "mapping/build_sequence.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace topomap::mapping {

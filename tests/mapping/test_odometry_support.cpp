@@ -9,9 +9,9 @@
 #include <string>
 
 #include "mapping/config/config.hpp"
-#include "mapping/kitti_drift.hpp"
 #include "mapping/odometry/adaptive_threshold.hpp"
 #include "mapping/odometry/voxel_hash_map.hpp"
+#include "mapping/pipeline/kitti_drift.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -17,9 +17,9 @@
 
 #include "io/kitti_sequence.hpp"
 #include "mapping/config/config.hpp"
-#include "mapping/frame_source.hpp"
-#include "mapping/keyframe_manager.hpp"
 #include "mapping/odometry/scan_odometry.hpp"
+#include "mapping/pipeline/frame_source.hpp"
+#include "mapping/pipeline/keyframe_manager.hpp"
 
 namespace topomap::mapping {
 

@@ -1,4 +1,4 @@
-#include "mapping/polytope_factory.hpp"
+#include "mapping/pipeline/polytope_factory.hpp"
 
 #include <stdexcept>
 #include <unordered_map>

@@ -1,4 +1,4 @@
-#include "mapping/kitti_drift.hpp"
+#include "mapping/pipeline/kitti_drift.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "mapping/frame_source.hpp"
+#include "mapping/pipeline/frame_source.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "mapping/build_outputs.hpp"
+#include "mapping/pipeline/build_outputs.hpp"
 
 #include <unistd.h>
 
@@ -11,10 +11,10 @@
 #include "io/cloud_file.hpp"
 #include "io/trajectory_file.hpp"
 #include "mapping/config/config.hpp"
-#include "mapping/evaluation.hpp"
 #include "mapping/geometry/union_volume.hpp"
-#include "mapping/kitti_drift.hpp"
 #include "mapping/mapfile/map_file.hpp"
+#include "mapping/pipeline/evaluation.hpp"
+#include "mapping/pipeline/kitti_drift.hpp"
 
 namespace fs = std::filesystem;
 

@@ -1,4 +1,4 @@
-#include "mapping/evaluation.hpp"
+#include "mapping/pipeline/evaluation.hpp"
 
 #include <cmath>
 #include <stdexcept>

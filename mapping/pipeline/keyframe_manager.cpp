@@ -1,4 +1,4 @@
-#include "mapping/keyframe_manager.hpp"
+#include "mapping/pipeline/keyframe_manager.hpp"
 
 #include <chrono>
 #include <new>
@@ -9,9 +9,9 @@
 #include "mapping/geometry/connectivity.hpp"
 #include "mapping/geometry/reproject.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/pipeline/polytope_factory.hpp"
 #include "mapping/place/loop_closure.hpp"
 #include "mapping/place/ring_key_index.hpp"
-#include "mapping/polytope_factory.hpp"
 #include "polytope/observation.hpp"
 #include "posegraph/pose_graph.hpp"
 #include "posegraph/solver.hpp"

@@ -1,9 +1,9 @@
-#include "mapping/build_sequence.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
 
 #include <filesystem>
 #include <stdexcept>
 
-#include "mapping/build_outputs.hpp"
+#include "mapping/pipeline/build_outputs.hpp"
 
 namespace fs = std::filesystem;
 

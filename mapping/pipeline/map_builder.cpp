@@ -1,4 +1,4 @@
-#include "mapping/map_builder.hpp"
+#include "mapping/pipeline/map_builder.hpp"
 
 #include <new>
 #include <stdexcept>

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "mapping/config/config.hpp"
-#include "mapping/map_builder.hpp"
+#include "mapping/pipeline/map_builder.hpp"
 
 namespace topomap::mapping {
 

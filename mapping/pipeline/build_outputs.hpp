@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "io/kitti_sequence.hpp"
-#include "mapping/evaluation.hpp"
-#include "mapping/map_builder.hpp"
+#include "mapping/pipeline/evaluation.hpp"
+#include "mapping/pipeline/map_builder.hpp"
 
 namespace topomap::mapping {
 
