@@ -14,18 +14,6 @@ if(NOT TOPOMAP_SANITIZE)
 endif()
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# The map file's decoder and encoder without the rest of topomap_mapping: its sources compiled again here,
-# because the whole library would also build PCL registration and the polytope generator for nothing.
-add_library(topomap_fuzz_map_file STATIC
-  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_bytes.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read_header.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_read_polytopes.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/mapfile/map_file_write.cpp)
-target_include_directories(topomap_fuzz_map_file PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topomap_fuzz_map_file PUBLIC topomap_io Eigen3::Eigen nlohmann_json::nlohmann_json
-                                            PRIVATE topomap_warnings)
-
 # topomap_add_fuzzer(NAME LIBS ...): bin/fuzz_NAME from fuzz_NAME.cpp, and a test replaying every file of
 # corpus/NAME and regressions/NAME once.
 function(topomap_add_fuzzer name)
@@ -46,19 +34,19 @@ function(topomap_add_fuzzer name)
   endif()
 endfunction()
 
-topomap_add_fuzzer(map_file LIBS topomap_fuzz_map_file)
+# The map file target is linked as it is (mapping/mapfile: the decoder, the encoder and the atomic save, on
+# the data model and io/ only): no PCL registration, no polytope generator, and no source compiled twice.
+topomap_add_fuzzer(map_file LIBS topomap_mapping_mapfile)
 topomap_add_fuzzer(g2o LIBS topomap_posegraph)
 topomap_add_fuzzer(kitti_bin LIBS topomap_io)
 topomap_add_fuzzer(kitti_text LIBS topomap_io)
 topomap_add_fuzzer(ply LIBS topomap_io)
 topomap_add_fuzzer(pcd LIBS topomap_io)
 
-# The program that made corpus/map_file (built on request only: ninja make_map_seeds).
-add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp
-  ${PROJECT_SOURCE_DIR}/tests/support/synthetic_map.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/geometry/connectivity.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/geometry/map_geometry.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/geometry/map_geometry_mesh.cpp
-  ${PROJECT_SOURCE_DIR}/mapping/model/topo_map.cpp)
-target_link_libraries(make_map_seeds PRIVATE topomap_warnings topomap_fuzz_map_file topomap_polytope)
+# The program that made corpus/map_file (built on request only: ninja make_map_seeds), from the synthetic
+# map of tests/support.
+add_executable(make_map_seeds EXCLUDE_FROM_ALL make_map_seeds.cpp)
+target_include_directories(make_map_seeds PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(make_map_seeds PRIVATE topomap_warnings topomap_test_support topomap_mapping_mapfile
+                                             topomap_mapping_geometry nlohmann_json::nlohmann_json)
 set_target_properties(make_map_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,4 +3,6 @@
 # topomap_test_support: mapping::make_synthetic_map, a grid of box-shaped polytopes with their overlap edges.
 add_library(topomap_test_support STATIC synthetic_map.cpp)
 target_include_directories(topomap_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(topomap_test_support PUBLIC topomap_mapping PRIVATE topomap_warnings)
+# It needs the data model and the derived geometry only (no PCL, no pipeline): make_map_seeds links it too.
+target_link_libraries(topomap_test_support PUBLIC topomap_mapping_geometry topomap_mapping_model
+                                           PRIVATE topomap_warnings)
