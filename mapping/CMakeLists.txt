@@ -32,7 +32,7 @@ target_link_libraries(topomap_mapping INTERFACE
   topomap_polytope topomap_posegraph topomap_io)
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).
-if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_map_query.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_map_query bench/bench_map_query.cpp)
   target_include_directories(bench_map_query PRIVATE ${PROJECT_SOURCE_DIR})
@@ -41,7 +41,7 @@ if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_m
 endif()
 
 # Deformation speed (reproject, connectivity; 1000 and 10 000 polytopes) and place recognition speed.
-if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_reproject.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   foreach(bench bench_reproject bench_place)
     add_executable(${bench} bench/${bench}.cpp)

@@ -37,7 +37,7 @@ topomap_module(polytope PUBLIC_HEADERS
   observation.hpp)
 target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r)
 
-if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)
   find_package(benchmark REQUIRED)
   add_executable(bench_polytope bench/bench_polytope.cpp)
   target_include_directories(bench_polytope PRIVATE ${PROJECT_SOURCE_DIR})
@@ -45,7 +45,7 @@ if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOU
   target_compile_definitions(bench_polytope PRIVATE TOPOMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endif()
 # The safe-flight-corridor benchmark on ../shared/bench/corridor (a plain program: one table, both modes).
-if(TOPOMAP_BUILD_BENCHMARKS AND TARGET topomap_io AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_corridor.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_corridor.cpp)
   add_executable(bench_corridor bench/bench_corridor.cpp)
   target_include_directories(bench_corridor PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(bench_corridor PRIVATE topomap_warnings topomap_polytope topomap_io)

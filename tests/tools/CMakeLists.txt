@@ -27,41 +27,31 @@ add_dependencies(test_end_to_end topomap)
 
 # Interrupting `topomap build`: SIGINT, SIGTERM, SIGKILL at several delays; the map file loader checks
 # what is left.
-if(TARGET topomap_mapping)
-  topomap_add_test(test_interrupt SOURCES test_interrupt.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json
-                   PROPERTIES FIXTURES_REQUIRED e2e_interrupt ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
-  add_dependencies(test_interrupt topomap)
-endif()
+topomap_add_test(test_interrupt SOURCES test_interrupt.cpp LIBS topomap_mapping nlohmann_json::nlohmann_json
+                 PROPERTIES FIXTURES_REQUIRED e2e_interrupt ENVIRONMENT TOPOMAP_E2E_DIR=${E2E_DIR})
+add_dependencies(test_interrupt topomap)
 
 topomap_add_test(test_option_checks SOURCES test_option_checks.cpp LIBS CLI11::CLI11)
 
 # export, query and simulate given bad input: clear refusals, no signal, no hang, no file lost.
-if(TARGET topomap_mapping)
-  topomap_add_test(test_cli_trust SOURCES test_cli_trust.cpp LIBS topomap_mapping topomap_test_support)
-  add_dependencies(test_cli_trust topomap)
-endif()
+topomap_add_test(test_cli_trust SOURCES test_cli_trust.cpp LIBS topomap_mapping topomap_test_support)
+add_dependencies(test_cli_trust topomap)
 
 # `topomap build` on bad input, out-of-range configurations, unwritable outputs and signals: small
 # hand-made sequences, each run in a few seconds (no fixture).
-if(TARGET topomap_mapping)
-  topomap_add_test(test_build_trust SOURCES test_build_trust.cpp LIBS topomap_io nlohmann_json::nlohmann_json)
-  add_dependencies(test_build_trust topomap)
-  topomap_add_test(test_build_signals SOURCES test_build_signals.cpp ${PROJECT_SOURCE_DIR}/tools/build_signals.cpp
-                   LIBS topomap_io nlohmann_json::nlohmann_json)
-  add_dependencies(test_build_signals topomap)
-endif()
+topomap_add_test(test_build_trust SOURCES test_build_trust.cpp LIBS topomap_io nlohmann_json::nlohmann_json)
+add_dependencies(test_build_trust topomap)
+topomap_add_test(test_build_signals SOURCES test_build_signals.cpp ${PROJECT_SOURCE_DIR}/tools/build_signals.cpp
+                 LIBS topomap_io nlohmann_json::nlohmann_json)
+add_dependencies(test_build_signals topomap)
 
 # `topomap corridor` on a small hand-made hallway (JSON keys, the --out document, bad paths), and
 # `query MAP corridor` on a synthetic map.
-if(TARGET topomap_mapping)
-  topomap_add_test(test_corridor_command SOURCES test_corridor_command.cpp
-                   LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
-  add_dependencies(test_corridor_command topomap)
-endif()
+topomap_add_test(test_corridor_command SOURCES test_corridor_command.cpp
+                 LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
+add_dependencies(test_corridor_command topomap)
 
 # --version, the bare program, and `topomap view` without a browser (tests/viewer/ has the browser).
-if(TARGET topomap_mapping)
-  topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp
-                   LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
-  add_dependencies(test_cli_basics topomap)
-endif()
+topomap_add_test(test_cli_basics SOURCES test_cli_basics.cpp
+                 LIBS topomap_mapping topomap_test_support nlohmann_json::nlohmann_json)
+add_dependencies(test_cli_basics topomap)
