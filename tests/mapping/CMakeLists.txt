@@ -10,3 +10,8 @@ foreach(source ${TOPOMAP_MAPPING_TESTS})
     topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support)
   endif()
 endforeach()
+
+# mapping/'s groups include only the groups below them (docs/architecture.md); a CMake script, no build.
+add_test(NAME mapping_group_includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_group_includes.cmake)
