@@ -1,6 +1,7 @@
 # Installation and the CMake package: `cmake --install build --prefix P` puts the libraries in P/lib, the
-# public headers in P/include/topomap/<module>/, the program in P/bin, and topomapConfig.cmake (with its
-# version file and the exported targets topomap::io, ::polytope, ::posegraph, ::mapping) in
+# public headers in P/include/topomap/<module>/ (mapping's in P/include/topomap/mapping/<group>/), the
+# program in P/bin, and topomapConfig.cmake (with its version file and the exported targets topomap::io,
+# ::polytope, ::posegraph, ::mapping and mapping's groups ::mapping_model, ::mapping_mapfile, ...) in
 # P/lib/cmake/topomap. A consumer writes find_package(topomap CONFIG REQUIRED) and links topomap::mapping;
 # the targets carry their include folders and, through find_dependency, their own dependencies.
 include(GNUInstallDirs)

@@ -12,8 +12,9 @@ find_package(topomap 0.1 CONFIG REQUIRED)
 add_executable(polytope_from_cloud polytope_from_cloud.cpp)
 target_link_libraries(polytope_from_cloud PRIVATE topomap::polytope topomap::io)
 
+# Reading and querying a map needs two of mapping's groups only (no pipeline, no PCL in the link).
 add_executable(map_path_query map_path_query.cpp)
-target_link_libraries(map_path_query PRIVATE topomap::mapping)
+target_link_libraries(map_path_query PRIVATE topomap::mapping_mapfile topomap::mapping_query)
 
 add_executable(build_map_and_query build_map_and_query.cpp)
 target_link_libraries(build_map_and_query PRIVATE topomap::mapping)
