@@ -1,57 +1,53 @@
-# topomap_mapping: the deformable topological map and the pipeline that builds it (map_builder,
-# build_sequence). Uses polytope/, posegraph/ and io/; used by tools/, python/ and library users. Every .cpp in this folder is part of the library; PCL registration stays inside
-# registration.cpp.
-find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree)
-# oneTBB (Debian libtbb-dev): the ICP odometry's correspondence search runs in parallel.
-find_package(TBB REQUIRED)
+# mapping/: the deformable topological map and the pipeline that builds it, one folder and one static
+# library per concern (docs/architecture.md draws the graph; every arrow points down this list):
+#   model     keyframes, polytopes as point references, the map             (nothing of mapping/)
+#   config    MappingConfig and its YAML                                       (nothing of mapping/)
+#   mapfile   the map file: layout, decoder, encoder, atomic save              -> model
+#   geometry  meshes, volumes, overlap edges, reproject, union volume          -> model
+#   query     containing polytope, path, corridor, reports, JSON for planners  -> geometry, model
+#   export    PLY/OBJ/SVG and the viewer's data                                -> query, geometry, model
+#   odometry  voxel filter, ICP odometry, PCL GICP registration                -> config
+#   place     Scan Context, ring-key index, correlative match, loop closure    -> odometry, config, model
+#   pipeline  keyframes, polytopes, the builder, a whole sequence, evaluation  -> place, odometry, mapfile,
+#                                                                                 geometry, config, model
+# Headers are included as "mapping/GROUP/NAME.hpp". Each group lists its sources.
+foreach(group model config mapfile geometry query export odometry place pipeline)
+  add_subdirectory(${group})
+endforeach()
 
-file(GLOB TOPOMAP_MAPPING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(topomap_mapping STATIC ${TOPOMAP_MAPPING_SOURCES})
-# The headers a user of topomap::mapping includes (installed); the others are internal.
-topomap_module(mapping PUBLIC_HEADERS
-  config.hpp
-  keyframe.hpp
-  map_polytope.hpp
-  topo_map.hpp
-  keyframe_manager.hpp
-  scan_odometry.hpp
-  reproject.hpp
-  connectivity.hpp
-  map_geometry.hpp
-  map_geometry_mesh.hpp
-  map_file.hpp
-  map_query.hpp
-  map_json.hpp
-  map_export.hpp
-  evaluation.hpp
-  frame_source.hpp
-  map_builder.hpp
-  build_sequence.hpp)
-target_link_libraries(topomap_mapping
-  PUBLIC topomap_polytope topomap_posegraph topomap_io Eigen3::Eigen
-  PRIVATE topomap_warnings nlohmann_json::nlohmann_json yaml-cpp TBB::tbb)
-target_include_directories(topomap_mapping SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(topomap_mapping PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(topomap_mapping PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
-                                              ${PCL_KDTREE_LIBRARIES})
-# GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
-set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")
+# topomap::mapping, what tools/, python/, the examples and an installed package's users link: every group
+# (and, as before the split, polytope/, posegraph/ and io/).
+add_library(topomap_mapping INTERFACE)
+topomap_module(mapping)
+target_link_libraries(topomap_mapping INTERFACE
+  topomap_mapping_model
+  topomap_mapping_config
+  topomap_mapping_mapfile
+  topomap_mapping_geometry
+  topomap_mapping_query
+  topomap_mapping_export
+  topomap_mapping_odometry
+  topomap_mapping_place
+  topomap_mapping_pipeline
+  topomap_polytope topomap_posegraph topomap_io)
 
 # Map file load and query speed on a synthetic 1000-polytope map (docs/benchmarks.md).
-if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_map_query.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_map_query bench/bench_map_query.cpp)
   target_include_directories(bench_map_query PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+  target_link_libraries(bench_map_query PRIVATE topomap_warnings topomap_mapping topomap_test_support
+                                        benchmark::benchmark)
 endif()
 
 # Deformation speed (reproject, connectivity; 1000 and 10 000 polytopes) and place recognition speed.
-if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_reproject.cpp)
+if(TOPOMAP_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   foreach(bench bench_reproject bench_place)
     add_executable(${bench} bench/${bench}.cpp)
     target_include_directories(${bench} PRIVATE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${bench} PRIVATE topomap_warnings topomap_mapping benchmark::benchmark)
+    target_link_libraries(${bench} PRIVATE topomap_warnings topomap_mapping topomap_test_support
+                                            benchmark::benchmark)
   endforeach()
 endif()
 

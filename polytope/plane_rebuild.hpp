@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Rebuilding a plane from its PlaneSource once its points are placed (after the keyframe poses changed):
-/// the one rule shared by the generator's sources and the map's plane references (mapping/map_geometry.cpp).
-/// Depends on Eigen only.
+/// the one rule shared by the generator's sources and the map's plane references
+/// (mapping/geometry/map_geometry.cpp). Depends on Eigen only.
 
 #include <Eigen/Core>
 #include <array>

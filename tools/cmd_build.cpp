@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "mapping/build_folder.hpp"
-#include "mapping/build_sequence.hpp"
-#include "mapping/build_summary.hpp"
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
+#include "mapping/pipeline/build_folder.hpp"
+#include "mapping/pipeline/build_sequence.hpp"
+#include "mapping/pipeline/build_summary.hpp"
 #include "tools/build_frames.hpp"
 #include "tools/build_signals.hpp"
 #include "tools/command_registry.hpp"

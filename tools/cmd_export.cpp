@@ -17,13 +17,13 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_export.hpp"
-#include "mapping/map_export_loops.hpp"
-#include "mapping/map_export_png.hpp"
-#include "mapping/map_export_truth.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_json.hpp"
-#include "mapping/plot_trajectory_error.hpp"
+#include "mapping/export/map_export.hpp"
+#include "mapping/export/map_export_loops.hpp"
+#include "mapping/export/map_export_png.hpp"
+#include "mapping/export/map_export_truth.hpp"
+#include "mapping/export/plot_trajectory_error.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_json.hpp"
 #include "tools/command_registry.hpp"
 
 namespace {

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_export_loops.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_view_data.hpp"
+#include "mapping/export/map_export_loops.hpp"
+#include "mapping/export/map_view_data.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"
 

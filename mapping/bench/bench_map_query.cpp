@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <random>
 
-#include "mapping/connectivity.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_query.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // docs/config.md is the configuration's contract: its tables must list exactly the keys of the code's one
-// table (mapping/config_keys.cpp), in the same order, with the same default, unit and valid range. A key
-// added, removed, renamed or given another default or range without the document fails here.
+// table (mapping/config/config_keys.cpp), in the same order, with the same default, unit and valid range. A
+// key added, removed, renamed or given another default or range without the document fails here.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "mapping/config.hpp"
+#include "mapping/config/config.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -5,8 +5,8 @@
 #include <set>
 #include <utility>
 
-#include "mapping/connectivity.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "mapping/evaluation.hpp"
-#include "mapping/evaluation_metrics.hpp"
-#include "mapping/evaluation_trajectory.hpp"
-#include "mapping/revisit.hpp"
+#include "mapping/pipeline/evaluation.hpp"
+#include "mapping/pipeline/evaluation_metrics.hpp"
+#include "mapping/pipeline/evaluation_trajectory.hpp"
+#include "mapping/pipeline/revisit.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "io/error.hpp"
 #include "map_test_support.hpp"
-#include "mapping/evaluation.hpp"
-#include "mapping/map_export.hpp"
-#include "mapping/plot_trajectory_error.hpp"
+#include "mapping/export/map_export.hpp"
+#include "mapping/export/plot_trajectory_error.hpp"
+#include "mapping/pipeline/evaluation.hpp"
 #include "tests/support/error_of.hpp"
 #include "tests/support/svg_elements.hpp"
 #include "tests/support/temp_dir.hpp"

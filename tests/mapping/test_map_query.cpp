@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "mapping/connectivity.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_report.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_report.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping {
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "map_test_support.hpp"
-#include "mapping/reproject.hpp"
+#include "mapping/geometry/reproject.hpp"
 
 namespace topomap::mapping {
 namespace {

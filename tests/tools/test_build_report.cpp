@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "mapping/build_summary.hpp"
+#include "mapping/pipeline/build_summary.hpp"
 #include "tests/tools/build_case.hpp"
 
 namespace topomap::build_case {

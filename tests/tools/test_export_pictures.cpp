@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "io/kitti_files.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tests/support/svg_elements.hpp"
+#include "tests/support/synthetic_map.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/tools/cli_run.hpp"
 
