@@ -9,7 +9,8 @@ add_library(topomap_mapping_export STATIC
   map_export_truth.cpp
   plot_trajectory_error.cpp
   map_view_data.cpp)
-topomap_module(mapping_export HEADER_DIR mapping/export PUBLIC_HEADERS map_export.hpp)
+topomap_module(mapping_export HEADER_DIR mapping/export PUBLIC_HEADERS map_export.hpp map_export_loops.hpp
+                 map_export_truth.hpp)
 target_link_libraries(topomap_mapping_export
   PUBLIC topomap_mapping_geometry topomap_mapping_model Eigen3::Eigen
   PRIVATE topomap_warnings topomap_mapping_query topomap_io nlohmann_json::nlohmann_json)
