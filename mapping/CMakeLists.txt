@@ -23,6 +23,8 @@ topomap_module(mapping PUBLIC_HEADERS
   map_query.hpp
   map_json.hpp
   map_export.hpp
+  map_export_loops.hpp
+  map_export_truth.hpp
   evaluation.hpp
   frame_source.hpp
   map_builder.hpp
