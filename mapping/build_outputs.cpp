@@ -13,6 +13,7 @@
 #include "mapping/build_folder.hpp"
 #include "mapping/config.hpp"
 #include "mapping/evaluation.hpp"
+#include "mapping/evaluation_trajectory.hpp"
 #include "mapping/kitti_drift.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/union_volume.hpp"
@@ -66,31 +67,13 @@ void prepare_output_folder(const BuildOutputs& outputs) {
   }
 }
 
-namespace {
-
-/// Per-frame poses after optimisation: each frame follows the correction of the last keyframe before it.
-io::Poses corrected_frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames,
-                                const io::Poses& T_odom) {
-  io::Poses out;
-  std::size_t k = 0;
-  Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) {
-      T_world_odom = map.keyframes[k].T_world_keyframe * map.keyframes[k].T_world_keyframe_odometry.inverse();
-      ++k;
-    }
-    out.push_back(T_world_odom * T_odom[i]);
-  }
-  return out;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameRun& run,
                    const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics,
                    const std::string& config_yaml) {
   std::vector<io::FileContents> files{{outputs.map, encode_map(map)}, {outputs.config, config_yaml}};
-  const io::Poses optimised = corrected_frame_poses(map, run.frames, run.T_odom);
+  const io::Poses optimised = frame_poses(map, run.frames, run.T_odom, PoseSet::optimised);
   const io::Poses* poses[] = {&run.T_odom, &optimised};
   for (std::size_t k = 0; k < 2; ++k) {
     // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.

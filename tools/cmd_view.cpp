@@ -14,6 +14,7 @@
 
 #include "io/atomic_file.hpp"
 #include "mapping/map_export_loops.hpp"
+#include "mapping/map_export_svg_writer.hpp"
 #include "mapping/map_file.hpp"
 #include "mapping/map_view_data.hpp"
 #include "tools/command_registry.hpp"
@@ -37,30 +38,6 @@ struct Options {
   std::vector<double> path;
   std::size_t points = 0;
 };
-
-/// `text` with & < > " as HTML character references.
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// Replaces the one `marker` of the template by `text`.
 void fill(std::string& page, const std::string& marker, std::string_view text) {
@@ -114,7 +91,7 @@ int run(const Options& o) {
   const std::string data = mp::view_data_json(map, request, stats);
 
   std::string page(topomap::tools::viewer_template());
-  fill(page, "<!--TOPOMAP_TITLE-->", html_escaped(request.map_file));
+  fill(page, "<!--TOPOMAP_TITLE-->", mp::svg::escaped(request.map_file));
   fill(page, "/*TOPOMAP_STYLE*/", topomap::tools::viewer_style());
   fill(page, "/*TOPOMAP_DATA*/", script_safe(data));
   fill(page, "/*TOPOMAP_SCRIPT*/", topomap::tools::viewer_script());
