@@ -15,8 +15,8 @@
 #include "io/atomic_file.hpp"
 #include "mapping/export/map_export_loops.hpp"
 #include "mapping/export/map_export_svg_writer.hpp"
-#include "mapping/mapfile/map_file.hpp"
 #include "mapping/export/map_view_data.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"
 

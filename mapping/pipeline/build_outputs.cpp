@@ -10,13 +10,13 @@
 #include "io/atomic_file.hpp"
 #include "io/cloud_file.hpp"
 #include "io/trajectory_file.hpp"
-#include "mapping/pipeline/build_folder.hpp"
 #include "mapping/config/config.hpp"
+#include "mapping/geometry/union_volume.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/pipeline/build_folder.hpp"
 #include "mapping/pipeline/evaluation.hpp"
 #include "mapping/pipeline/evaluation_trajectory.hpp"
 #include "mapping/pipeline/kitti_drift.hpp"
-#include "mapping/mapfile/map_file.hpp"
-#include "mapping/geometry/union_volume.hpp"
 
 namespace fs = std::filesystem;
 

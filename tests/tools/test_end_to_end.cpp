@@ -200,8 +200,10 @@ TEST_F(LoopSequence, ExportDrawsTheSequencesGroundTruthAndPlotsTheErrorItsMetric
   ASSERT_NE(at, std::string::npos) << said;
   ASSERT_EQ(std::sscanf(said.c_str() + at, "RMSE %lf m odometry, %lf m optimised", &odometry, &optimised), 2)
       << said;
-  EXPECT_NEAR(odometry, m["ate_keyframes_odometry_m"].get<double>(), 1e-5 * m["ate_keyframes_odometry_m"].get<double>());
-  EXPECT_NEAR(optimised, m["ate_keyframes_optimized_m"].get<double>(), 1e-5 * m["ate_keyframes_optimized_m"].get<double>());
+  EXPECT_NEAR(odometry, m["ate_keyframes_odometry_m"].get<double>(),
+              1e-5 * m["ate_keyframes_odometry_m"].get<double>());
+  EXPECT_NEAR(optimised, m["ate_keyframes_optimized_m"].get<double>(),
+              1e-5 * m["ate_keyframes_optimized_m"].get<double>());
   EXPECT_NE(said.find("converted to lidar poses with calib.txt"), std::string::npos) << said;
 }
 
