@@ -1,5 +1,7 @@
-# topomap_polytope: convex point-free polytopes from point clouds. Depends on Eigen only (qhull privately).
+# topomap_polytope: convex point-free polytopes from point clouds. Depends on Eigen only (qhull and CGAL
+# privately: CGAL in halfspace_intersection_exact.cpp only).
 find_package(Qhull REQUIRED)
+find_package(CGAL REQUIRED)  # the exact fallback of the halfspace intersection (one .cpp)
 
 add_library(topomap_polytope STATIC
   box.cpp
@@ -17,9 +19,13 @@ add_library(topomap_polytope STATIC
   enlarge.cpp
   observation.cpp
   options_check.cpp
+  plane_rebuild.cpp
   generate.cpp
   generate_large.cpp
   generate_star.cpp
+  halfspace_intersection.cpp
+  halfspace_intersection_check.cpp
+  halfspace_intersection_exact.cpp
   polytope.cpp
   qhull_hull.cpp
   redundancy.cpp
@@ -34,8 +40,10 @@ topomap_module(polytope PUBLIC_HEADERS
   chebyshev.hpp
   corridor.hpp
   deepest_point.hpp
-  observation.hpp)
-target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r)
+  halfspace_intersection.hpp
+  observation.hpp
+  plane_rebuild.hpp)
+target_link_libraries(topomap_polytope PUBLIC Eigen3::Eigen PRIVATE topomap_warnings Qhull::qhull_r CGAL::CGAL)
 
 if(TOPOMAP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_polytope.cpp)
   find_package(benchmark REQUIRED)

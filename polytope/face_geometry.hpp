@@ -13,4 +13,10 @@ namespace topomap::polytope {
 /// strictly inside).
 void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside);
 
+/// Orders the vertices of one face (indices into `vertices`, all on the plane of unit normal `n`)
+/// counter-clockwise seen from the side `n` points to, and returns the face's area (square metres).
+/// Faces of fewer than three vertices are left as they are (area 0).
+double order_face_loop(const Eigen::Vector3d& n, const std::vector<Eigen::Vector3d>& vertices,
+                       std::vector<int>& face);
+
 }  // namespace topomap::polytope

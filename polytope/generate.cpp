@@ -19,6 +19,16 @@ namespace topomap::polytope {
 
 namespace {
 
+/// Below this distance from the query (metres) to the nearest plane, the redundancy removal works about the
+/// Chebyshev centre instead: the dual hull about a point nearly on a plane is ill-conditioned.
+constexpr double kMinCentreDepth_m = 1e-3;
+/// A kept plane within this of a box face (normal components, dimensionless; offset, metres) is that face.
+constexpr double kSameAsBoxFace = 1e-9;
+/// Slack (metres) on the bounding radius beyond which no point needs verifying (the vertices' rounding).
+constexpr double kBoundingRadiusSlack_m = 1e-6;
+/// Hull tolerance (metres, query frame) of the convexification's hull of the star polytope's vertices.
+constexpr double kConvexifyHullTolerance_m = 1e-9;
+
 using Clock = std::chrono::steady_clock;
 
 double elapsed_ms(Clock::time_point& since) {
@@ -52,7 +62,7 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     double min_depth = std::numeric_limits<double>::infinity();
     for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
-    if (min_depth < 1e-3) centre = chebyshev_ball(planes).centre;
+    if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
     const bool bounded = remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_);
     out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
     if (!bounded) throw std::logic_error("polytope: redundancy removal found no bounded polytope");
@@ -62,12 +72,12 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     for (Plane& p : kept) {
       if (p.source.kind == PlaneSource::Kind::box) continue;
       for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
-        if ((q.n - p.n).norm() < 1e-9 && std::abs(q.offset - p.offset) < 1e-9) p = q;
+        if ((q.n - p.n).norm() < kSameAsBoxFace && std::abs(q.offset - p.offset) < kSameAsBoxFace) p = q;
     }
     double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
     for (const Eigen::Vector3d& v : vertices_local_) bounding_radius = std::max(bounding_radius, v.norm());
     find_violators(kept, &faces_local_, local_, n_real_, options.verify_tolerance, violators_,
-                   bounding_radius + 1e-6);
+                   bounding_radius + kBoundingRadiusSlack_m);
     if (violators_.empty()) return kept;
     out.counts.repaired_violations += violators_.size();
     out.counts.repair_planes += static_cast<std::size_t>(
@@ -110,7 +120,7 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.crop_ms = elapsed_ms(t);
   star_polytope(options, out);
   out.timings.hull_ms = elapsed_ms(t) - out.timings.flip_ms;
-  Planes planes = convexify(star_local_, out.star_vertices, 1e-9, aux_hull_);
+  Planes planes = convexify(star_local_, out.star_vertices, kConvexifyHullTolerance_m, aux_hull_);
   out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
   std::size_t n_kept = 0;
   for (Plane& p : planes) {

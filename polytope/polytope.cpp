@@ -47,32 +47,36 @@ Eigen::Vector3d Polytope::position(const PointRef& ref, const std::vector<Eigen:
   return ref.kind == PointRef::Kind::box ? box_points.at(ref.index) : input.at(ref.index);
 }
 
+double order_face_loop(const Eigen::Vector3d& n, const std::vector<Eigen::Vector3d>& vertices,
+                       std::vector<int>& face) {
+  if (face.size() < 3) return 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int v : face) centroid += vertices[v];
+  centroid /= static_cast<double>(face.size());
+  const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+  thread_local std::vector<std::pair<double, int>> by_angle;
+  by_angle.clear();
+  for (int v : face) {
+    const Eigen::Vector3d r = vertices[v] - centroid;
+    by_angle.emplace_back(pseudo_angle(w.dot(r), u.dot(r)), v);
+  }
+  std::sort(by_angle.begin(), by_angle.end());
+  Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < by_angle.size(); ++k) {
+    face[k] = by_angle[k].second;
+    const Eigen::Vector3d& a = vertices[by_angle[k].second];
+    const Eigen::Vector3d& c = vertices[by_angle[(k + 1) % by_angle.size()].second];
+    area_vector += (a - centroid).cross(c - centroid);
+  }
+  return 0.5 * area_vector.dot(n);
+}
+
 void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside) {
-  const auto& vertices = polytope.vertices;
   polytope.faces.resize(static_cast<std::size_t>(polytope.b.size()));
   polytope.volume_m3 = 0.0;
   for (Eigen::Index i = 0; i < polytope.b.size(); ++i) {
     const Eigen::Vector3d n = polytope.A.row(i).transpose();
-    std::vector<int>& face = polytope.faces[static_cast<std::size_t>(i)];
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (int v : face) centroid += vertices[v];
-    if (face.size() < 3) continue;
-    centroid /= static_cast<double>(face.size());
-    const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
-    std::vector<std::pair<double, int>> by_angle;
-    for (int v : face) {
-      const Eigen::Vector3d r = vertices[v] - centroid;
-      by_angle.emplace_back(pseudo_angle(w.dot(r), u.dot(r)), v);
-    }
-    std::sort(by_angle.begin(), by_angle.end());
-    Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < by_angle.size(); ++k) {
-      face[k] = by_angle[k].second;
-      const Eigen::Vector3d& a = vertices[by_angle[k].second];
-      const Eigen::Vector3d& c = vertices[by_angle[(k + 1) % by_angle.size()].second];
-      area_vector += (a - centroid).cross(c - centroid);
-    }
-    const double area = 0.5 * area_vector.dot(n);
+    const double area = order_face_loop(n, polytope.vertices, polytope.faces[static_cast<std::size_t>(i)]);
     polytope.volume_m3 += area * (polytope.b[i] - n.dot(inside)) / 3.0;
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Redundancy removal by the dual convex hull about an interior point.
+/// Redundancy removal: the non-redundant planes of a polytope with its vertices and faces, from the shared
+/// halfspace intersection (halfspace_intersection.hpp), in the form the generator's stages use.
 
 #include <Eigen/Core>
 #include <vector>
@@ -10,11 +11,11 @@
 
 namespace topomap::polytope {
 
-/// Plane i maps to the dual point n_i / (offset_i - n_i.centre); the planes whose dual points are vertices
-/// of the dual hull bound a facet, the others are redundant (duplicates keep one). Each dual facet
-/// (w.y = h, |w| = 1) is a polytope vertex centre + w / h. `centre` must be strictly inside.
-/// `faces[k]` lists the vertices (unordered) on kept[k]; a plane touching the polytope in fewer than three
-/// vertices is dropped as redundant. Returns false when the planes do not bound a 3D polytope around centre.
+/// The planes of `planes` that bound a face of their intersection around `centre` (strictly inside), in
+/// `kept`; `vertices` and, per kept[k], `faces[k]` (counter-clockwise seen from outside). A plane touching
+/// the polytope in an edge or a vertex only is redundant; of duplicates one is kept
+/// (halfspace_intersection.hpp). `hull` holds the dual hull (from_qhull() tells whether qhull computed it).
+/// Returns false when the planes do not bound a 3D polytope around centre.
 bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
                       std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces);
 

@@ -4,17 +4,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "polytope/plane_rebuild.hpp"
+
 namespace topomap::mapping {
 
 namespace {
-
-/// Outward unit normal of box face f (0..5 = -x,+x,-y,+y,-z,+z) in the anchor frame.
-Eigen::Vector3d box_face_normal(int face) {
-  if (face < 0 || face > 5) throw std::out_of_range("box face " + std::to_string(face) + " is not in 0..5");
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  n(face / 2) = face % 2 == 0 ? -1.0 : 1.0;
-  return n;
-}
 
 /// Offset of box face f in the anchor frame: n.x <= offset.
 double box_face_offset(const MapPolytope& polytope, int face) {
@@ -60,50 +54,42 @@ WorldPlane plane_world(const TopoMap& map, const MapPolytope& polytope, const Pl
                        PoseSet poses) {
   const Eigen::Isometry3d& T_world_anchor = keyframe_pose(anchor_of(map, polytope), poses);
   const Eigen::Vector3d query_world = T_world_anchor * polytope.query_local;
-  WorldPlane out;
-  Eigen::Vector3d through = query_world;
+  // The references placed in the world frame; polytope::rebuild_plane applies the one rule of each kind.
+  polytope::PlacedPlaneSource placed;
+  placed.kind = plane.kind;
+  placed.offset_at_margin = plane.offset_at_margin;
   switch (plane.kind) {
     case PlaneRef::Kind::box:
-      out.normal = T_world_anchor.linear() * box_face_normal(plane.box_face);
-      out.offset = box_face_offset(polytope, plane.box_face) + out.normal.dot(T_world_anchor.translation());
+      placed.normal = T_world_anchor.linear() * polytope::box_face_normal(plane.box_face);
+      placed.box_offset =
+          box_face_offset(polytope, plane.box_face) + placed.normal.dot(T_world_anchor.translation());
       break;
-    case PlaneRef::Kind::facet: {
-      const Eigen::Vector3d p0 = point_world(map, polytope, plane.normal_refs[0], poses);
-      const Eigen::Vector3d p1 = point_world(map, polytope, plane.normal_refs[1], poses);
-      const Eigen::Vector3d p2 = point_world(map, polytope, plane.normal_refs[2], poses);
-      const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
-      if (!(n.norm() > 1e-12)) {
-        throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": degenerate facet triangle");
-      }
-      out.normal = n.normalized();
-      if (out.normal.dot((p0 + p1 + p2) / 3.0 - query_world) < 0.0) out.normal = -out.normal;
-      through = point_world(map, polytope, plane.offset_ref, poses);
-      out.offset = out.normal.dot(through);
+    case PlaneRef::Kind::facet:
+      for (std::size_t k = 0; k < 3; ++k)
+        placed.triangle[k] = point_world(map, polytope, plane.normal_refs[k], poses);
       break;
-    }
     case PlaneRef::Kind::axis:
-      out.normal = T_world_anchor.linear() * box_face_normal(plane.box_face);
-      through = point_world(map, polytope, plane.offset_ref, poses);
-      out.offset = out.normal.dot(through);
+      placed.normal = T_world_anchor.linear() * polytope::box_face_normal(plane.box_face);
       break;
     case PlaneRef::Kind::fixed:
-      out.normal = T_world_anchor.linear() * plane.fixed_normal_local;
-      through = point_world(map, polytope, plane.offset_ref, poses);
-      out.offset = out.normal.dot(through);
+      placed.normal = T_world_anchor.linear() * plane.fixed_normal_local;
       break;
-    case PlaneRef::Kind::ray: {
-      through = point_world(map, polytope, plane.offset_ref, poses);
-      const Eigen::Vector3d ray = through - query_world;
-      if (!(ray.norm() > 1e-12)) {
-        throw std::runtime_error("polytope " + std::to_string(polytope.id) +
-                                 ": ray plane point at the query");
-      }
-      out.normal = ray.normalized();
-      out.offset = out.normal.dot(through);
+    case PlaneRef::Kind::ray:
       break;
-    }
   }
-  if (plane.offset_at_margin) out.offset = out.normal.dot(query_world) + polytope.margin;
+  // The offset point, where the rule uses it (map_file_layout.hpp: offset_ref_used).
+  const bool uses_through =
+      plane.kind == PlaneRef::Kind::ray || (plane.kind != PlaneRef::Kind::box && !plane.offset_at_margin);
+  if (uses_through) placed.through = point_world(map, polytope, plane.offset_ref, poses);
+  WorldPlane out;
+  switch (polytope::rebuild_plane(placed, query_world, polytope.margin, out.normal, out.offset)) {
+    case polytope::RebuildStatus::ok:
+      break;
+    case polytope::RebuildStatus::degenerate_triangle:
+      throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": degenerate facet triangle");
+    case polytope::RebuildStatus::ray_at_query:
+      throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": ray plane point at the query");
+  }
   return out;
 }
 

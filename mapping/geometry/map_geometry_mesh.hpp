@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Vertices, faces and volume of a bounded intersection of halfspaces, by clipping each plane's face
-/// polygon against all other planes (O(n^2 m) for n planes and m vertices per face: ~20-60 planes here).
+/// Vertices, faces and volume of a bounded intersection of halfspaces, world frame: the deepest point, then
+/// polytope::intersect_halfspaces (the project's one halfspace intersection,
+/// polytope/halfspace_intersection.hpp).
 
 #include <Eigen/Core>
 #include <string>
@@ -18,9 +19,10 @@ struct HalfspaceMesh {
   Eigen::Vector3d interior = Eigen::Vector3d::Zero();  ///< deepest point
   double depth = 0.0;                                  ///< radius of the largest inscribed ball, metres
   double volume = 0.0;                                 ///< cubic metres
+  bool exact = false;  ///< the floating-point intersection failed its check: computed in exact arithmetic
 };
 
-/// Faces further than this from the deepest point count as unbounded (metres).
+/// Vertices further than half this from the deepest point count as unbounded (metres).
 constexpr double kHalfspaceMeshReach = 1e4;
 
 /// The polytope {x : A x <= b} (unit normals). Not ok when it has no interior or is unbounded.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mapping/model/keyframe.hpp"
+#include "polytope/polytope.hpp"
 
 namespace topomap::mapping {
 
@@ -22,15 +23,14 @@ struct PointRef {
   bool operator==(const PointRef& o) const { return keyframe == o.keyframe && index == o.index; }
 };
 
-/// How one plane is rebuilt from points (mirrors polytope::PlaneSource, with map-wide references).
+/// How one plane is rebuilt from points: polytope::PlaneSource with map-wide references (the same kinds;
+/// polytope::rebuild_plane applies the rule, see mapping/geometry/map_geometry.cpp).
 struct PlaneRef {
-  enum class Kind : std::uint8_t {
-    box,    ///< face `box_face` of the anchor's box (0..5 = -x,+x,-y,+y,-z,+z)
-    facet,  ///< normal of the triangle normal_refs, oriented away from the query, through offset_ref
-    axis,   ///< normal along box face `box_face`'s outward axis (anchor frame), through offset_ref
-    ray,    ///< normal along offset_ref - query, through offset_ref
-    fixed,  ///< normal fixed_normal_local (anchor frame; large mode), through offset_ref
-  };
+  /// box: face `box_face` of the anchor's box (0..5 = -x,+x,-y,+y,-z,+z); facet: normal of the triangle
+  /// normal_refs, oriented away from the query, through offset_ref; axis: normal along box face
+  /// `box_face`'s outward axis (anchor frame), through offset_ref; ray: normal along offset_ref - query,
+  /// through offset_ref; fixed: normal fixed_normal_local (anchor frame; large mode), through offset_ref.
+  using Kind = polytope::PlaneSource::Kind;
   Kind kind = Kind::box;
   int box_face = 0;
   std::array<PointRef, 3> normal_refs{};

@@ -17,3 +17,4 @@ topomap_add_test(test_corridor SOURCES test_corridor.cpp LIBS topomap_polytope)
 # The seeding test, and the seeding on the shared corridor benchmark maps (skipped when ../shared is absent).
 topomap_add_test(test_corridor_seeding SOURCES test_corridor_seeding.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)
+topomap_add_test(test_halfspace_intersection SOURCES test_halfspace_intersection.cpp LIBS topomap_polytope CGAL::CGAL)

@@ -1,5 +1,5 @@
 // Cross-check of redundancy removal and volume against CGAL's exact halfspace intersection
-// (the only file of the project that includes CGAL for the polytope module).
+// (besides polytope/halfspace_intersection_exact.cpp, the exact fallback, and test_halfspace_intersection).
 #include <gtest/gtest.h>
 
 #include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
@@ -10,6 +10,7 @@
 #include <random>
 
 #include "polytope/convex_hull.hpp"
+#include "polytope/halfspace_intersection.hpp"
 #include "polytope/polytope.hpp"
 #include "polytope/redundancy.hpp"
 #include "random_clouds.hpp"
@@ -59,6 +60,7 @@ Planes planes_of(const Polytope& poly) {
 }
 
 TEST(CgalCrossCheck, GeneratedPolytopesHaveNoRedundantPlaneAndTheExactVolume) {
+  const std::size_t fallbacks_before = exact_fallback_count();
   int checked = 0;
   for (unsigned seed = 0; seed < 400; seed += 2) {
     const testing::RandomCase c = testing::random_case(seed);
@@ -70,6 +72,8 @@ TEST(CgalCrossCheck, GeneratedPolytopesHaveNoRedundantPlaneAndTheExactVolume) {
     ++checked;
   }
   EXPECT_GT(checked, 190);
+  // Floating point alone was right on every generated polytope: the exact fallback never ran.
+  EXPECT_EQ(exact_fallback_count(), fallbacks_before);
 }
 
 TEST(CgalCrossCheck, RedundancyRemovalKeepsExactlyTheFacetsOfTheIntersection) {
@@ -110,6 +114,7 @@ TEST(CgalCrossCheck, RedundancyRemovalKeepsExactlyTheFacetsOfTheIntersection) {
     EXPECT_EQ(kept.size(), facets) << "trial " << trial;
     EXPECT_NEAR(exact.volume, poly.volume(), 1e-9 * exact.volume) << "trial " << trial;
   }
+  EXPECT_EQ(exact_fallback_count(), 0u) << "the exact fallback ran on a generated polytope";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "polytope/plane_rebuild.hpp"
 #include "polytope/polytope.hpp"
 #include "random_clouds.hpp"
 
@@ -67,6 +68,52 @@ TEST(PlaneSources, EveryPlaneIsRebuiltFromItsPoints) {
     if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(planes, 1000);
+}
+
+// The shared rule (polytope::rebuild_plane, which mapping::plane_world uses) gives the generator's planes
+// too.
+TEST(PlaneSources, RebuildPlaneGivesEveryGeneratedPlane) {
+  int planes = 0;
+  for (unsigned seed = 0; seed < 600; seed += 3) {
+    testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    if (seed % 2) c.options.mode = Mode::large;
+    const Polytope poly = generate(c.points, c.query, c.options);
+    for (Eigen::Index i = 0; i < poly.b.size(); ++i) {
+      const PlaneSource& source = poly.plane_sources[static_cast<std::size_t>(i)];
+      PlacedPlaneSource placed;
+      placed.kind = source.kind;
+      placed.offset_at_margin = source.offset_at_margin;
+      placed.normal =
+          source.kind == PlaneSource::Kind::fixed ? source.fixed_normal : box_face_normal(source.box_face);
+      const int axis = source.box_face / 2;
+      placed.box_offset = source.box_face % 2 ? c.options.box.max[axis] : -c.options.box.min[axis];
+      for (std::size_t k = 0; k < 3; ++k) placed.triangle[k] = poly.position(source.normal_refs[k], c.points);
+      placed.through = poly.position(source.offset_ref, c.points);
+      Eigen::Vector3d n;
+      double offset = 0.0;
+      ASSERT_EQ(rebuild_plane(placed, poly.query, c.options.margin, n, offset), RebuildStatus::ok);
+      EXPECT_LT((n - poly.A.row(i).transpose()).norm(), 1e-6) << "seed " << seed << " plane " << i;
+      EXPECT_NEAR(offset, poly.b[i], 1e-6 * (1.0 + std::abs(poly.b[i]))) << "seed " << seed << " plane " << i;
+      ++planes;
+    }
+    if (::testing::Test::HasFailure()) break;
+  }
+  EXPECT_GT(planes, 300);
+}
+
+TEST(PlaneSources, RebuildPlaneRefusesADegenerateTriangleAndARayAtTheQuery) {
+  PlacedPlaneSource placed;
+  placed.kind = PlaneSource::Kind::facet;
+  placed.triangle = {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(3, 0, 0)};
+  Eigen::Vector3d n;
+  double offset = 0.0;
+  EXPECT_EQ(rebuild_plane(placed, Eigen::Vector3d::Zero(), 0.0, n, offset),
+            RebuildStatus::degenerate_triangle);
+  placed.kind = PlaneSource::Kind::ray;
+  placed.through = Eigen::Vector3d(0.5, 0.5, 0.5);
+  EXPECT_EQ(rebuild_plane(placed, placed.through, 0.0, n, offset), RebuildStatus::ray_at_query);
+  EXPECT_THROW(box_face_normal(6), std::out_of_range);
 }
 
 }  // namespace

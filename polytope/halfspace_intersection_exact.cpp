@@ -1,0 +1,124 @@
+// The exact fallback of the halfspace intersection: CGAL's halfspace_intersection_3 with an exact kernel.
+// The one file of the product that includes CGAL (its headers are heavy and its number types slow: it runs
+// only when the floating-point result failed its check, see halfspace_intersection.cpp).
+#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "polytope/face_geometry.hpp"
+#include "polytope/halfspace_intersection_internal.hpp"
+
+namespace topomap::polytope {
+
+namespace {
+
+using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+using Predicates = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// Whether the intersection of the planes is bounded: the origin strictly inside the hull of the unit
+/// normals (else some direction d has n_i.d <= 0 for every plane). The normals are input doubles, so the
+/// exact predicates of the inexact-constructions kernel decide it exactly.
+bool bounded(const Planes& planes) {
+  std::vector<Predicates::Point_3> normals;
+  normals.reserve(planes.size());
+  for (const Plane& p : planes) normals.emplace_back(p.n.x(), p.n.y(), p.n.z());
+  CGAL::Polyhedron_3<Predicates> hull;
+  CGAL::convex_hull_3(normals.begin(), normals.end(), hull);
+  if (!hull.is_closed() || hull.size_of_facets() < 4) return false;  // the normals span no 3D hull
+  const Predicates::Point_3 origin(0.0, 0.0, 0.0);
+  CGAL::Orientation side = CGAL::ZERO;
+  for (auto f = hull.facets_begin(); f != hull.facets_end(); ++f) {
+    auto h = f->facet_begin();
+    const auto& a = h->vertex()->point();
+    const auto& b = (++h)->vertex()->point();
+    const auto& c = (++h)->vertex()->point();
+    const CGAL::Orientation o = CGAL::orientation(a, b, c, origin);
+    if (o == CGAL::ZERO || (side != CGAL::ZERO && o != side)) return false;
+    side = o;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool exact_halfspace_intersection(const Planes& planes, const Eigen::Vector3d& interior,
+                                  HalfspaceIntersection& out) {
+  out.vertices.clear();
+  out.faces.clear();
+  out.face_plane.clear();
+  out.volume_m3 = 0.0;
+  const Exact::Point_3 origin(interior.x(), interior.y(), interior.z());
+  std::vector<Exact::Plane_3> exact_planes;
+  exact_planes.reserve(planes.size());
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const Plane& p = planes[i];
+    exact_planes.emplace_back(p.n.x(), p.n.y(), p.n.z(), -p.offset);
+    if (!exact_planes.back().has_on_negative_side(origin)) {
+      out.problem = "the interior point is not strictly inside plane " + std::to_string(i) + " (exactly)";
+      return false;
+    }
+  }
+  if (!bounded(planes)) {
+    out.problem = "the planes do not bound a region (unbounded, exactly)";
+    return false;
+  }
+  CGAL::Polyhedron_3<Exact> polyhedron;
+  CGAL::halfspace_intersection_3(exact_planes.begin(), exact_planes.end(), polyhedron,
+                                 boost::make_optional(origin));
+  // A vertex where more than three planes meet is one primal vertex per dual facet: merge equal points.
+  std::map<Exact::Point_3, int> index;  // exact points order lexicographically
+  std::vector<Exact::Point_3> exact_vertices;
+  Exact::FT volume = 0;
+  for (auto f = polyhedron.facets_begin(); f != polyhedron.facets_end(); ++f) {
+    std::vector<int> face;
+    auto h = f->facet_begin();
+    do {
+      const auto [it, inserted] =
+          index.emplace(h->vertex()->point(), static_cast<int>(exact_vertices.size()));
+      if (inserted) exact_vertices.push_back(it->first);
+      if (face.empty() || (face.back() != it->second && face.front() != it->second))
+        face.push_back(it->second);
+    } while (++h != f->facet_begin());
+    if (face.size() < 3) continue;  // a plane touching in an edge only
+    // The plane of the face: the first input plane that has every face vertex on it, exactly.
+    int plane = -1;
+    for (std::size_t i = 0; i < exact_planes.size() && plane < 0; ++i) {
+      bool on = true;
+      for (int v : face) on = on && exact_planes[i].has_on(exact_vertices[static_cast<std::size_t>(v)]);
+      if (on) plane = static_cast<int>(i);
+    }
+    if (plane < 0) {
+      out.problem = "an exact face lies on none of the planes";
+      return false;
+    }
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)  // CGAL orients every facet the same way
+      volume += CGAL::volume(origin, exact_vertices[static_cast<std::size_t>(face[0])],
+                             exact_vertices[static_cast<std::size_t>(face[k])],
+                             exact_vertices[static_cast<std::size_t>(face[k + 1])]);
+    out.faces.push_back(std::move(face));
+    out.face_plane.push_back(plane);
+  }
+  out.volume_m3 = std::abs(CGAL::to_double(volume));
+  for (const Exact::Point_3& p : exact_vertices)
+    out.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  // Counter-clockwise seen from outside, as the floating-point result (whatever CGAL's convention); the
+  // area vector about the interior point, where coordinates are small.
+  for (std::size_t f = 0; f < out.faces.size(); ++f) {
+    std::vector<int>& face = out.faces[f];
+    Eigen::Vector3d area = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < face.size(); ++k)
+      area += (out.vertices[static_cast<std::size_t>(face[k])] - interior)
+                  .cross(out.vertices[static_cast<std::size_t>(face[(k + 1) % face.size()])] - interior);
+    if (area.dot(planes[static_cast<std::size_t>(out.face_plane[f])].n) < 0.0)
+      std::reverse(face.begin(), face.end());
+  }
+  return true;
+}
+
+}  // namespace topomap::polytope

@@ -1,0 +1,204 @@
+// The shared halfspace intersection (polytope/halfspace_intersection.hpp): its check, and its exact fallback
+// on nearly flat polytopes far from the origin, against CGAL's exact halfspace_intersection_3 called here.
+#include <gtest/gtest.h>
+
+#include <CGAL/Convex_hull_3/dual/halfspace_intersection_3.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "polytope/halfspace_intersection.hpp"
+
+namespace topomap::polytope {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+
+struct Exact {
+  std::set<int> face_planes;  ///< input planes with a face of at least three distinct vertices
+  double volume = 0.0;
+};
+
+/// CGAL's exact intersection; a facet's plane is the first input plane holding all its vertices.
+Exact exact_intersection(const Planes& planes, const Eigen::Vector3d& inside) {
+  std::vector<K::Plane_3> cgal;
+  for (const Plane& p : planes) cgal.emplace_back(p.n.x(), p.n.y(), p.n.z(), -p.offset);
+  CGAL::Polyhedron_3<K> poly;
+  const K::Point_3 origin(inside.x(), inside.y(), inside.z());
+  CGAL::halfspace_intersection_3(cgal.begin(), cgal.end(), poly, boost::make_optional(origin));
+  Exact result;
+  K::FT volume = 0;
+  for (auto f = poly.facets_begin(); f != poly.facets_end(); ++f) {
+    std::vector<K::Point_3> loop;
+    auto h = f->facet_begin();
+    do {
+      if (loop.empty() || (loop.back() != h->vertex()->point() && loop.front() != h->vertex()->point()))
+        loop.push_back(h->vertex()->point());
+    } while (++h != f->facet_begin());
+    if (loop.size() < 3) continue;
+    for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+      volume += CGAL::volume(origin, loop[0], loop[k], loop[k + 1]);
+    for (std::size_t i = 0; i < cgal.size(); ++i)
+      if (std::all_of(loop.begin(), loop.end(), [&](const K::Point_3& v) { return cgal[i].has_on(v); })) {
+        result.face_planes.insert(static_cast<int>(i));
+        break;
+      }
+  }
+  result.volume = std::abs(CGAL::to_double(volume));
+  return result;
+}
+
+Plane plane(const Eigen::Vector3d& n, double offset) {
+  Plane p;
+  p.n = n.normalized();
+  p.offset = offset;
+  return p;
+}
+
+/// A slab `thickness` metres thin around z = centre.z, two metres wide, plus `tilted` planes nearly parallel
+/// to its top (normals within `tilt` radians of +z) that each cut a sliver off it. World coordinates.
+Planes thin_slab(const Eigen::Vector3d& centre, double thickness, int tilted, double tilt,
+                 std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Planes planes;
+  for (int axis = 0; axis < 2; ++axis)
+    for (double s : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = s;
+      planes.push_back(plane(n, s * centre[axis] + 1.0));
+    }
+  planes.push_back(plane(-Eigen::Vector3d::UnitZ(), -(centre.z() - 0.5 * thickness)));
+  planes.push_back(plane(Eigen::Vector3d::UnitZ(), centre.z() + 0.5 * thickness));
+  for (int k = 0; k < tilted; ++k) {
+    // Through a point just below the top towards the rim, tilted down away from the centre: it cuts a
+    // sliver off that side and leaves the middle of the slab.
+    const Eigen::Vector2d rim(u(rng), u(rng));
+    const Eigen::Vector3d away = Eigen::Vector3d(rim.x(), rim.y(), 0.0).normalized();
+    const Eigen::Vector3d n = (Eigen::Vector3d::UnitZ() + tilt * away).normalized();
+    const Eigen::Vector3d at = centre + 0.5 * (1.0 + std::abs(u(rng))) * away +
+                               Eigen::Vector3d(0.0, 0.0, 0.5 * thickness * (0.3 + 0.6 * std::abs(u(rng))));
+    planes.push_back(plane(n, n.dot(at)));
+  }
+  return planes;
+}
+
+TEST(HalfspaceIntersection, BoxHasEightVerticesSixOrderedFacesAndItsVolume) {
+  Planes planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double s : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = s;
+      planes.push_back(plane(n, 1.0 + axis));  // half-widths 1, 2, 3 m
+    }
+  planes.push_back(planes[1]);                                    // a duplicate: one face
+  planes.push_back(plane(Eigen::Vector3d(1.0, 1.0, 1.0), 10.0));  // beyond every vertex: no face
+  planes.push_back(plane(Eigen::Vector3d(1.0, 1.0, 0.0), std::sqrt(2.0) * 1.5));  // touches an edge only
+  HalfspaceIntersection out;
+  ASSERT_TRUE(intersect_halfspaces(planes, Eigen::Vector3d(0.1, 0.2, 0.3), out)) << out.problem;
+  EXPECT_EQ(out.vertices.size(), 8u);
+  EXPECT_EQ(std::set<int>(out.face_plane.begin(), out.face_plane.end()), (std::set<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NEAR(out.volume_m3, 2.0 * 4.0 * 6.0, 1e-12);
+  EXPECT_FALSE(out.exact);
+  EXPECT_EQ(check_intersection(planes, Eigen::Vector3d::Zero(), out), "");
+  for (std::size_t f = 0; f < out.faces.size(); ++f) {  // counter-clockwise seen from outside
+    const auto& face = out.faces[f];
+    ASSERT_EQ(face.size(), 4u);
+    const Eigen::Vector3d a = out.vertices[face[0]], b = out.vertices[face[1]], c = out.vertices[face[2]];
+    EXPECT_GT((b - a).cross(c - b).dot(planes[out.face_plane[f]].n), 0.0) << "face " << f;
+  }
+}
+
+TEST(HalfspaceIntersection, UnboundedAndEmptyAreRefusedWithAReason) {
+  Planes planes;
+  for (int axis = 0; axis < 2; ++axis)
+    for (double s : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = s;
+      planes.push_back(plane(n, 1.0));
+    }
+  HalfspaceIntersection out;
+  EXPECT_FALSE(intersect_halfspaces(planes, Eigen::Vector3d::Zero(), out));  // a prism open along z
+  EXPECT_NE(out.problem, "");
+  planes.push_back(plane(Eigen::Vector3d::UnitZ(), 1.0));
+  planes.push_back(plane(-Eigen::Vector3d::UnitZ(), 1.0));
+  EXPECT_FALSE(intersect_halfspaces(planes, Eigen::Vector3d(2.0, 0.0, 0.0), out));  // not inside
+  EXPECT_NE(out.problem.find("not strictly inside"), std::string::npos) << out.problem;
+}
+
+TEST(HalfspaceIntersection, CheckFindsAVertexOutsideAndABrokenSurface) {
+  Planes planes;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double s : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = s;
+      planes.push_back(plane(n, 1.0));
+    }
+  HalfspaceIntersection out;
+  ASSERT_TRUE(intersect_halfspaces(planes, Eigen::Vector3d::Zero(), out));
+  HalfspaceIntersection moved = out;
+  moved.vertices[0] *= 1.0 + 1e-6;
+  EXPECT_NE(check_intersection(planes, Eigen::Vector3d::Zero(), moved), "");
+  HalfspaceIntersection open = out;
+  open.faces.pop_back();
+  open.face_plane.pop_back();
+  EXPECT_NE(check_intersection(planes, Eigen::Vector3d::Zero(), open), "");
+  HalfspaceIntersection flat = out;
+  flat.volume_m3 = 0.0;
+  EXPECT_NE(check_intersection(planes, Eigen::Vector3d::Zero(), flat), "");
+}
+
+// Nearly flat polytopes far from the origin: 1e-7 m thin slabs at 1e5 m with nearly parallel planes cutting
+// slivers off them. Whatever path computed each (floating point, or the exact fallback when the check
+// failed), the result is CGAL's: the same face planes and volume, and it passes the check.
+TEST(HalfspaceIntersection, ThinSlabsFarFromTheOriginAgreeWithCgalAndDriveTheExactFallback) {
+  std::mt19937 rng(11);
+  const std::size_t fallbacks_before = exact_fallback_count();
+  int cases = 0, exact_cases = 0;
+  for (double offset : {0.0, 1e5}) {
+    for (double thickness : {1e-7, 1e-5}) {
+      for (double tilt : {1e-3, 1e-6, 1e-9}) {
+        for (int trial = 0; trial < 6; ++trial) {
+          const Eigen::Vector3d centre(offset, -0.5 * offset, 0.25 * offset);
+          const Planes planes = thin_slab(centre, thickness, 4 + 4 * trial, tilt, rng);
+          const std::string what = "offset " + std::to_string(offset) + " m, thickness " +
+                                   std::to_string(thickness) + " m, tilt " + std::to_string(tilt) +
+                                   ", trial " + std::to_string(trial);
+          const Eigen::Vector3d inside = centre - Eigen::Vector3d(0.0, 0.0, 0.25 * thickness);
+          HalfspaceIntersection out;
+          ASSERT_TRUE(intersect_halfspaces(planes, inside, out)) << what << ": " << out.problem;
+          const Exact exact = exact_intersection(planes, inside);
+          EXPECT_EQ(check_intersection(planes, inside, out), "") << what;
+          if (out.exact) {  // the fallback: CGAL's answer, rounded
+            EXPECT_EQ(std::set<int>(out.face_plane.begin(), out.face_plane.end()), exact.face_planes) << what;
+            EXPECT_NEAR(out.volume_m3, exact.volume, 1e-12 * exact.volume) << what;
+          } else {  // passed the check: no vertex beyond the exact polytope by more than its tolerance
+            double reach = 0.0, min_depth = 1e300, area = 0.0;
+            for (const Eigen::Vector3d& v : out.vertices) reach = std::max(reach, (v - inside).norm());
+            for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset - p.n.dot(inside));
+            for (const auto& face : out.faces)
+              for (std::size_t k = 1; k + 1 < face.size(); ++k)
+                area += 0.5 * (out.vertices[face[k]] - out.vertices[face[0]])
+                                  .cross(out.vertices[face[k + 1]] - out.vertices[face[0]])
+                                  .norm();
+            const double tolerance = check_tolerance_m(reach, min_depth);
+            EXPECT_NEAR(out.volume_m3, exact.volume, tolerance * area + 1e-9 * exact.volume) << what;
+            EXPECT_LE(tolerance, 1.01e-3 * 0.25 * thickness) << what;
+          }
+          exact_cases += out.exact ? 1 : 0;
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(exact_fallback_count() - fallbacks_before, static_cast<std::size_t>(exact_cases));
+  EXPECT_GT(exact_cases, 0) << "no case of " << cases << " needed the exact fallback";
+  EXPECT_LT(exact_cases, cases) << "floating point should do most of them";
+  std::cout << exact_cases << " of " << cases << " cases took the exact fallback\n";
+}
+
+}  // namespace
+}  // namespace topomap::polytope
