@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cmath>
 
-#include "polytope/face_geometry.hpp"
 #include "polytope/halfspace_intersection_internal.hpp"
 #include "polytope/seeded_hull.hpp"
 
@@ -23,32 +22,97 @@ constexpr double kDualOriginTolerance = 1e-12;
 constexpr double kMinTripleDeterminant = 1e-6;
 /// Offsets this close (metres) are equal when choosing which of two duplicate planes to keep.
 constexpr double kOffsetTie_m = 1e-15;
+/// Double precision's unit roundoff (dimensionless) and a safety factor on the rounding bound of a vertex
+/// (a few operations each rounding once, taken generously).
+constexpr double kEpsilon = 2.220446049250313e-16;
+constexpr double kRoundingPerUlp = 16.0;
+/// How many of the dual hull's tolerance decisions one vertex's error bound allows for (dimensionless).
+constexpr double kDualDecisionsPerVertex = 4.0;
 
 std::atomic<std::size_t> exact_fallbacks{0};
 
-/// Vertices of a polytope meeting more than three planes appear once per dual facet: merges them and returns,
-/// for each input point, the index of its merged point.
-void merge_close(std::vector<Eigen::Vector3d>& points, double tolerance, std::vector<int>& id) {
-  std::vector<int> order(points.size());
-  id.resize(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return points[a].x() < points[b].x(); });
-  std::vector<Eigen::Vector3d> merged;
-  for (int i : order) {
-    const Eigen::Vector3d& p = points[i];
-    int found = -1;
-    for (int m = static_cast<int>(merged.size()) - 1; m >= 0 && p.x() - merged[m].x() <= tolerance; --m)
-      if ((p - merged[m]).lpNorm<Eigen::Infinity>() <= tolerance) {
-        found = m;
-        break;
-      }
-    if (found < 0) {
-      found = static_cast<int>(merged.size());
-      merged.push_back(p);
+/// Vertices of a polytope meeting more than three planes appear once per dual facet (the dual hull
+/// triangulates the coplanar dual points). Merges the vertices of neighbouring dual facets closer than
+/// `tolerance` (metres, every coordinate), by union-find over the hull's edges, so that the merge follows
+/// the hull's topology and is transitive; returns, for each facet, the index of its merged vertex.
+void merge_neighbours(std::vector<Eigen::Vector3d>& points, std::vector<double>& errors,
+                      const ConvexHull3& hull, double tolerance, std::vector<int>& id) {
+  thread_local std::vector<int> parent;
+  parent.resize(points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  const auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i)
+      i = parent[static_cast<std::size_t>(i)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+    return i;
+  };
+  // A facet joins the group of a neighbour only while alone, and only when within `tolerance` of that group's
+  // first facet: every merged vertex stays within `tolerance` of the vertices it replaces (a chain of close
+  // vertices would otherwise drift, and the check would find the merged vertex outside a plane).
+  thread_local std::vector<char> alone;
+  alone.assign(points.size(), 1);
+  for (std::size_t t = 0; t < points.size(); ++t)
+    for (int u : hull.neighbors()[t]) {
+      if (u < 0) continue;
+      const int a = root(static_cast<int>(t));
+      const auto su = static_cast<std::size_t>(u);
+      if (!alone[su] || root(u) == a) continue;
+      if ((points[static_cast<std::size_t>(a)] - points[su]).lpNorm<Eigen::Infinity>() > tolerance) continue;
+      parent[su] = a;  // u is alone: its own root
+      alone[su] = 0;
+      alone[static_cast<std::size_t>(a)] = 0;
     }
-    id[i] = found;
+  id.assign(points.size(), -1);
+  std::vector<Eigen::Vector3d> merged;
+  std::vector<double> merged_errors;
+  for (std::size_t t = 0; t < points.size(); ++t) {
+    const auto r = static_cast<std::size_t>(root(static_cast<int>(t)));
+    if (id[r] < 0) {
+      id[r] = static_cast<int>(merged.size());
+      merged.push_back(points[r]);
+      merged_errors.push_back(errors[r]);
+    }
+    id[t] = id[r];
+    // The merged vertex stands for this one: its uncertainty covers this one's and the move.
+    double& e = merged_errors[static_cast<std::size_t>(id[t])];
+    e = std::max(e, errors[t] + (points[t] - points[r]).norm());
   }
+  errors.swap(merged_errors);
   points.swap(merged);
+}
+
+/// The face of dual point `i`: the merged vertices of the dual facets around it, in the hull's own cyclic
+/// order (walking across the edge i -> next of each triangle, which turns clockwise about i seen from
+/// outside), reversed to counter-clockwise, without repeats of consecutive vertices. Taking the order from
+/// the hull's adjacency rather than from angles makes every edge appear in its two faces in opposite
+/// directions, however close the vertices are (an angular sort of nearly coincident vertices does not).
+void face_around(const ConvexHull3& hull, int i, int first_triangle, const std::vector<int>& vertex_of_facet,
+                 std::vector<int>& face) {
+  face.clear();
+  int t = first_triangle;
+  const std::size_t limit = hull.triangles().size();
+  for (std::size_t steps = 0; steps <= limit; ++steps) {
+    const auto& tri = hull.triangles()[static_cast<std::size_t>(t)];
+    const int k = tri[0] == i ? 0 : tri[1] == i ? 1 : 2;
+    const int v = vertex_of_facet[static_cast<std::size_t>(t)];
+    if (face.empty() || face.back() != v) face.push_back(v);
+    t = hull.neighbors()[static_cast<std::size_t>(t)][static_cast<std::size_t>(k)];
+    if (t < 0) break;  // an open hull: the check rejects the result
+    if (t == first_triangle) break;
+  }
+  while (face.size() > 1 && face.front() == face.back()) face.pop_back();
+  std::reverse(face.begin(), face.end());
+}
+
+/// Twice the signed area of a face loop about `centre` along `n` (square metres): positive when the loop is
+/// counter-clockwise seen from the side n points to.
+double loop_area(const Eigen::Vector3d& n, const Eigen::Vector3d& centre,
+                 const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& face) {
+  Eigen::Vector3d area = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < face.size(); ++k)
+    area += (vertices[static_cast<std::size_t>(face[k])] - centre)
+                .cross(vertices[static_cast<std::size_t>(face[(k + 1) % face.size()])] - centre);
+  return n.dot(area);
 }
 
 /// Coplanar hull facets give (nearly) identical planes; their dual points would be too close for a
@@ -90,6 +154,7 @@ bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre,
                             HalfspaceIntersection& out) {
   const std::vector<int> unique = without_duplicates(planes, kDuplicatePlaneTolerance);
   out.vertices.clear();
+  out.vertex_error_m.clear();
   out.face_plane.clear();
   out.volume_m3 = 0.0;
   out.exact = false;
@@ -112,6 +177,12 @@ bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre,
     out.problem = "the planes do not bound a region (no 3D dual hull)";
     return false;
   }
+  // The dual hull decides within kDualHullTolerance * scale (1/m) whether a dual point is on a facet: a plane
+  // that close to being a face is left out (or in), which moves a primal vertex x (from the centre) by up to
+  // |x|^2 times that tolerance, metres; a vertex may see a few such decisions (neighbouring facets merged).
+  const auto dual_decisions = [&](const Eigen::Vector3d& x) {
+    return kDualDecisionsPerVertex * x.squaredNorm() * kDualHullTolerance * scale;
+  };
   for (std::size_t f = 0; f < hull.triangles().size(); ++f) {
     const double h = hull.offsets()[f];
     if (!(h > kDualOriginTolerance * scale)) {  // the origin is not inside the dual hull
@@ -125,36 +196,46 @@ bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre,
                           &c = planes[unique[t[2]]].n;
     const Eigen::Vector3d bc = b.cross(c), ca = c.cross(a), ab = a.cross(b);
     const double det = a.dot(bc);
-    if (std::abs(det) > kMinTripleDeterminant)
-      out.vertices.push_back(centre + (depth[t[0]] * bc + depth[t[1]] * ca + depth[t[2]] * ab) / det);
-    else
-      out.vertices.push_back(centre + hull.normals()[f] / h);
+    if (std::abs(det) > kMinTripleDeterminant) {
+      const Eigen::Vector3d x = (depth[t[0]] * bc + depth[t[1]] * ca + depth[t[2]] * ab) / det;
+      out.vertices.push_back(centre + x);
+      // Cramer's rule in the centre's frame: rounding of the depths' weighted sum and of det, amplified by
+      // 1 / |det| (three nearly concurrent planes leave the vertex ill-determined along their common line).
+      const double dmax = std::max({depth[t[0]], depth[t[1]], depth[t[2]]});
+      out.vertex_error_m.push_back(kRoundingPerUlp * kEpsilon * (3.0 * dmax + x.norm()) / std::abs(det) +
+                                   dual_decisions(x) + kEpsilon * centre.lpNorm<Eigen::Infinity>());
+    } else {
+      const Eigen::Vector3d x = hull.normals()[f] / h;
+      out.vertices.push_back(centre + x);
+      // The dual facet's plane is known to the dual hull's tolerance (1/m): h to within it, so x to within
+      // |x| * tolerance / h = |x|^2 * tolerance.
+      out.vertex_error_m.push_back(dual_decisions(x) + kEpsilon * centre.lpNorm<Eigen::Infinity>());
+    }
   }
   thread_local std::vector<int> vertex_of_facet;
-  merge_close(out.vertices, std::min(kVertexMergeDistance_m, kMergePerDepth / scale), vertex_of_facet);
-  // The facets around each dual point, as one flat table (start[i] .. start[i + 1] for plane i).
-  std::vector<int> start(unique.size() + 1, 0);
-  for (const auto& t : hull.triangles())
-    for (int i : t) ++start[i + 1];
-  for (std::size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
-  std::vector<int> around(static_cast<std::size_t>(start.back()));
-  std::vector<int> fill(start.begin(), start.end() - 1);
+  merge_neighbours(out.vertices, out.vertex_error_m, hull,
+                   std::min(kVertexMergeDistance_m, kMergePerDepth / scale), vertex_of_facet);
+  // One triangle at each dual point, to start its walk from.
+  thread_local std::vector<int> first_triangle;
+  first_triangle.assign(unique.size(), -1);
   for (std::size_t f = 0; f < hull.triangles().size(); ++f)
-    for (int i : hull.triangles()[f]) around[fill[i]++] = vertex_of_facet[f];
-  // Each plane's face: the (merged) vertices of the dual facets around its dual point. Fewer than three means
-  // it touches the polytope in an edge or a vertex only: redundant.
+    for (int i : hull.triangles()[f])
+      if (first_triangle[static_cast<std::size_t>(i)] < 0)
+        first_triangle[static_cast<std::size_t>(i)] = static_cast<int>(f);
+  // Each plane's face. Fewer than three distinct vertices means it touches the polytope in an edge or a
+  // vertex only: redundant.
+  thread_local std::vector<int> distinct;
   std::size_t n_faces = 0;
   for (int i : hull.vertices()) {
-    const auto first = around.begin() + start[i];
-    auto last = around.begin() + start[i + 1];
-    std::sort(first, last);
-    last = std::unique(first, last);
-    if (last - first < 3) continue;
     if (out.faces.size() <= n_faces) out.faces.emplace_back();
-    std::vector<int>& face = out.faces[n_faces++];
-    face.assign(first, last);  // reuses the face's buffer from the last call
+    std::vector<int>& face = out.faces[n_faces];  // reuses the face's buffer from the last call
+    face_around(hull, i, first_triangle[static_cast<std::size_t>(i)], vertex_of_facet, face);
+    distinct.assign(face.begin(), face.end());
+    std::sort(distinct.begin(), distinct.end());
+    if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
+    ++n_faces;
     const Plane& plane = planes[static_cast<std::size_t>(unique[i])];
-    out.volume_m3 += order_face_loop(plane.n, out.vertices, face) * depth[i] / 3.0;
+    out.volume_m3 += 0.5 * loop_area(plane.n, centre, out.vertices, face) * depth[i] / 3.0;
     out.face_plane.push_back(unique[i]);
   }
   out.faces.resize(n_faces);

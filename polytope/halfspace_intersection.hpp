@@ -39,8 +39,11 @@ inline double check_tolerance_m(double reach_m, double min_depth_m) {
 
 struct HalfspaceIntersection {
   std::vector<Eigen::Vector3d> vertices;  ///< same frame as the planes
-  std::vector<std::vector<int>> faces;    ///< vertex indices, counter-clockwise seen from outside
-  std::vector<int> face_plane;            ///< the input plane each face lies on; redundant planes have none
+  /// Per vertex, a bound on its floating-point error (metres, any direction): large where three nearly
+  /// concurrent planes meet. The check allows it on top of its tolerance; empty or 0 for exact results.
+  std::vector<double> vertex_error_m;
+  std::vector<std::vector<int>> faces;  ///< vertex indices, counter-clockwise seen from outside
+  std::vector<int> face_plane;          ///< the input plane each face lies on; redundant planes have none
   double volume_m3 = 0.0;
   bool exact = false;   ///< the floating-point result failed its check: computed by the exact fallback
   std::string problem;  ///< why intersect_halfspaces returned false
@@ -57,7 +60,8 @@ bool intersect_halfspaces(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b,
                           const Eigen::Vector3d& interior, HalfspaceIntersection& out);
 
 /// The check every floating-point result passes before it is returned (the exact fallback runs otherwise):
-/// every vertex inside every plane and every face's vertices on its plane (within the kCheck* tolerance),
+/// every vertex inside every plane and every face's vertices on its plane (within the kCheck* tolerance plus
+/// the vertex's own error bound, result.vertex_error_m, for vertices where nearly concurrent planes meet),
 /// every edge shared by exactly two faces in opposite directions, V - E + F = 2, volume > 0. Returns an empty
 /// string when it holds, else what failed.
 std::string check_intersection(const Planes& planes, const Eigen::Vector3d& interior,

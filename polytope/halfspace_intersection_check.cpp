@@ -19,6 +19,15 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
   double min_depth = std::numeric_limits<double>::infinity();
   for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset - p.n.dot(interior));
   const double tolerance = check_tolerance_m(reach, min_depth);
+  // The tolerance at vertex v: the check's plus the vertex's own error bound (ill-conditioned vertices).
+  const auto at_vertex = [&](int v) {
+    const auto i = static_cast<std::size_t>(v);
+    // Capped like the tolerance itself at kCheckPerDepth times the smallest depth: a thin slab's vertices
+    // stay held to a fraction of its thickness however ill-conditioned.
+    const double room = std::max(0.0, kCheckPerDepth * min_depth - tolerance);
+    return i < result.vertex_error_m.size() ? tolerance + std::min(result.vertex_error_m[i], room)
+                                            : tolerance;
+  };
   thread_local std::vector<std::pair<int, int>> edges;
   edges.clear();
   for (std::size_t f = 0; f < result.faces.size(); ++f) {
@@ -29,7 +38,7 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
     for (std::size_t k = 0; k < face.size(); ++k) {
       const int a = face[k], b = face[(k + 1) % face.size()];
       if (a < 0 || static_cast<std::size_t>(a) >= vertices.size()) return "a face vertex out of range";
-      if (p.n.dot(vertices[static_cast<std::size_t>(a)] - interior) < depth - tolerance)
+      if (p.n.dot(vertices[static_cast<std::size_t>(a)] - interior) < depth - at_vertex(a))
         return "a face vertex off its plane";
       edges.emplace_back(a, b);
     }
@@ -62,7 +71,7 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
       const std::pair<int, int> reverse(face[(k + 1) % face.size()], face[k]);
       const auto it = std::lower_bound(after.begin(), after.end(), std::make_pair(reverse, -1));
       if (it == after.end() || it->first != reverse) return "an edge on one face only";
-      if (p.n.dot(vertices[static_cast<std::size_t>(it->second)] - interior) > depth + tolerance)
+      if (p.n.dot(vertices[static_cast<std::size_t>(it->second)] - interior) > depth + at_vertex(it->second))
         return "a vertex outside a face's plane";
     }
   }
@@ -83,7 +92,7 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
         if (h > height) height = h, at = b, climbed = true;
       }
     }
-    if (height > p.offset - p.n.dot(interior) + tolerance) return "a vertex outside a plane";
+    if (height > p.offset - p.n.dot(interior) + at_vertex(at)) return "a vertex outside a plane";
   }
   return {};
 }

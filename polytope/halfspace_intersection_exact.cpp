@@ -50,6 +50,7 @@ bool bounded(const Planes& planes) {
 bool exact_halfspace_intersection(const Planes& planes, const Eigen::Vector3d& interior,
                                   HalfspaceIntersection& out) {
   out.vertices.clear();
+  out.vertex_error_m.clear();
   out.faces.clear();
   out.face_plane.clear();
   out.volume_m3 = 0.0;

@@ -1,0 +1,48 @@
+// The build tests' cylindrical room (tests/tools/build_case.hpp room_scan) under the build's polytope options
+// (mapping::MappingConfig's defaults): the generator's halfspace intersections take the floating-point path.
+// Before the faces were walked on the dual hull's adjacency (and the check allowed for ill-conditioned
+// vertices), the scan at the origin and the one 0.4 m along x each needed the exact fallback, 6-17 s each.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "polytope/halfspace_intersection.hpp"
+#include "polytope/polytope.hpp"
+
+namespace topomap::polytope {
+namespace {
+
+/// 1500 points on a cylinder of radius 6 m around the sensor, z in [-1.4, 1.4] m, seen from x = `shift` m
+/// (the same points as build_case::room_scan, moved into the frame of a sensor `shift` m along x).
+std::vector<Eigen::Vector3d> room_scan(double shift) {
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 1500; ++i) {
+    const double a = 2.399963229728653 * i, z = -1.4 + 2.8 * i / 1499.0;  // golden angle, radians
+    points.emplace_back(6.0 * std::cos(a) - shift, 6.0 * std::sin(a), z);
+  }
+  return points;
+}
+
+TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
+  Options options;  // mapping::MappingConfig's defaults
+  options.box.min = Eigen::Vector3d(-10.0, -10.0, -1.5);
+  options.box.max = Eigen::Vector3d(10.0, 10.0, 1.5);
+  options.margin = 0.0;
+  options.mode = Mode::paper;
+  options.radius_factor = 3.5;
+  for (double shift : {0.0, 0.2, 0.4}) {
+    const std::size_t before = exact_fallback_count();
+    const auto start = std::chrono::steady_clock::now();
+    const Polytope p = generate(room_scan(shift), Eigen::Vector3d::Zero(), options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(exact_fallback_count() - before, 0u) << "shift " << shift << " m";
+    EXPECT_GT(p.A.rows(), 1000) << "shift " << shift << " m";
+    EXPECT_GT(p.volume_m3, 0.9 * 3.14159 * 36.0 * 2.8) << "the room's free space, shift " << shift << " m";
+    EXPECT_LT(seconds, 5.0) << "shift " << shift << " m (the exact fallback took 6-17 s)";
+  }
+}
+
+}  // namespace
+}  // namespace topomap::polytope
