@@ -1,6 +1,6 @@
 // validate_options: every numeric option of generate() in its documented range (polytope.hpp, limits),
 // checked in one place so the command line, the map builder's configuration and every other caller get
-// the same refusal before anything is computed.
+// the same refusal before anything is computed; and the names of the mode and hull choices.
 #include <cmath>
 #include <locale>
 #include <sstream>
@@ -79,6 +79,26 @@ void validate_options(const Options& o) {
     throw std::invalid_argument("polytope: mode is neither paper nor large");
   if (o.hull != HullBackend::quickhull && o.hull != HullBackend::qhull)
     throw std::invalid_argument("polytope: hull is neither quickhull nor qhull");
+}
+
+std::string to_string(Mode mode) {
+  return mode == Mode::large ? "large" : "paper";
+}
+
+std::string to_string(HullBackend hull) {
+  return hull == HullBackend::qhull ? "qhull" : "quickhull";
+}
+
+Mode mode_from_string(const std::string& name) {
+  for (const Mode m : {Mode::paper, Mode::large})
+    if (to_string(m) == name) return m;
+  throw std::invalid_argument("must be paper or large; found '" + name + "'");
+}
+
+HullBackend hull_from_string(const std::string& name) {
+  for (const HullBackend h : {HullBackend::quickhull, HullBackend::qhull})
+    if (to_string(h) == name) return h;
+  throw std::invalid_argument("must be quickhull or qhull; found '" + name + "'");
 }
 
 }  // namespace topomap::polytope

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace topomap::polytope {
@@ -23,6 +24,14 @@ enum class Mode { paper, large };
 
 /// Which convex hull runs on the flipped points (the other hulls always use the own quickhull).
 enum class HullBackend { quickhull, qhull };
+
+/// "paper", "large"; "quickhull", "qhull": the names the command line and the configuration use.
+std::string to_string(Mode mode);
+std::string to_string(HullBackend hull);
+/// The mode or hull of that name; std::invalid_argument listing the names otherwise ("must be paper or
+/// large; found 'x'"). Parsed once where text comes in; the pipeline compares enums.
+Mode mode_from_string(const std::string& name);
+HullBackend hull_from_string(const std::string& name);
 
 /// Valid ranges of the numeric options, checked by validate_options before anything is computed
 /// (docs/algorithm.md, "Options and their ranges"). Beyond them the arithmetic stops meaning anything: a

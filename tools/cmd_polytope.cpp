@@ -70,6 +70,16 @@ void write_ply(const std::string& path, const poly::Polytope& p) {
   topomap::io::write_file_atomically(path, out.str());
 }
 
+/// `parse()`, with the option's name put before a refusal: "--mode must be paper or large; found 'x'".
+template <typename Parse>
+auto named_option(const char* option, Parse parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(option) + " " + e.what());
+  }
+}
+
 poly::Options polytope_options(const Options& o) {
   poly::Options options;
   options.box.min = Eigen::Vector3d(o.box[0], o.box[1], o.box[2]);
@@ -77,11 +87,8 @@ poly::Options polytope_options(const Options& o) {
   options.margin = o.margin;
   options.radius_factor = o.radius_factor;
   options.box_face_samples = o.box_samples;
-  if (o.mode != "paper" && o.mode != "large") throw std::invalid_argument("--mode must be paper or large");
-  options.mode = o.mode == "large" ? poly::Mode::large : poly::Mode::paper;
-  if (o.hull != "quickhull" && o.hull != "qhull")
-    throw std::invalid_argument("--hull must be quickhull or qhull");
-  options.hull = o.hull == "qhull" ? poly::HullBackend::qhull : poly::HullBackend::quickhull;
+  options.mode = named_option("--mode", [&] { return poly::mode_from_string(o.mode); });
+  options.hull = named_option("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "polytope/polytope.hpp"
+
 namespace topomap::mapping {
 
 /// Odometry of a sequence without poses: scan-to-map ICP (mapping/odometry/icp_odometry.hpp) or PCL
@@ -33,7 +35,7 @@ struct MappingConfig {
   double min_point_range = 0.5;   ///< points nearer the sensor than this are ignored (vehicle returns), m
   double max_point_range = 80.0;  ///< points farther than this are not kept in keyframes, m
   int neighbour_keyframes = 0;    ///< points of this many previous keyframes join a polytope's input
-  std::string polytope_mode = "paper";  ///< paper | large
+  polytope::Mode polytope_mode = polytope::Mode::paper;  ///< paper | large (polytope/polytope.hpp)
   /// Sphere-flip radius over the largest point distance. 3.5 measured best on lidar scans (KITTI: 425
   /// against 304 m^3 at 1.5, docs/benchmarks.md); polytope/'s own default of 1.5 suits the synthetic scenes.
   double polytope_radius_factor = 3.5;

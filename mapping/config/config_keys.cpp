@@ -33,7 +33,7 @@ const std::vector<Entry>& entries() {
        "farther points are not kept in keyframes", "above min_point_range"},
       {kKeyframes, "neighbour_keyframes", integer(&M::neighbour_keyframes, 0, 100, "keyframes"),
        "previous keyframes whose points join a polytope's input", ""},
-      {kKeyframes, "polytope_mode", name_choice(&M::polytope_mode, {"paper", "large"}),
+      {kKeyframes, "polytope_mode", choice(&M::polytope_mode, {polytope::Mode::paper, polytope::Mode::large}),
        "paper: the paper's method plus verify-and-repair; large: paper, then enlarged (docs/algorithm.md)",
        ""},
       {kKeyframes, "polytope_radius_factor", real(&M::polytope_radius_factor, 0.5, 100.0, "", true),

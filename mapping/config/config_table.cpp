@@ -75,19 +75,6 @@ Field flag(bool M::*member) {
           [](const M&) { return std::string(); }, "", "true, false"};
 }
 
-Field name_choice(std::string M::*member, std::vector<std::string> options) {
-  std::string list;
-  for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
-  return {[member](M& c, const YAML::Node& n) { c.*member = n.as<std::string>(); },
-          [member](const M& c) { return c.*member; },
-          [member, options, list](const M& c) -> std::string {
-            for (const auto& o : options)
-              if (c.*member == o) return "";
-            return "must be one of " + list + "; found '" + c.*member + "'";
-          },
-          "", list};
-}
-
 Field corner(Eigen::Vector3d M::*member, double lo, double hi, bool lo_open, bool hi_open) {
   return {[member](M& c, const YAML::Node& n) {
             if (!n.IsSequence() || n.size() != 3) throw std::invalid_argument("expected a list of 3 numbers");

@@ -57,8 +57,6 @@ Field real(double MappingConfig::*member, double lo, double hi, const std::strin
 /// An integer in [lo, hi]; `unit` says what it counts.
 Field integer(int MappingConfig::*member, int lo, int hi, const std::string& unit);
 Field flag(bool MappingConfig::*member);
-/// A name passed on as text (polytope_mode).
-Field name_choice(std::string MappingConfig::*member, std::vector<std::string> options);
 /// Each coordinate of a box corner in [lo, hi] metres (lidar frame); one end open, so that the box
 /// contains the sensor.
 Field corner(Eigen::Vector3d MappingConfig::*member, double lo, double hi, bool lo_open, bool hi_open);

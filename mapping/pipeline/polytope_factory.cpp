@@ -111,7 +111,7 @@ bool generate_into(TopoMap& map, KeyframeId anchor, const GeneratorInput& in, co
   options.box.min = config.box_min;
   options.box.max = config.box_max;
   options.margin = config.robot_radius;
-  options.mode = config.polytope_mode == "large" ? polytope::Mode::large : polytope::Mode::paper;
+  options.mode = config.polytope_mode;
   options.radius_factor = config.polytope_radius_factor;
   polytope::Polytope result;
   try {

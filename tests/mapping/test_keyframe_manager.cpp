@@ -49,7 +49,7 @@ struct CorridorRun {
       : world(corridor_world(pillars)) {
     config.loop_closure = false;
     config.neighbour_keyframes = neighbour_keyframes;
-    config.polytope_mode = mode;
+    config.polytope_mode = polytope::mode_from_string(mode);
     manager = std::make_unique<KeyframeManager>(config);
     for (int i = 0; i <= 100; ++i) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
