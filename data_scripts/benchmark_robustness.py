@@ -6,6 +6,11 @@ and without robust losses and loop gates, compared with the clean least-squares 
 Markdown table; solver seconds are the median over --runs runs.
 
   data_scripts/benchmark_robustness.py [--build DIR] [--seed N] [--runs N] [--graph NAME] [--gate-only]
+  data_scripts/benchmark_robustness.py --consistency [--build DIR] [--seed N] [--graph NAME]
+
+--consistency runs instead the pairwise-consistency gate (`--reject-inconsistent`) with ONE setting for
+every graph (CONSISTENCY below: Cauchy 1, --reject-inconsistent 300, --reject-calibrated 2000) on
+sphere2500, parking-garage and intel, clean and with 10 % false loops of each kind.
 """
 import argparse
 import json
@@ -40,6 +45,11 @@ for kind in ("random", "near-identity"):
         ("parking-garage", kind, "cauchy", 0.03, 0.09, 100, 0.1, 1000),
     ]
 
+# The one setting of the consistency rows (the same for every graph), and the graphs and kinds it runs on.
+CONSISTENCY = ["--loss", "cauchy", "--loss-scale", "1", "--reject-inconsistent", "300", "--reject-calibrated", "2000"]
+CONSISTENCY_CASES = [(graph, kind) for graph in ("sphere2500", "parking-garage", "intel")
+                     for kind in ("-", "random", "near-identity")]
+
 
 def pgo(binary, *args):
     out = subprocess.run([binary, "pgo", *args, "--threads", "1", "--json"], capture_output=True, text=True)
@@ -55,9 +65,13 @@ def main():
     parser.add_argument("--runs", type=int, default=1)
     parser.add_argument("--graph", help="only this graph")
     parser.add_argument("--gate-only", action="store_true", help="skip the slow rows without a gate or Cauchy")
+    parser.add_argument("--consistency", action="store_true", help="the consistency-gate rows, one setting")
     args = parser.parse_args()
     binary = os.path.join(args.build, "bin", "topomap")
     data = os.path.join(ROOT, "..", "shared", "data", "posegraphs")
+    if args.consistency:
+        consistency_rows(binary, data, args)
+        return
     print("| graph | false loops (kind) | loss (scale) | reject chi2 > | calibrated > | rejected (false) | "
           "converged | iterations | solver s | chi2 of true edges (clean optimum) | RMS / max position error, m | "
           "aligned RMS / max, m | max rotation error, rad |")
@@ -82,6 +96,32 @@ def main():
             print(f"| {graph} | {r['false_loops_added']} ({kind if fraction > 0 else '-'}) | {loss} ({scale:g}) | "
                   f"{reject:g} | {calibrated:g} | {r['rejected_loops']} ({r['rejected_false_loops']}) | "
                   f"{'yes' if r['converged'] else 'no'} | {r['iterations']} | {seconds:.1f} | "
+                  f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
+                  f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
+                  f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |",
+                  flush=True)
+
+
+def consistency_rows(binary, data, args):
+    print("| graph | false loops (kind) | rejected (false) | by the consistency gate (false) | pairs tested | "
+          "gate + solve s | converged | chi2 of true edges (clean optimum) | RMS / max position error, m | "
+          "aligned RMS / max, m | max rotation error, rad |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    with tempfile.TemporaryDirectory() as tmp:
+        clean = {}
+        for graph, kind in CONSISTENCY_CASES:
+            if args.graph and graph != args.graph:
+                continue
+            path = os.path.join(data, graph + ".g2o")
+            if graph not in clean:
+                clean[graph] = os.path.join(tmp, graph + "-clean.g2o")
+                pgo(binary, path, "--out", clean[graph])
+            extra = ["--false-loops", "0.1", "--false-loop-kind", kind, "--seed", args.seed] if kind != "-" else []
+            r = pgo(binary, path, *CONSISTENCY, "--compare", clean[graph], *extra)
+            d, a = r["distance"], r["distance_aligned"]
+            print(f"| {graph} | {r['false_loops_added']} ({kind}) | {r['rejected_loops']} ({r['rejected_false_loops']}) | "
+                  f"{r['rejected_inconsistent']} ({r['rejected_inconsistent_false']}) | {r['consistency_pairs_tested']} | "
+                  f"{r['total_seconds']:.1f} | {'yes' if r['converged'] else 'no'} | "
                   f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
                   f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
                   f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |",

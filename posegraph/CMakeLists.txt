@@ -16,7 +16,11 @@ add_library(topomap_posegraph STATIC
   false_loops.cpp
   compare.cpp
   components.cpp
-  loop_gate.cpp)
+  loop_gate.cpp
+  odometry_chain.cpp
+  loop_cycles.cpp
+  max_consistent_set.cpp
+  consistency_gate.cpp)
 # The headers a user of topomap::posegraph includes (installed); the others are internal.
 topomap_module(posegraph PUBLIC_HEADERS
   pose_graph.hpp

@@ -11,6 +11,7 @@
 
 #include "posegraph/ceres_problem.hpp"
 #include "posegraph/components.hpp"
+#include "posegraph/consistency_gate.hpp"
 #include "posegraph/edge_error.hpp"
 #include "posegraph/loop_gate.hpp"
 
@@ -72,13 +73,17 @@ constexpr int kMaxGateRounds = 6;
 /// the test repeated at that solution -- rejected loops included, so a true loop rejected at a solution
 /// bent by false ones comes back, and a false loop that passed at the bent solution is caught once the
 /// others are gone. Stops when a round rejects the same loops as the one before.
+/// Loops in `excluded` (the consistency gate's) are neither tested nor used.
 void gate_and_solve(PoseGraph& graph, const LoopGate& gate, const ceres::Solver::Options& solver_options,
-                    std::vector<bool>& use_edge, SolveSummary& summary) {
+                    const std::vector<bool>& excluded, std::vector<bool>& use_edge, SolveSummary& summary) {
   std::vector<std::size_t> previous;
   for (int round = 0; round < kMaxGateRounds && summary.usable; ++round) {
-    const std::vector<std::size_t> rejected = gate_loops(graph, gate, use_edge);
+    std::vector<std::size_t> rejected = gate_loops(graph, gate, use_edge);
+    rejected.erase(
+        std::remove_if(rejected.begin(), rejected.end(), [&](std::size_t k) { return excluded[k]; }),
+        rejected.end());
     if (rejected == previous) break;  // the first round: nothing rejected, the robust solution stays
-    std::fill(use_edge.begin(), use_edge.end(), true);
+    for (std::size_t k = 0; k < use_edge.size(); ++k) use_edge[k] = !excluded[k];
     for (const std::size_t k : rejected) use_edge[k] = false;
     ++summary.gate_rounds;
     // The kept loops passed the chi2 gate: they are inliers, weighted fully by least squares.
@@ -94,10 +99,13 @@ SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
   const ceres::Solver::Options solver_options = ceres_options(options);
   const LoopGate gate{options.reject_loop_chi2, options.reject_loop_calibrated};
   if (!(gate.chi2 >= 0.0 && std::isfinite(gate.chi2) && gate.calibrated >= 0.0 &&
-        std::isfinite(gate.calibrated))) {
+        std::isfinite(gate.calibrated) && options.reject_inconsistent >= 0.0 &&
+        std::isfinite(options.reject_inconsistent))) {
     throw std::invalid_argument(
-        "solver options: reject_loop_chi2 and reject_loop_calibrated must be finite and >= 0");
+        "solver options: reject_loop_chi2, reject_loop_calibrated and reject_inconsistent must be finite "
+        "and >= 0");
   }
+  if (options.consistency_window < 1) throw std::invalid_argument("solver options: consistency_window < 1");
   SolveSummary summary;
   summary.chi2_initial = chi2(graph);
   summary.objective_initial = robust_objective(graph);
@@ -106,10 +114,26 @@ SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
   summary.converged = summary.usable;
   summary.message = graph.nodes().empty() ? "empty graph: no nodes" : "no edges: nothing to optimise";
   std::vector<bool> use_edge(graph.edges().size(), true);
+  std::vector<bool> excluded(graph.edges().size(), false);
+  if (options.reject_inconsistent > 0.0) {
+    ConsistencyOptions consistency;
+    consistency.threshold = options.reject_inconsistent;
+    consistency.window = static_cast<std::size_t>(options.consistency_window);
+    const ConsistencyResult result = consistent_loops(graph, consistency);
+    summary.inconsistent_edges = result.rejected;
+    summary.consistency_pairs_tested = result.pairs_tested;
+    summary.consistency_greedy_components = result.greedy_components;
+    summary.consistency_translation_scale = result.scale.translation;
+    summary.consistency_rotation_scale = result.scale.rotation;
+    for (const std::size_t k : result.rejected) excluded[k] = true, use_edge[k] = false;
+  }
   if (!graph.edges().empty()) {
     solve_once(graph, use_edge, true, solver_options, summary);
-    if (gate.active()) gate_and_solve(graph, gate, solver_options, use_edge, summary);
+    if (gate.active()) gate_and_solve(graph, gate, solver_options, excluded, use_edge, summary);
   }
+  summary.rejected_edges.insert(summary.rejected_edges.end(), summary.inconsistent_edges.begin(),
+                                summary.inconsistent_edges.end());
+  std::sort(summary.rejected_edges.begin(), summary.rejected_edges.end());
   summary.chi2_final = chi2(graph);
   summary.objective_final = robust_objective(graph);
   for (std::size_t k = 0; k < graph.edges().size(); ++k) {

@@ -35,6 +35,13 @@ struct SolverOptions {
   /// information matrices state. With either threshold set, the gate is repeated after each
   /// least-squares solve until it rejects the same loops twice (docs/algorithm.md).
   double reject_loop_calibrated = 0.0;
+  /// When > 0: before any solve, the pairwise-consistency gate (posegraph/consistency_gate.hpp) rejects
+  /// loops whose cycle with the odometry chain, or with other loops through it, has a chi2 above this
+  /// (with the covariances rescaled to the graph's real noise), keeping the largest mutually consistent
+  /// set; the rejected loops stay out of every later solve and gate round.
+  double reject_inconsistent = 0.0;
+  /// The consistency gate compares two loops when both pairs of ends lie within this many odometry steps.
+  int consistency_window = 50;
   bool verbose = false;  ///< print Ceres' iterations and full report to stdout
 };
 
@@ -46,7 +53,14 @@ struct SolveSummary {
   int iterations = 0;              ///< Levenberg-Marquardt steps tried, both solves together
   double seconds = 0.0;            ///< wall-clock time of the solve(s), seconds
   /// Indices into graph.edges() of the loop edges rejected by the last round of the gate, increasing.
+  /// Both gates' rejections together: the consistency gate's and the chi2 gate's last round.
   std::vector<std::size_t> rejected_edges;
+  std::vector<std::size_t> inconsistent_edges;    ///< the consistency gate's rejections, increasing
+  std::size_t consistency_pairs_tested = 0;       ///< loop pairs the consistency gate compared
+  std::size_t consistency_greedy_components = 0;  ///< components it covered greedily (0: exact)
+  /// The consistency gate's fitted factors on the information's translation and rotation variances.
+  double consistency_translation_scale = 0.0;
+  double consistency_rotation_scale = 0.0;
   int gate_rounds = 0;           ///< least-squares solves after a gate (0: the gate rejected nothing)
   double residual_level = 0.0;   ///< posegraph/loop_gate.hpp's residual_level at the final poses
   double chi2_final_kept = 0.0;  ///< chi2 after, over the edges not rejected

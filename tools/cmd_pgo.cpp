@@ -161,30 +161,37 @@ int run(const Options& options) {
               << summary.message << "): " << options.output << " not written\n";
   }
 
-  nlohmann::json report = {{"file", options.input},
-                           {"dimension", graph.dimension() == pg::Dimension::kSE2 ? "SE2" : "SE3"},
-                           {"nodes", graph.nodes().size()},
-                           {"edges", graph.edges().size()},
-                           {"components", summary.components},
-                           {"loop_edges", count_loops(graph)},
-                           {"false_loops_added", false_loops},
-                           {"false_loop_kind", options.false_loop_kind},
-                           {"loss", options.loss},
-                           {"chi2_initial", summary.chi2_initial},
-                           {"chi2_final", summary.chi2_final},
-                           {"objective_initial", summary.objective_initial},
-                           {"objective_final", summary.objective_final},
-                           {"iterations", summary.iterations},
-                           {"rejected_loops", summary.rejected_edges.size()},
-                           {"rejected_false_loops", count_at_or_after(summary.rejected_edges, true_edges)},
-                           {"chi2_final_kept", summary.chi2_final_kept},
-                           {"gate_rounds", summary.gate_rounds},
-                           {"residual_level", summary.residual_level},
-                           {"seconds", summary.seconds},
-                           {"converged", summary.converged},
-                           {"usable", summary.usable && summary.converged},
-                           {"written", write},
-                           {"message", summary.message}};
+  nlohmann::json report = {
+      {"file", options.input},
+      {"dimension", graph.dimension() == pg::Dimension::kSE2 ? "SE2" : "SE3"},
+      {"nodes", graph.nodes().size()},
+      {"edges", graph.edges().size()},
+      {"components", summary.components},
+      {"loop_edges", count_loops(graph)},
+      {"false_loops_added", false_loops},
+      {"false_loop_kind", options.false_loop_kind},
+      {"loss", options.loss},
+      {"chi2_initial", summary.chi2_initial},
+      {"chi2_final", summary.chi2_final},
+      {"objective_initial", summary.objective_initial},
+      {"objective_final", summary.objective_final},
+      {"iterations", summary.iterations},
+      {"rejected_loops", summary.rejected_edges.size()},
+      {"rejected_false_loops", count_at_or_after(summary.rejected_edges, true_edges)},
+      {"rejected_inconsistent", summary.inconsistent_edges.size()},
+      {"rejected_inconsistent_false", count_at_or_after(summary.inconsistent_edges, true_edges)},
+      {"consistency_pairs_tested", summary.consistency_pairs_tested},
+      {"consistency_greedy_components", summary.consistency_greedy_components},
+      {"consistency_translation_scale", summary.consistency_translation_scale},
+      {"consistency_rotation_scale", summary.consistency_rotation_scale},
+      {"chi2_final_kept", summary.chi2_final_kept},
+      {"gate_rounds", summary.gate_rounds},
+      {"residual_level", summary.residual_level},
+      {"seconds", summary.seconds},
+      {"converged", summary.converged},
+      {"usable", summary.usable && summary.converged},
+      {"written", write},
+      {"message", summary.message}};
   if (reference) {
     report["compare"] = options.compare;
     report["distance"] = distance_json(pg::pose_distance(*reference, graph));
@@ -253,6 +260,18 @@ const bool registered = topomap::tools::register_command(
                       "also drop loop edges with chi2 above this many times the graph's own residual level "
                       "(median odometry chi2 / that of a chi-squared variable; 0: never)")
            ->check(finite_in(0, 1e12));
+       sub.add_option(
+              "--reject-inconsistent", opt->solver.reject_inconsistent,
+              "before solving, drop loops whose cycle with the odometry chain, or with nearby loops "
+              "through it, has chi2 above this, the information's translation and rotation variances "
+              "rescaled so that the median loop-chain cycle has a chi-squared variable's median; keeps "
+              "the largest mutually consistent set (0: never)")
+           ->check(finite_in(0, 1e12));
+       sub.add_option("--consistency-window", opt->solver.consistency_window,
+                      "--reject-inconsistent compares two loops when both pairs of ends lie within this many "
+                      "odometry steps")
+           ->check(finite_in(1, 1e6))
+           ->capture_default_str();
        sub.add_option("--false-loops", opt->false_loops,
                       "experiment: first add this fraction (of the edge count) of false loop edges")
            ->check(finite_in(0, 1));

@@ -12,3 +12,4 @@ topomap_add_test(test_posegraph_real_graphs SOURCES test_real_graphs.cpp LIBS to
 topomap_add_test(test_posegraph_pgo_command SOURCES test_pgo_command.cpp LIBS nlohmann_json::nlohmann_json)
 topomap_add_test(test_posegraph_components SOURCES test_components.cpp LIBS topomap_posegraph)
 topomap_add_test(test_posegraph_loop_gate SOURCES test_loop_gate.cpp LIBS topomap_posegraph)
+topomap_add_test(test_posegraph_consistency_gate SOURCES test_consistency_gate.cpp LIBS topomap_posegraph)

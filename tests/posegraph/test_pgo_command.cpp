@@ -125,8 +125,9 @@ TEST_F(PgoCommand, IterationCapIsNotConvergedExitFourAndWritesNothing) {
 
 TEST_F(PgoCommand, NonFiniteAndOutOfRangeOptionsAreRefusedByName) {
   const std::vector<std::string> options = {
-      "--iterations", "--threads",     "--time-limit",        "--function-tolerance", "--initial-radius",
-      "--loss-scale", "--reject-chi2", "--reject-calibrated", "--false-loops",        "--seed"};
+      "--iterations",     "--threads",    "--time-limit",          "--function-tolerance",
+      "--initial-radius", "--loss-scale", "--reject-chi2",         "--reject-calibrated",
+      "--false-loops",    "--seed",       "--reject-inconsistent", "--consistency-window"};
   for (const std::string& option : options) {
     for (const char* value : {"nan", "inf", "-inf", "1e300", "-5"}) {
       expect_refused(graph_ + " " + option + " " + value + " --out " + out_, 105, option);
@@ -134,6 +135,7 @@ TEST_F(PgoCommand, NonFiniteAndOutOfRangeOptionsAreRefusedByName) {
   }
   // Ceres would refuse this radius only in its log (it must not exceed its maximum, 1e16).
   expect_refused(graph_ + " --initial-radius 1e20 --out " + out_, 105, "--initial-radius: '1e20' is outside");
+  expect_refused(graph_ + " --consistency-window 0 --out " + out_, 105, "--consistency-window");
   expect_refused(graph_ + " --loss tukey --out " + out_, 105, "--loss");
   expect_refused(graph_ + " --false-loop-kind sometimes --out " + out_, 105, "--false-loop-kind");
 }

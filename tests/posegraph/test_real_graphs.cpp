@@ -151,3 +151,38 @@ TEST(RealGraphs, Torus3DReachesAtLeastThePublishedLocalMinimum) {
 
 }  // namespace
 }  // namespace topomap::posegraph
+
+namespace topomap::posegraph {
+namespace {
+
+// Issue 12, the pairwise-consistency gate: ONE setting (the benchmark's, docs/benchmarks.md, the same for
+// sphere2500 and parking-garage) rejects exactly intel's 251 false loops of either kind before solving,
+// with the chi2 gate after it, and no true loop; the result is the clean solution.
+TEST(RealGraphs, IntelFalseLoopsOfEitherKindAreRejectedByTheConsistencyGate) {
+  const std::string path = graph_path("intel");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data absent: " << path;
+  PoseGraph clean = read_g2o(path);
+  solve(clean);
+  for (const FalseLoopKind kind : {FalseLoopKind::kNearIdentity, FalseLoopKind::kRandom}) {
+    G2oReadOptions read_options;
+    read_options.loop_loss = RobustLoss::cauchy(1.0);
+    PoseGraph corrupted = read_g2o(path, read_options);
+    const std::size_t true_edges = corrupted.edges().size();
+    FalseLoopOptions false_loops;
+    false_loops.kind = kind;
+    false_loops.fraction = 0.1;
+    ASSERT_EQ(add_false_loops(corrupted, false_loops), 251u);
+    SolverOptions options;
+    options.reject_inconsistent = 300.0;
+    options.reject_loop_calibrated = 2000.0;
+    const SolveSummary summary = solve(corrupted, options);
+    ASSERT_TRUE(summary.usable && summary.converged) << summary.message;
+    EXPECT_GE(summary.inconsistent_edges.size(), 240u) << "the consistency gate does most of the work";
+    EXPECT_EQ(summary.rejected_edges.size(), 251u);
+    for (const std::size_t k : summary.rejected_edges) EXPECT_GE(k, true_edges) << "a true loop was rejected";
+    EXPECT_LT(pose_distance(clean, corrupted).max_translation, 0.01);
+  }
+}
+
+}  // namespace
+}  // namespace topomap::posegraph
