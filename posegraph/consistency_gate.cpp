@@ -63,12 +63,13 @@ ConsistencyResult consistent_loops(const PoseGraph& graph, const ConsistencyOpti
 
   // The scale: the information matrices of real graphs misstate their noise by orders of magnitude, and
   // translation and rotation by different amounts (docs/algorithm.md), so both parts of every covariance
-  // are scaled by factors fitted to the graph's own cycles. The rotation factor makes the median rotation
-  // chi2 of the loops' cycles with the chain that of a chi-squared variable (a rotation block depends on
-  // rotation variances alone); the translation factor (bisection on its logarithm: the chi2 falls as it
-  // grows) makes the median full chi2 of the pair cycles that of a chi-squared variable: their chains are
-  // short, so their translation is not hidden behind the lever arm of a long chain's rotation drift.
-  // Medians are robust to a minority of false loops.
+  // are scaled by factors fitted to the graph's own pair cycles (up to kFitPairs of them, evenly spaced).
+  // The rotation factor makes their median rotation chi2 that of a chi-squared variable (a rotation block
+  // depends on rotation variances alone); the translation factor (bisection on its logarithm: the chi2
+  // falls as it grows) then does the same for their median full chi2. Pairs, because their chains are
+  // short: a loop's chain back to a revisit is long, and its rotation drift's lever arm would explain any
+  // translation. Without pairs, the loops' cycles with the chain give one factor for both. Medians are
+  // robust to a minority of false loops.
   const bool planar = graph.dimension() == Dimension::kSE2;
   const std::size_t stride = std::max<std::size_t>(1, candidates.size() / kFitPairs);
   const std::size_t fit_pairs = candidates.size() / stride;

@@ -31,9 +31,9 @@ struct ConsistencyResult {
   std::size_t pairs_tested = 0;
   std::size_t pairs_inconsistent = 0;  ///< among loops that passed the chain test
   std::size_t greedy_components = 0;   ///< components too large to solve exactly (0: the result is exact)
-  /// The factors on the information's translation and rotation variances that make the median
-  /// loop-against-chain chi2 (rotation part first, then the whole) that of a chi-squared variable with
-  /// as many degrees of freedom; each in [1e-12, 1e6].
+  /// The factors on the information's translation and rotation variances that make the median pair-cycle
+  /// chi2 (rotation part first, then the whole) that of a chi-squared variable with as many degrees of
+  /// freedom; each in [1e-12, 1e6].
   CovarianceScale scale;
 };
 

@@ -264,9 +264,10 @@ const bool registered = topomap::tools::register_command(
               "--reject-inconsistent", opt->solver.reject_inconsistent,
               "before solving, drop loops whose cycle with the odometry chain, or with nearby loops "
               "through it, has chi2 above this, the information's translation and rotation variances "
-              "rescaled so that the median loop-chain cycle has a chi-squared variable's median; keeps "
-              "the largest mutually consistent set (0: never)")
-           ->check(finite_in(0, 1e12));
+              "rescaled so that the median cycle of two nearby loops has a chi-squared variable's median; "
+              "keeps the largest mutually consistent set (0: never; 300 caught the benchmarks' false loops)")
+           ->check(finite_in(0, 1e12))
+           ->capture_default_str();
        sub.add_option("--consistency-window", opt->solver.consistency_window,
                       "--reject-inconsistent compares two loops when both pairs of ends lie within this many "
                       "odometry steps")
