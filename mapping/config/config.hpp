@@ -81,6 +81,11 @@ struct MappingConfig {
   /// Of those, at most this many without a descriptor match (an exhaustive x, y, yaw search each, the
   /// costly kind); 0 verifies descriptor matches only.
   int loop_max_exhaustive = 1;
+  /// After a loop (old O, new C) is accepted, keyframe C + d (d <= this) verifies no candidate within
+  /// d + this keyframes of O: the same two stretches, already tied together, so each revisit gets a loop
+  /// every this + 1 keyframes instead of one per keyframe (each a registration and a solve); candidates
+  /// elsewhere (another revisit) are verified as before. 0 verifies every keyframe.
+  int loop_stretch_keyframes = 2;
 
   // Place recognition (mapping/place/scan_context.hpp): candidates by descriptor as well as by position
   bool loop_descriptor = true;

@@ -95,6 +95,10 @@ const std::vector<Entry>& entries() {
        "of those, at most this many without a descriptor match (exhaustive x, y, yaw search); 0: descriptor "
        "matches only",
        ""},
+      {kLoops, "loop_stretch_keyframes", integer(&M::loop_stretch_keyframes, 0, 1000, "keyframes"),
+       "after a loop, the next this many keyframes verify no candidate on the same old stretch; 0: every "
+       "keyframe",
+       ""},
       {kPlaces, "loop_descriptor", flag(&M::loop_descriptor),
        "loop candidates from the Scan Context descriptor too", ""},
       {kPlaces, "descriptor_rings", integer(&M::descriptor_rings, 2, 200, "bins"),

@@ -25,3 +25,11 @@ target_link_libraries(topomap_mapping_pipeline
   PUBLIC topomap_mapping_odometry topomap_mapping_geometry topomap_mapping_model topomap_mapping_config topomap_io
          Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE topomap_warnings topomap_mapping_place topomap_mapping_mapfile topomap_polytope topomap_posegraph)
+
+# CHOLMOD (the pose-graph solve's sparse factorisation) runs OpenMP threads; the keyframe manager caps
+# them at solver_threads, since spinning threads on a shared machine cost more than they gain.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(topomap_mapping_pipeline PRIVATE OpenMP::OpenMP_CXX)
+  target_compile_definitions(topomap_mapping_pipeline PRIVATE TOPOMAP_HAVE_OPENMP=1)
+endif()

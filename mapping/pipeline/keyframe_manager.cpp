@@ -16,6 +16,10 @@
 #include "posegraph/pose_graph.hpp"
 #include "posegraph/solver.hpp"
 
+#ifdef TOPOMAP_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 namespace topomap::mapping {
 
 namespace {
@@ -59,6 +63,12 @@ std::string why_unobserved(const std::vector<Eigen::Vector3d>& scan_local, const
 KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log)
     : config_(config), log_(std::move(log)), graph_(std::make_unique<posegraph::PoseGraph>()) {
   config_.validate();
+#ifdef TOPOMAP_HAVE_OPENMP
+  // The solve's sparse Cholesky (CHOLMOD) parallelises with OpenMP over every core by default; on 485
+  // keyframes that is a few ms of work, and with the cores shared its threads spin-wait at barriers for
+  // far longer (full KITTI 00: about a fifth of the CPU time). Hold it to the solver's thread count.
+  omp_set_num_threads(std::max(1, config_.solver_threads));
+#endif
   if (config_.loop_descriptor) places_ = std::make_unique<PlaceDatabase>(scan_context_options(config_));
 }
 
@@ -157,7 +167,8 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
 
 bool KeyframeManager::close_loops(KeyframeId current) {
   const auto gather_start = Clock::now();
-  const std::vector<LoopCandidate> candidates = gather_loop_candidates(map_, places_.get(), current, config_);
+  const std::vector<LoopCandidate> candidates =
+      gather_loop_candidates(map_, places_.get(), current, config_, &loops_);
   stats_.descriptor_seconds += seconds_since(gather_start);
   for (const LoopCandidate& candidate : candidates) {
     const KeyframeId old = candidate.keyframe;

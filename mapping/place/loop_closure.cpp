@@ -68,8 +68,25 @@ std::vector<KeyframeId> loop_candidates(const TopoMap& map, KeyframeId current, 
   return out;
 }
 
-std::vector<LoopCandidate> gather_loop_candidates(const TopoMap& map, const PlaceDatabase* places,
-                                                  KeyframeId current, const MappingConfig& config) {
+bool on_closed_stretch(const std::vector<std::pair<KeyframeId, KeyframeId>>& accepted, KeyframeId candidate,
+                       KeyframeId current, int stretch) {
+  if (stretch <= 0) return false;
+  const auto window = static_cast<KeyframeId>(stretch);
+  // Loops are accepted in keyframe order, so the recent ones are at the end.
+  for (auto it = accepted.rbegin(); it != accepted.rend(); ++it) {
+    const auto [old_kf, new_kf] = *it;
+    if (new_kf > current) continue;
+    const KeyframeId since = current - new_kf;
+    if (since > window) break;
+    const KeyframeId apart = candidate > old_kf ? candidate - old_kf : old_kf - candidate;
+    if (apart <= since + window) return true;
+  }
+  return false;
+}
+
+std::vector<LoopCandidate> gather_loop_candidates(
+    const TopoMap& map, const PlaceDatabase* places, KeyframeId current, const MappingConfig& config,
+    const std::vector<std::pair<KeyframeId, KeyframeId>>* accepted) {
   std::vector<LoopCandidate> seeded, unseeded;
   const auto seen = [&](KeyframeId k) {
     for (const auto& c : seeded)
@@ -94,6 +111,13 @@ std::vector<LoopCandidate> gather_loop_candidates(const TopoMap& map, const Plac
       seeded.push_back({k, {true, m.yaw, m.distance}, true});
     else
       unseeded.push_back({k, {}, true});
+  }
+  if (accepted) {
+    const auto closed = [&](const LoopCandidate& c) {
+      return on_closed_stretch(*accepted, c.keyframe, current, config.loop_stretch_keyframes);
+    };
+    seeded.erase(std::remove_if(seeded.begin(), seeded.end(), closed), seeded.end());
+    unseeded.erase(std::remove_if(unseeded.begin(), unseeded.end(), closed), unseeded.end());
   }
   std::stable_sort(seeded.begin(), seeded.end(), [](const LoopCandidate& a, const LoopCandidate& b) {
     return a.seed.descriptor_distance < b.seed.descriptor_distance;

@@ -49,8 +49,18 @@ std::vector<KeyframeId> loop_candidates(const TopoMap& map, KeyframeId current, 
 /// (by ring-key retrieval, or position candidates whose descriptors match), best descriptor distance
 /// first, then at most loop_max_exhaustive position candidates without a descriptor match, nearest first.
 /// `places` may be null (loop_descriptor off): position candidates only, unseeded.
-std::vector<LoopCandidate> gather_loop_candidates(const TopoMap& map, const PlaceDatabase* places,
-                                                  KeyframeId current, const MappingConfig& config);
+/// `accepted` (may be null): the loops accepted so far as (old, new) pairs; candidates on a stretch one of
+/// them already ties to `current`'s (on_closed_stretch) are left out before the budget is applied.
+std::vector<LoopCandidate> gather_loop_candidates(
+    const TopoMap& map, const PlaceDatabase* places, KeyframeId current, const MappingConfig& config,
+    const std::vector<std::pair<KeyframeId, KeyframeId>>* accepted = nullptr);
+
+/// True when a loop (old O, new C) of `accepted` has current - C in [0, stretch] and |candidate - O| <=
+/// (current - C) + stretch: `candidate` lies on the old stretch that loop already tied to the one
+/// `current` is on (forward or reverse revisit), so verifying it would add a near-duplicate constraint.
+/// False for stretch 0. Looks only at the loops of the last `stretch` keyframes (the end of `accepted`).
+bool on_closed_stretch(const std::vector<std::pair<KeyframeId, KeyframeId>>& accepted, KeyframeId candidate,
+                       KeyframeId current, int stretch);
 
 /// Registers `current`'s cloud onto `old`'s: a correlative search from `seed` (see LoopSeed) on 2 m then
 /// 0.5 m cells, then GICP on max(voxel_size, 0.5 m) voxels; accepted when registration converged and
