@@ -105,6 +105,8 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
   metrics["keyframes_unobserved"] = stats.keyframes_unobserved;
   metrics["dropped_nonfinite_points"] = run.dropped_nonfinite;
   metrics["frames_per_second"] = static_cast<double>(run.frames.size()) / std::max(run.seconds, 1e-9);
+  metrics["cpu_seconds"] = run.cpu_seconds;
+  metrics["frames_per_cpu_second"] = static_cast<double>(run.frames.size()) / std::max(run.cpu_seconds, 1e-9);
   metrics["polytope_seconds"] = stats.polytope_seconds;
   metrics["solve_seconds"] = stats.solve_seconds;
   metrics["registration_seconds"] = stats.registration_seconds;

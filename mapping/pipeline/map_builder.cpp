@@ -1,5 +1,6 @@
 #include "mapping/pipeline/map_builder.hpp"
 
+#include <ctime>
 #include <new>
 #include <stdexcept>
 
@@ -11,6 +12,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+/// CPU time of the whole process so far, seconds (every thread).
+double process_cpu_seconds() {
+  timespec t{};
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) != 0) return 0.0;
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 }  // namespace
 
@@ -82,6 +89,7 @@ const FrameRun& MapBuilder::run(FrameSource& source) {
   }
   const Clock::time_point start = Clock::now();
   const double before = run_.seconds;
+  const double cpu_start = process_cpu_seconds(), cpu_before = run_.cpu_seconds;
   const std::optional<std::size_t> total = source.frames_left();
   std::size_t done = 0;
   while (!stop_requested()) {
@@ -98,6 +106,7 @@ const FrameRun& MapBuilder::run(FrameSource& source) {
     running_ = nullptr;
   }
   run_.seconds = before + seconds_since(start);
+  run_.cpu_seconds = cpu_before + (process_cpu_seconds() - cpu_start);
   // Interrupted means frames were left (a live source always may have more): a stop after the last frame
   // of a finite source changes nothing.
   run_.interrupted = stop_requested() && source.frames_left().value_or(1) > 0;
@@ -107,10 +116,12 @@ const FrameRun& MapBuilder::run(FrameSource& source) {
 
 bool MapBuilder::add_frame(io::Frame frame) {
   const Clock::time_point start = Clock::now();
+  const double cpu_start = process_cpu_seconds();
   const std::size_t index = frame.index;
   const Outcome outcome =
       process(index, "frame " + std::to_string(index), [&frame] { return std::move(frame); });
   run_.seconds += seconds_since(start);
+  run_.cpu_seconds += process_cpu_seconds() - cpu_start;
   ++added_;
   if (outcome == Outcome::used && callbacks_.progress)
     callbacks_.progress(progress(std::nullopt, added_, false));

@@ -46,6 +46,9 @@ struct FrameRun {
   std::string first_event;            ///< the first notable event of the manager (a polytope failure...)
   bool interrupted = false;           ///< a stop request ended the run with frames left
   double seconds = 0.0;               ///< wall time spent in run() and add_frame(), seconds
+  /// CPU time of the process over the same spans, seconds: on a shared machine the wall time mostly
+  /// measures the other users; this is the comparable figure (all of the process's threads).
+  double cpu_seconds = 0.0;
 };
 
 /// The callbacks of a builder; each may be empty. They are called on the thread that runs the frames.
