@@ -13,6 +13,7 @@ add_library(topomap_polytope STATIC
   corridor_grid.cpp
   corridor_path.cpp
   corridor_piece.cpp
+  corridor_reduce.cpp
   deepest_point.cpp
   enlarge.cpp
   observation.cpp

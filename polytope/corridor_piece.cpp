@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "polytope/box.hpp"
+#include "polytope/corridor_reduce.hpp"
 #include "polytope/deepest_point.hpp"
 #include "polytope/face_geometry.hpp"
 #include "polytope/redundancy.hpp"
@@ -128,6 +129,14 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
     return false;
   }
   add_stages(piece.polytope.timings, timings_.stages);
+  if (options_.reduce_planes && options_.mode == Mode::paper) {
+    // Before the margin: the reduction works on the point-free polytope; shrinking the result keeps the
+    // margin's guarantee. Not in large mode: each of its planes is already the separating plane of a
+    // point of its own (on the five benchmark maps the reduction changed none of them).
+    const auto reduce_start = Clock::now();
+    reduce_planes(piece.polytope, local_, options.box, hull_);
+    timings_.reduce_ms += ms_since(reduce_start);
+  }
   bool ok = true;
   if (margin > 0.0) {
     const auto shrink_start = Clock::now();

@@ -2,7 +2,9 @@
 // polytope::corridor on the five maps of ../shared/bench/corridor in paper and large mode, interleaved,
 // against DecompUtil's corridors in reference/ (volume per polytope computed here from their halfspaces).
 //
-//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages]
+//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages] [--no-reduce]
+//
+// --no-reduce: polytope::generate's planes as they are (CorridorOptions::reduce_planes off), for comparing.
 //
 // --stages also prints where the time goes: the median over the runs of each stage (wall ms, summed over
 // the polytopes generated), averaged over the five maps.
@@ -82,20 +84,27 @@ double median(std::vector<double> v) {
 }
 
 /// The stages of corridor() (wall ms, summed over every polytope generated) in a fixed order.
-constexpr int kStages = 13;
-const char* const kStageNames[kStages] = {"index+path check",   "crop",
-                                          "gen: crop+box pts",  "gen: flip",
-                                          "gen: hull",          "gen: convexify",
-                                          "gen: redund+verify", "gen: enlarge",
-                                          "gen: finish",        "shrink by margin",
-                                          "seed overlap LPs",   "seed tests, exits, rest",
+constexpr int kStages = 14;
+const char* const kStageNames[kStages] = {"index+path check",
+                                          "crop",
+                                          "gen: crop+box pts",
+                                          "gen: flip",
+                                          "gen: hull",
+                                          "gen: convexify",
+                                          "gen: redund+verify",
+                                          "gen: enlarge",
+                                          "gen: finish",
+                                          "drop+push planes",
+                                          "shrink by margin",
+                                          "seed overlap LPs",
+                                          "seed tests, exits, rest",
                                           "coverage+final LPs"};
 
 std::vector<double> stages_of(const poly::CorridorTimings& t) {
   const poly::Timings& g = t.stages;
   // What no stage timer covers: the seeding tests, exits along the path, generate's call overhead.
-  const double rest =
-      t.total_ms - t.index_ms - t.crop_ms - g.total_ms - t.shrink_ms - t.overlap_ms - t.check_ms;
+  const double rest = t.total_ms - t.index_ms - t.crop_ms - g.total_ms - t.reduce_ms - t.shrink_ms -
+                      t.overlap_ms - t.check_ms;
   return {t.index_ms,
           t.crop_ms,
           g.crop_ms,
@@ -105,6 +114,7 @@ std::vector<double> stages_of(const poly::CorridorTimings& t) {
           g.reduce_verify_repair_ms,
           g.enlarge_ms,
           g.finish_ms,
+          t.reduce_ms,
           t.shrink_ms,
           t.overlap_ms,
           rest,
@@ -128,17 +138,20 @@ int main(int argc, char** argv) {
       base.margin = std::atof(argv[++i]);
     } else if (a == "--stages") {
       stages = true;
+    } else if (a == "--no-reduce") {
+      base.reduce_planes = false;
     } else if (a == "--box-half" && i + 3 < argc) {
       for (int k = 0; k < 3; ++k) base.box_half[k] = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] "
-                   "[--stages]\n");
+                   "[--stages] [--no-reduce]\n");
       return 2;
     }
   }
-  std::printf("box half (%g, %g, %g) m, margin %g m, median of %d runs, modes interleaved\n",
-              base.box_half.x(), base.box_half.y(), base.box_half.z(), base.margin, repeat);
+  std::printf("box half (%g, %g, %g) m, margin %g m, planes %s, median of %d runs, modes interleaved\n",
+              base.box_half.x(), base.box_half.y(), base.box_half.z(), base.margin,
+              base.reduce_planes ? "dropped and pushed" : "as generated", repeat);
   std::printf(
       "| map | mode | polytopes | planes | wall ms / CPU ms (crop ms) | path covered | min overlap m | "
       "points inside "

@@ -16,4 +16,6 @@ topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_
 topomap_add_test(test_corridor SOURCES test_corridor.cpp LIBS topomap_polytope)
 # The seeding test, and the seeding on the shared corridor benchmark maps (skipped when ../shared is absent).
 topomap_add_test(test_corridor_seeding SOURCES test_corridor_seeding.cpp LIBS topomap_polytope topomap_io)
+# The plane reduction on hand-made scenes, and on the benchmark maps (skipped when ../shared is absent).
+topomap_add_test(test_corridor_reduce SOURCES test_corridor_reduce.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)
