@@ -32,7 +32,7 @@ std::vector<Vector3d> room() {
     for (double c = 0.0; c <= 3.0 + 1e-9; c += 0.1) p.emplace_back(a, 0.0, c), p.emplace_back(a, 4.0, c);
   for (double b = 0.0; b <= 4.0 + 1e-9; b += 0.1)
     for (double c = 0.0; c <= 3.0 + 1e-9; c += 0.1) p.emplace_back(0.0, b, c), p.emplace_back(6.0, b, c);
-  for (const Vector3d centre :
+  for (const Vector3d& centre :
        {Vector3d(1.5, 1.2, 0), Vector3d(4.2, 2.9, 0), Vector3d(4.6, 1.0, 0), Vector3d(1.8, 3.1, 0)})
     for (double c = 0.0; c <= 3.0 + 1e-9; c += 0.1)
       for (double t = -0.25; t <= 0.25 + 1e-9; t += 0.1) {
