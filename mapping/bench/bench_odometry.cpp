@@ -25,6 +25,8 @@ using topomap::io::Poses;
 struct Run {
   Poses poses;
   topomap::mapping::OdometryStats stats;
+  std::vector<std::size_t> iterations;  ///< icp: per frame
+  double odometry_cpu_seconds = 0.0;    ///< process CPU (all threads) inside add(), reading excluded
 };
 
 Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, const std::string& method) {
@@ -37,7 +39,11 @@ Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, c
   Run run;
   for (std::size_t i = 0; i < frames; ++i) {
     const topomap::io::Frame frame = sequence.read(i);
+    const std::size_t iterations_before = odometry.stats().icp_iterations;
+    const std::clock_t cpu_start = std::clock();
     run.poses.push_back(odometry.add(frame.cloud.points, i, frame.time));
+    run.odometry_cpu_seconds += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    run.iterations.push_back(odometry.stats().icp_iterations - iterations_before);
   }
   run.stats = odometry.stats();
   return run;
@@ -77,7 +83,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::map<std::string, std::vector<double>> fps;
+  std::map<std::string, std::vector<double>> fps, cpu_per_frame;
   std::map<std::string, Run> last;
   for (int r = 0; r < repeats; ++r)
     for (const auto& m : methods) {
@@ -85,15 +91,24 @@ int main(int argc, char** argv) {
       last[m] = run_method(sequence, frames, m);
       const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
       fps[m].push_back(static_cast<double>(frames) / last[m].stats.seconds);
+      const Run& run = last[m];
+      const double n = static_cast<double>(frames);
+      cpu_per_frame[m].push_back(run.odometry_cpu_seconds / n);
       std::printf(
-          "repeat %d %-4s %.2f frames/s (wall, odometry only), %.3f CPU s a frame (all threads, with "
-          "reading), "
-          "%zu failures, local map at most %zu points\n",
-          r, m.c_str(), fps[m].back(), cpu / static_cast<double>(frames), last[m].stats.failures,
-          last[m].stats.max_map_points);
+          "repeat %d %-4s %.2f frames/s (wall, odometry only), %.4f CPU s a frame in the odometry "
+          "(%.4f with reading; all threads), %zu failures, local map at most %zu points\n",
+          r, m.c_str(), fps[m].back(), run.odometry_cpu_seconds / n, cpu / n, run.stats.failures,
+          run.stats.max_map_points);
+      if (m == "icp")
+        std::printf(
+            "  icp stages, wall ms a frame: downsample %.2f, registration %.2f, map update %.2f; "
+            "%.1f iterations a frame\n",
+            1e3 * run.stats.downsample_seconds / n, 1e3 * run.stats.registration_seconds / n,
+            1e3 * run.stats.map_update_seconds / n, static_cast<double>(run.stats.icp_iterations) / n);
     }
   for (const auto& m : methods)
-    std::printf("%-4s median %.2f frames/s over %d runs\n", m.c_str(), median(fps[m]), repeats);
+    std::printf("%-4s median %.2f frames/s, %.4f CPU s a frame, over %d runs\n", m.c_str(), median(fps[m]),
+                median(cpu_per_frame[m]), repeats);
   if (last.count("icp") && last.count("gicp")) {
     double worst_t = 0.0, worst_r = 0.0;
     for (std::size_t i = 1; i < frames; ++i) {
@@ -104,9 +119,11 @@ int main(int argc, char** argv) {
       worst_t = std::max(worst_t, t);
       worst_r = std::max(worst_r, rot);
       if (frames <= 20)
-        std::printf("pair %zu-%zu: icp step %.3f m, gicp step %.3f m, difference %.2f cm %.4f deg\n", i - 1,
-                    i, motion(last["icp"].poses).translation().norm(),
-                    motion(last["gicp"].poses).translation().norm(), 100.0 * t, rot);
+        std::printf(
+            "pair %zu-%zu: icp step %.3f m (%zu iterations), gicp step %.3f m, difference %.2f cm %.4f "
+            "deg\n",
+            i - 1, i, motion(last["icp"].poses).translation().norm(), last["icp"].iterations[i],
+            motion(last["gicp"].poses).translation().norm(), 100.0 * t, rot);
     }
     std::printf("icp vs gicp, worst frame pair: %.2f cm, %.4f deg\n", 100.0 * worst_t, worst_r);
   }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <chrono>
 
 #include "mapping/odometry/icp_registration.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
@@ -31,6 +32,10 @@ std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& poi
   return out;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /// Re-orthonormalises the rotation, which thousands of products would otherwise let drift.
 Eigen::Isometry3d orthonormalised(const Eigen::Isometry3d& T) {
   Eigen::Isometry3d out = T;
@@ -48,9 +53,11 @@ IcpOdometry::IcpOdometry(const MappingConfig& config)
       threshold_(kInitialThreshold, kMinDeviation, config.max_point_range) {}
 
 IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>& scan_local) {
+  const auto start = std::chrono::steady_clock::now();
   frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_);
   const std::vector<Eigen::Vector3d> source = voxel_downsample(frame_, 1.5 * voxel_size_);
   Step step;
+  step.downsample_seconds = seconds_since(start);
   step.T_predicted = T_world_last_ * velocity_;
   step.T_world_scan = step.T_predicted;
   step.threshold = threshold_.threshold();
@@ -63,7 +70,9 @@ IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>&
   IcpOptions options;
   options.max_correspondence = kCorrespondenceSigmas * step.threshold;
   options.kernel_scale = kKernelSigmas * step.threshold;
+  const auto icp_start = std::chrono::steady_clock::now();
   const IcpResult r = icp_to_map(source, map_, step.T_predicted, options);
+  step.registration_seconds = seconds_since(icp_start);
   step.iterations = r.iterations;
   if (!r.converged) {
     reject(step, "ICP did not converge (" + std::to_string(r.iterations) + " iterations, " +
@@ -99,8 +108,10 @@ void IcpOdometry::commit(const Step& step) {
   if (step.registered && scans_ > 0) threshold_.update(step.T_predicted.inverse() * step.T_world_scan);
   velocity_ = scans_ > 0 ? T_world_last_.inverse() * step.T_world_scan : Eigen::Isometry3d::Identity();
   T_world_last_ = step.T_world_scan;
+  const auto start = std::chrono::steady_clock::now();
   map_.add(transformed(frame_, step.T_world_scan));
   map_.crop(step.T_world_scan.translation(), max_range_);
+  last_map_update_seconds_ = seconds_since(start);
   ++scans_;
 }
 

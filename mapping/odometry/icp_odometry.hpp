@@ -30,6 +30,7 @@ class IcpOdometry {
     Eigen::Isometry3d T_predicted = Eigen::Isometry3d::Identity();
     double threshold = 0.0;  ///< adaptive threshold used, metres
     int iterations = 0;
+    double downsample_seconds = 0.0, registration_seconds = 0.0;  ///< wall time of the stages
   };
   /// Registers one scan (sensor frame, metres). `accept` is asked with the registered pose and may
   /// refuse it (an implausible speed, say) by returning a reason; the prediction is used then.
@@ -46,6 +47,8 @@ class IcpOdometry {
 
   const VoxelHashMap& map() const { return map_; }
   double threshold() const { return threshold_.threshold(); }
+  /// Wall seconds the last add() spent adding the scan to the map and cropping it.
+  double last_map_update_seconds() const { return last_map_update_seconds_; }
 
  private:
   Step register_scan(const std::vector<Eigen::Vector3d>& scan_local);
@@ -59,6 +62,7 @@ class IcpOdometry {
   Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< T_last_current of the last step
   std::size_t scans_ = 0;
+  double last_map_update_seconds_ = 0.0;
 };
 
 }  // namespace topomap::mapping

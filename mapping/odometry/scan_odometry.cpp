@@ -62,6 +62,10 @@ Eigen::Isometry3d ScanOdometry::add(const std::vector<Eigen::Vector3d>& scan_loc
       report(frame, step.degenerate);
     }
     stats_.max_map_points = std::max(stats_.max_map_points, icp_->map().points());
+    stats_.icp_iterations += static_cast<std::size_t>(step.iterations);
+    stats_.downsample_seconds += step.downsample_seconds;
+    stats_.registration_seconds += step.registration_seconds;
+    stats_.map_update_seconds += icp_->last_map_update_seconds();
   } else {
     T_world_current = add_gicp(scan_local, why, dt);
   }

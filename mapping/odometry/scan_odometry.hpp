@@ -31,6 +31,10 @@ struct OdometryStats {
   std::size_t degenerate = 0;      ///< icp: frames registered with a direction of translation unobserved
   double seconds = 0.0;            ///< wall time spent in add(), seconds
   std::size_t max_map_points = 0;  ///< icp: most points the local map held (its memory bound), else 0
+  std::size_t icp_iterations = 0;  ///< icp: Gauss-Newton iterations summed over frames
+  /// icp: wall seconds summed over frames in the stages of a frame: both voxel downsamplings, the ICP
+  /// (correspondence search and solve), adding the scan to the local map and cropping it.
+  double downsample_seconds = 0.0, registration_seconds = 0.0, map_update_seconds = 0.0;
 };
 
 class ScanOdometry {

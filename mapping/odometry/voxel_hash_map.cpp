@@ -107,15 +107,13 @@ VoxelHashMap::Neighbour VoxelHashMap::nearest(const Eigen::Vector3d& query,
     }
   };
   visit(Eigen::Vector3i::Zero());  // the query's own voxel first: its best point prunes the others
-  // Rings of voxels out to the search distance (at least the 26 neighbours, at most kMaxRings rings).
-  const double reach = std::sqrt(max_squared_distance) / voxel_size_;
-  const int rings = std::isfinite(reach) ? std::clamp(static_cast<int>(std::ceil(reach)), 1, kMaxRings) : 1;
-  for (int ring = 1; ring <= rings; ++ring)
-    for (int dx = -ring; dx <= ring; ++dx)
-      for (int dy = -ring; dy <= ring; ++dy)
-        for (int dz = -ring; dz <= ring; ++dz)
-          if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) == ring)
-            visit(Eigen::Vector3i(dx, dy, dz));
+  // Then its 26 neighbours, and no farther (after KISS-ICP). Searching up to 3 rings (342 voxels) while
+  // the adaptive threshold was still large took twice the odometry's CPU a frame on the real KITTI scans
+  // and moved no frame pair's difference to GICP by more than 0.4 cm, 0.01 deg (docs/benchmarks.md).
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz)
+        if (dx != 0 || dy != 0 || dz != 0) visit(Eigen::Vector3i(dx, dy, dz));
   return best;
 }
 

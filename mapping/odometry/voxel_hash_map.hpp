@@ -21,7 +21,6 @@ class VoxelHashMap {
   /// `voxel_size` (m): edge of a voxel; a query finds neighbours up to at least this far.
   /// `max_points_per_voxel`: later points falling in a full voxel are dropped (bounded memory and time).
   VoxelHashMap(double voxel_size, std::size_t max_points_per_voxel);
-  static constexpr int kMaxRings = 3;
 
   /// Adds points (world frame) while their voxel has room.
   void add(const std::vector<Eigen::Vector3d>& points_world);
@@ -37,9 +36,11 @@ class VoxelHashMap {
   };
   /// Fewer points than this in a voxel do not tell its shape (plane or not).
   static constexpr std::size_t kMinShapePoints = 4;
-  /// The map point nearest `query`, if nearer than sqrt(max_squared_distance) metres, searched in the 27
-  /// voxels around the query's voxel, and in further rings of voxels (up to kMaxRings) when the distance
-  /// asked for exceeds a voxel: the wide search of the first frames, before the threshold has adapted.
+  /// The map point nearest `query` among the 27 voxels around (and including) the query's voxel, if
+  /// nearer than sqrt(max_squared_distance) metres. Every map point within one voxel edge of the query
+  /// is in those voxels, so up to that distance this is the true nearest point; farther points are found
+  /// only when they lie in the 27 voxels (the search is bounded by the voxel, as in KISS-ICP, whatever
+  /// the distance asked for).
   Neighbour nearest(const Eigen::Vector3d& query,
                     double max_squared_distance = std::numeric_limits<double>::infinity()) const;
   /// The points of one voxel (empty if absent).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,6 +90,17 @@ TEST(IcpOdometry, FollowsADriveAlongTheStreetAtConstantVelocity) {
   EXPECT_EQ(odometry.failed_registrations(), 0u);
   EXPECT_EQ(odometry.stats().frames, 12u);
   EXPECT_GT(odometry.stats().seconds, 0.0);
+  // The convergence criterion (an update under 1e-4 m + rad) stops each of the 11 registrations after a
+  // few Gauss-Newton iterations, far from the 500 allowed; each stage of a frame is timed.
+  std::printf("icp iterations over 11 registrations: %zu\n", odometry.stats().icp_iterations);
+  EXPECT_GE(odometry.stats().icp_iterations, 11u);
+  EXPECT_LE(odometry.stats().icp_iterations, 11u * 40u);
+  EXPECT_GT(odometry.stats().downsample_seconds, 0.0);
+  EXPECT_GT(odometry.stats().registration_seconds, 0.0);
+  EXPECT_GT(odometry.stats().map_update_seconds, 0.0);
+  EXPECT_LE(odometry.stats().downsample_seconds + odometry.stats().registration_seconds +
+                odometry.stats().map_update_seconds,
+            odometry.stats().seconds);
 }
 
 TEST(ScanOdometry, GicpStaysSelectableAndAgreesWithIcp) {

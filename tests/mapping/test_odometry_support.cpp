@@ -63,6 +63,19 @@ TEST(VoxelHashMap, NearestAgreesWithBruteForceWithinTheSearchDistance) {
   }
 }
 
+TEST(VoxelHashMap, TheSearchIsBoundedToTheTwentySevenVoxelsWhateverTheDistanceAsked) {
+  VoxelHashMap map(1.0, 20);
+  map.add({{2.5, 0.5, 0.5}});  // two voxels along x from the query's voxel (0, 0, 0)
+  const Eigen::Vector3d query(0.5, 0.5, 0.5);
+  // 2 m away: outside the 27 voxels, so not found even when 10 m is allowed (KISS-ICP's 1-ring search).
+  EXPECT_LT(map.nearest(query, 100.0).squared_distance, 0.0);
+  EXPECT_LT(map.nearest(query).squared_distance, 0.0);
+  // In a neighbour voxel, 1.4 m away: found when the distance allows it, not otherwise.
+  map.add({{1.9, 0.5, 0.5}});
+  EXPECT_NEAR(map.nearest(query, 100.0).squared_distance, 1.96, 1e-12);
+  EXPECT_LT(map.nearest(query, 1.9).squared_distance, 0.0);
+}
+
 TEST(VoxelHashMap, AFlatVoxelHasItsNormalAndARingLineHasNoShape) {
   VoxelHashMap map(1.0, 20);
   map.add({{0.1, 0.1, 0.2}, {0.6, 0.1, 0.2}, {0.1, 0.6, 0.2}, {0.6, 0.6, 0.2}, {0.4, 0.3, 0.2}});
