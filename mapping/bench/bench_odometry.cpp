@@ -4,6 +4,11 @@
 // sequence has poses.txt, the KITTI-metric drift of each against it.
 //
 //   bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp]
+//   bench_odometry SEQUENCE --ate MAP.topomap
+//
+// The second form prints the keyframe ATE (odometry and optimised; metrics.json's ate_keyframes_*_m) of
+// a map built from a copy of SEQUENCE without its poses.txt (so that `topomap build` estimates the
+// odometry), against SEQUENCE's poses.txt.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -15,7 +20,9 @@
 #include <vector>
 
 #include "io/kitti_sequence.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "mapping/odometry/scan_odometry.hpp"
+#include "mapping/pipeline/evaluation.hpp"
 #include "mapping/pipeline/kitti_drift.hpp"
 
 namespace {
@@ -62,6 +69,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   const topomap::io::KittiSequence sequence(argv[1]);
+  if (argc == 4 && std::string(argv[2]) == "--ate") {
+    if (!sequence.has_poses())
+      throw std::invalid_argument(std::string(argv[1]) + ": no poses.txt to compare with");
+    const topomap::mapping::TopoMap map = topomap::mapping::load_map(argv[3]);
+    using topomap::mapping::PoseSet;
+    std::printf("%s: %zu keyframes, keyframe ATE odometry %.3f m, optimised %.3f m\n", argv[3],
+                map.keyframes.size(), ate_rmse(map, sequence.lidar_poses(), PoseSet::odometry),
+                ate_rmse(map, sequence.lidar_poses(), PoseSet::optimised));
+    return 0;
+  }
   std::size_t frames = sequence.size();
   int repeats = 3;
   std::vector<std::string> methods = {"icp", "gicp"};

@@ -34,9 +34,12 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 /// Correspondences and the weighted normal equations for the scan points already moved to the map frame.
-/// The perturbation is on the left: p' = exp(dx) p, so d p' / d(rho, phi) = [I, -[p']x].
-LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const VoxelHashMap& map,
-                          const IcpOptions& options) {
+/// The perturbation is on the left, rotating about `centre` (the sensor's guessed position, map frame):
+/// p' = c + exp(dx) (p - c), so d p' / d(rho, phi) = [I, -[p' - c]x]. About the map's origin instead, a
+/// scan hundreds of metres away would see every tiny rotation paired with a translation hundreds of
+/// times larger in dx, and |dx| would not fall under the convergence tolerance where the pose has settled.
+LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen::Vector3d& centre,
+                          const VoxelHashMap& map, const IcpOptions& options) {
   const double max_d2 = options.max_correspondence * options.max_correspondence;
   const double k2 = options.kernel_scale * options.kernel_scale;
   return tbb::parallel_reduce(
@@ -48,7 +51,7 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Voxel
           const Eigen::Vector3d r = moved[i] - n.point;
           Eigen::Matrix<double, 3, 6> J;
           J.leftCols<3>().setIdentity();
-          J.rightCols<3>() = -skew(moved[i]);
+          J.rightCols<3>() = -skew(moved[i] - centre);
           if (n.normal.isZero()) {
             // A voxel whose points do not tell its shape is left out: on the far ground such voxels
             // hold a piece of one ring of an earlier scan, and pairs with the next scan's ring would
@@ -107,15 +110,17 @@ IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMa
   result.T_map_scan = guess;
   std::vector<Eigen::Vector3d> moved(scan.size());
   for (std::size_t i = 0; i < scan.size(); ++i) moved[i] = guess * scan[i];
+  const Eigen::Vector3d centre = guess.translation();
   if (scan.empty() || map.empty()) return result;
   double last_update = std::numeric_limits<double>::infinity();
   for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
-    const LinearSystem system = build_system(moved, map, options);
+    const LinearSystem system = build_system(moved, centre, map, options);
     result.correspondences = system.pairs;
     if (system.pairs < 6) return result;  // nothing to solve with: not converged
     const Vector6 dx = system.JtJ.ldlt().solve(-system.Jtr);
     if (!dx.allFinite()) return result;
-    const Eigen::Isometry3d step = exp_se3_left(dx);
+    const Eigen::Isometry3d step =
+        Eigen::Translation3d(centre) * exp_se3_left(dx) * Eigen::Translation3d(-centre);
     for (auto& p : moved) p = step * p;
     result.T_map_scan = step * result.T_map_scan;
     last_update = dx.norm();

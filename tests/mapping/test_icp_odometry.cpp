@@ -135,6 +135,35 @@ TEST(IcpToMap, ConvergesOntoTheMapFromAnOffsetGuess) {
   EXPECT_GT(r.constraint_ratio, 0.05);  // a street constrains every direction
 }
 
+TEST(IcpToMap, ConvergesAsFastFarFromTheMapOrigin) {
+  // The same registration, once near the map's origin and once with map and guess 1 km away: the update
+  // is measured about the sensor, so the convergence tolerance (1e-4, metres + radians) is met there as
+  // here. (On this clean scene a linearisation about the origin converges too; where correspondences
+  // toggle at the fixed point it did not: 3 VLP-16 frames of the simulated KITTI 00 ran out their 500
+  // iterations, docs/benchmarks.md. This test guards the invariance, the bench the toggling case.)
+  const simulate::Bvh street = test::street_scene();
+  const std::vector<Eigen::Vector3d> first = test::scan_of(street, Eigen::Isometry3d::Identity(), "hdl64", 3);
+  const Eigen::Isometry3d motion = test::pose(0.5, -0.3, 3.0);
+  const std::vector<Eigen::Vector3d> scan = test::scan_of(street, motion, "hdl64", 4);
+  IcpOptions options;
+  options.max_correspondence = 2.0;
+  options.kernel_scale = 0.3;
+  options.settled = options.convergence;  // no second chance: converged means under the tolerance
+  for (const Eigen::Isometry3d& T_far : {Eigen::Isometry3d::Identity(), test::pose(800.0, -600.0, 30.0)}) {
+    VoxelHashMap map(1.0, 20);
+    std::vector<Eigen::Vector3d> far_first;
+    for (const auto& p : first) far_first.push_back(T_far * p);
+    map.add(far_first);
+    const IcpResult r = icp_to_map(scan, map, T_far, options);
+    const double distance = T_far.translation().norm();
+    ASSERT_TRUE(r.converged) << distance << " m from the origin, " << r.iterations << " iterations";
+    EXPECT_LE(r.iterations, 40) << distance << " m from the origin";
+    const Eigen::Isometry3d e = (T_far * motion).inverse() * r.T_map_scan;
+    EXPECT_LT(e.translation().norm(), kTranslationTolerance) << distance << " m from the origin";
+    EXPECT_LT(angle_deg(e), kYawTolerance) << distance << " m from the origin";
+  }
+}
+
 TEST(IcpOdometry, AFeaturelessCorridorIsReportedNotSilentlyTrusted) {
   const simulate::Bvh corridor = test::corridor_scene();
   MappingConfig config = icp_config();
