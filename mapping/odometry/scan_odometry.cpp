@@ -147,7 +147,8 @@ std::vector<Metric> odometry_metrics(const OdometryStats& stats) {
   return {{"odometry_seconds", stats.seconds, false},
           {"odometry_frames_per_second", static_cast<double>(stats.frames) / std::max(stats.seconds, 1e-9),
            false},
-          {"odometry_failures", static_cast<double>(stats.failures), true}};
+          {"odometry_failures", static_cast<double>(stats.failures), true},
+          {"odometry_local_map_points_max", static_cast<double>(stats.max_map_points), true}};
 }
 
 }  // namespace topomap::mapping

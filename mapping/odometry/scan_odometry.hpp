@@ -84,7 +84,7 @@ struct Metric {
   bool count = false;
 };
 /// The metrics.json entries of an odometry run: odometry_seconds, odometry_frames_per_second,
-/// odometry_failures.
+/// odometry_failures, odometry_local_map_points_max (icp: the local map's memory bound; gicp: 0).
 std::vector<Metric> odometry_metrics(const OdometryStats& stats);
 
 }  // namespace topomap::mapping

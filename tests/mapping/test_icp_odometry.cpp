@@ -254,8 +254,9 @@ TEST(OdometryMetrics, GivesTheMetricsJsonKeys) {
   stats.frames = 50;
   stats.failures = 2;
   stats.seconds = 2.5;
+  stats.max_map_points = 1234;
   const std::vector<Metric> m = odometry_metrics(stats);
-  ASSERT_EQ(m.size(), 3u);
+  ASSERT_EQ(m.size(), 4u);
   EXPECT_EQ(m[0].key, "odometry_seconds");
   EXPECT_DOUBLE_EQ(m[0].value, 2.5);
   EXPECT_EQ(m[1].key, "odometry_frames_per_second");
@@ -263,6 +264,9 @@ TEST(OdometryMetrics, GivesTheMetricsJsonKeys) {
   EXPECT_EQ(m[2].key, "odometry_failures");
   EXPECT_DOUBLE_EQ(m[2].value, 2.0);
   EXPECT_TRUE(m[2].count);
+  EXPECT_EQ(m[3].key, "odometry_local_map_points_max");
+  EXPECT_DOUBLE_EQ(m[3].value, 1234.0);
+  EXPECT_TRUE(m[3].count);
 }
 
 }  // namespace
