@@ -62,6 +62,10 @@ Eigen::Isometry3d ScanOdometry::add(const std::vector<Eigen::Vector3d>& scan_loc
       report(frame, step.degenerate);
     }
     stats_.max_map_points = std::max(stats_.max_map_points, icp_->map().points());
+    stats_.icp_iterations += static_cast<std::size_t>(step.iterations);
+    stats_.downsample_seconds += step.downsample_seconds;
+    stats_.registration_seconds += step.registration_seconds;
+    stats_.map_update_seconds += icp_->last_map_update_seconds();
   } else {
     T_world_current = add_gicp(scan_local, why, dt);
   }
@@ -143,7 +147,8 @@ std::vector<Metric> odometry_metrics(const OdometryStats& stats) {
   return {{"odometry_seconds", stats.seconds, false},
           {"odometry_frames_per_second", static_cast<double>(stats.frames) / std::max(stats.seconds, 1e-9),
            false},
-          {"odometry_failures", static_cast<double>(stats.failures), true}};
+          {"odometry_failures", static_cast<double>(stats.failures), true},
+          {"odometry_local_map_points_max", static_cast<double>(stats.max_map_points), true}};
 }
 
 }  // namespace topomap::mapping

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,6 +90,17 @@ TEST(IcpOdometry, FollowsADriveAlongTheStreetAtConstantVelocity) {
   EXPECT_EQ(odometry.failed_registrations(), 0u);
   EXPECT_EQ(odometry.stats().frames, 12u);
   EXPECT_GT(odometry.stats().seconds, 0.0);
+  // The convergence criterion (an update under 1e-4 m + rad) stops each of the 11 registrations after a
+  // few Gauss-Newton iterations, far from the 500 allowed; each stage of a frame is timed.
+  std::printf("icp iterations over 11 registrations: %zu\n", odometry.stats().icp_iterations);
+  EXPECT_GE(odometry.stats().icp_iterations, 11u);
+  EXPECT_LE(odometry.stats().icp_iterations, 11u * 40u);
+  EXPECT_GT(odometry.stats().downsample_seconds, 0.0);
+  EXPECT_GT(odometry.stats().registration_seconds, 0.0);
+  EXPECT_GT(odometry.stats().map_update_seconds, 0.0);
+  EXPECT_LE(odometry.stats().downsample_seconds + odometry.stats().registration_seconds +
+                odometry.stats().map_update_seconds,
+            odometry.stats().seconds);
 }
 
 TEST(ScanOdometry, GicpStaysSelectableAndAgreesWithIcp) {
@@ -121,6 +133,35 @@ TEST(IcpToMap, ConvergesOntoTheMapFromAnOffsetGuess) {
   EXPECT_LT(e.translation().norm(), kTranslationTolerance);
   EXPECT_LT(angle_deg(e), kYawTolerance);
   EXPECT_GT(r.constraint_ratio, 0.05);  // a street constrains every direction
+}
+
+TEST(IcpToMap, ConvergesAsFastFarFromTheMapOrigin) {
+  // The same registration, once near the map's origin and once with map and guess 1 km away: the update
+  // is measured about the sensor, so the convergence tolerance (1e-4, metres + radians) is met there as
+  // here. (On this clean scene a linearisation about the origin converges too; where correspondences
+  // toggle at the fixed point it did not: 3 VLP-16 frames of the simulated KITTI 00 ran out their 500
+  // iterations, docs/benchmarks.md. This test guards the invariance, the bench the toggling case.)
+  const simulate::Bvh street = test::street_scene();
+  const std::vector<Eigen::Vector3d> first = test::scan_of(street, Eigen::Isometry3d::Identity(), "hdl64", 3);
+  const Eigen::Isometry3d motion = test::pose(0.5, -0.3, 3.0);
+  const std::vector<Eigen::Vector3d> scan = test::scan_of(street, motion, "hdl64", 4);
+  IcpOptions options;
+  options.max_correspondence = 2.0;
+  options.kernel_scale = 0.3;
+  options.settled = options.convergence;  // no second chance: converged means under the tolerance
+  for (const Eigen::Isometry3d& T_far : {Eigen::Isometry3d::Identity(), test::pose(800.0, -600.0, 30.0)}) {
+    VoxelHashMap map(1.0, 20);
+    std::vector<Eigen::Vector3d> far_first;
+    for (const auto& p : first) far_first.push_back(T_far * p);
+    map.add(far_first);
+    const IcpResult r = icp_to_map(scan, map, T_far, options);
+    const double distance = T_far.translation().norm();
+    ASSERT_TRUE(r.converged) << distance << " m from the origin, " << r.iterations << " iterations";
+    EXPECT_LE(r.iterations, 40) << distance << " m from the origin";
+    const Eigen::Isometry3d e = (T_far * motion).inverse() * r.T_map_scan;
+    EXPECT_LT(e.translation().norm(), kTranslationTolerance) << distance << " m from the origin";
+    EXPECT_LT(angle_deg(e), kYawTolerance) << distance << " m from the origin";
+  }
 }
 
 TEST(IcpOdometry, AFeaturelessCorridorIsReportedNotSilentlyTrusted) {
@@ -213,8 +254,9 @@ TEST(OdometryMetrics, GivesTheMetricsJsonKeys) {
   stats.frames = 50;
   stats.failures = 2;
   stats.seconds = 2.5;
+  stats.max_map_points = 1234;
   const std::vector<Metric> m = odometry_metrics(stats);
-  ASSERT_EQ(m.size(), 3u);
+  ASSERT_EQ(m.size(), 4u);
   EXPECT_EQ(m[0].key, "odometry_seconds");
   EXPECT_DOUBLE_EQ(m[0].value, 2.5);
   EXPECT_EQ(m[1].key, "odometry_frames_per_second");
@@ -222,6 +264,9 @@ TEST(OdometryMetrics, GivesTheMetricsJsonKeys) {
   EXPECT_EQ(m[2].key, "odometry_failures");
   EXPECT_DOUBLE_EQ(m[2].value, 2.0);
   EXPECT_TRUE(m[2].count);
+  EXPECT_EQ(m[3].key, "odometry_local_map_points_max");
+  EXPECT_DOUBLE_EQ(m[3].value, 1234.0);
+  EXPECT_TRUE(m[3].count);
 }
 
 }  // namespace
