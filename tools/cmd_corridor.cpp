@@ -123,12 +123,11 @@ int run(const Options& o) {
   if (!o.out.empty()) outputs.push_back({"--out", o.out});
   if (!o.ply.empty()) outputs.push_back({"--ply", o.ply});
   topomap::io::require_distinct_paths({{"--cloud", o.cloud}, {"--path", o.path}}, outputs);
-  if (o.mode != "paper" && o.mode != "large") throw std::invalid_argument("--mode must be paper or large");
   poly::CorridorOptions options;
   options.box_half = Eigen::Vector3d(o.box_half[0], o.box_half[1], o.box_half[2]);
   options.margin = o.margin;
   options.min_overlap_depth = o.min_overlap;
-  options.mode = o.mode == "large" ? poly::Mode::large : poly::Mode::paper;
+  options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   std::vector<std::size_t> lines;
   const std::vector<Eigen::Vector3d> path = read_path(o.path, lines);
   const topomap::io::PointCloud cloud = topomap::io::read_cloud(o.cloud);

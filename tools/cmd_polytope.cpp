@@ -70,16 +70,6 @@ void write_ply(const std::string& path, const poly::Polytope& p) {
   topomap::io::write_file_atomically(path, out.str());
 }
 
-/// `parse()`, with the option's name put before a refusal: "--mode must be paper or large; found 'x'".
-template <typename Parse>
-auto named_option(const char* option, Parse parse) {
-  try {
-    return parse();
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(option) + " " + e.what());
-  }
-}
-
 poly::Options polytope_options(const Options& o) {
   poly::Options options;
   options.box.min = Eigen::Vector3d(o.box[0], o.box[1], o.box[2]);
@@ -87,8 +77,8 @@ poly::Options polytope_options(const Options& o) {
   options.margin = o.margin;
   options.radius_factor = o.radius_factor;
   options.box_face_samples = o.box_samples;
-  options.mode = named_option("--mode", [&] { return poly::mode_from_string(o.mode); });
-  options.hull = named_option("--hull", [&] { return poly::hull_from_string(o.hull); });
+  options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
+  options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <locale>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace topomap::tools {
@@ -33,6 +34,17 @@ inline CLI::Validator finite_in(double lo, double hi, const std::string& unit = 
     return "";
   };
   return CLI::Validator(check, "in " + described);
+}
+
+/// `parse()` (a name-to-enum parser such as polytope::mode_from_string), with the option's name put
+/// before a refusal: "--mode must be paper or large; found 'x'".
+template <typename Parse>
+auto parse_named(const char* option, Parse parse) {
+  try {
+    return parse();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(option) + " " + e.what());
+  }
 }
 
 }  // namespace topomap::tools
