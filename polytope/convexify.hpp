@@ -10,11 +10,20 @@
 
 namespace topomap::polytope {
 
+/// Volume of the tetrahedron (query, a, b, c) on the query's side of {x : n.x <= offset} (query frame,
+/// offset > 0, so the query is kept), cubic metres.
+double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                            const Eigen::Vector3d& n, double offset);
+
 /// Hull H of the star vertices (query frame, query strictly inside); each facet's plane is pushed
 /// towards the query to the star vertex, inside that facet's cone (apex: the query), lying furthest
 /// behind it. Vertices on a cone boundary count for every cone they touch. Coplanar facets give
-/// duplicate planes; the redundancy removal merges them. Throws std::logic_error when the query is not
-/// strictly inside H (the box virtual points make that impossible for valid input).
+/// duplicate planes; the redundancy removal merges them. A facet with a box virtual point among its
+/// vertices whose plane an input point binds is re-oriented (docs/algorithm.md, step 5): its normal came
+/// from virtual points, the constraint from a measured one; a compass search over normals keeps every input
+/// star vertex of its cone outside and maximises the volume kept of the cones cut at their planes (the
+/// plane becomes PlaneSource::Kind::fixed through its binding input point). Throws std::logic_error when
+/// the query is not strictly inside H (the box virtual points make that impossible for valid input).
 Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vector<PointRef>& star_refs,
                  double tolerance, ConvexHull3& hull);
 

@@ -15,3 +15,4 @@ topomap_add_test(test_observation SOURCES test_observation.cpp LIBS topomap_poly
 topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_polytope)
 topomap_add_test(test_corridor SOURCES test_corridor.cpp LIBS topomap_polytope)
 topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)
+topomap_add_test(test_convexify SOURCES test_convexify.cpp LIBS topomap_polytope topomap_io)
