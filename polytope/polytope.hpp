@@ -69,7 +69,8 @@ struct PlaneSource {
     facet,  ///< normal of triangle normal_refs (oriented away from the query), through offset_ref
     axis,   ///< normal along box face `box_face`'s outward axis, through offset_ref
     ray,    ///< normal along offset_ref - query, through offset_ref
-    fixed,  ///< normal `fixed_normal` (large mode: from an ellipsoid), through offset_ref
+    fixed,  ///< normal `fixed_normal` (large mode: an ellipsoid; paper mode: a re-oriented facet), through
+            ///< offset_ref
   };
   Kind kind = Kind::box;
   int box_face = 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -45,8 +46,13 @@ TEST(ClippedTetraVolume, AgreesWithSamplingForEveryNumberOfVerticesCut) {
     const Eigen::Vector3d a = testing::random_vector(coordinate, rng);
     const Eigen::Vector3d b = testing::random_vector(coordinate, rng);
     const Eigen::Vector3d c = testing::random_vector(coordinate, rng);
-    const Eigen::Vector3d n = testing::random_vector(coordinate, rng).normalized();
-    const double offset = std::uniform_real_distribution<double>(0.01, 3.0)(rng);
+    Eigen::Vector3d n = testing::random_vector(coordinate, rng).normalized();
+    double offset = std::uniform_real_distribution<double>(0.01, 3.0)(rng);
+    if (trial % 4 == 3) {  // every fourth: towards the centroid, often in front of all three vertices
+      n = (a + b + c).normalized();
+      const double nearest = std::min({n.dot(a), n.dot(b), n.dot(c)});
+      if (nearest > 0.02) offset = 0.5 * nearest;
+    }
     const double whole = std::abs(a.dot(b.cross(c))) / 6.0;
     if (whole < 0.5) continue;
     const int cut = (n.dot(a) > offset) + (n.dot(b) > offset) + (n.dot(c) > offset);
@@ -61,7 +67,7 @@ TEST(ClippedTetraVolume, AgreesWithSamplingForEveryNumberOfVerticesCut) {
     EXPECT_NEAR(exact, sampled_volume(a, b, c, n, offset, rng, 60000), 0.025 * whole)
         << "trial " << trial << ", " << cut << " vertices beyond the plane";
   }
-  for (int cut = 0; cut < 4; ++cut) EXPECT_GT(cases_by_cut[cut], 3) << cut << " vertices beyond";
+  for (int cut = 0; cut < 4; ++cut) EXPECT_GT(cases_by_cut[cut], 10) << cut << " vertices beyond";
 }
 
 TEST(ClippedTetraVolume, ExactCases) {
