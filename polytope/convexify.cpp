@@ -129,7 +129,7 @@ void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vecto
           const double offset = offset_of(n, binding);
           if (!(offset > min_offset)) continue;
           const double volume = kept(n, offset);
-          if (volume > best * (1.0 + 1e-9))
+          if (volume > best + 1e-9 * std::abs(best) + 1e-12)  // strictly more (m^3): the search ends
             best = volume, best_n = n, best_offset = offset, best_binding = binding, moved = true;
         }
       }
