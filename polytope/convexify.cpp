@@ -50,6 +50,13 @@ double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 
 namespace {
 
+/// A facet counts as pushed by an input point when its plane moved by more than this, metres per metre
+/// of its distance from the query (1e-9 m near the query: far above rounding, far below any real gap).
+constexpr double kMinPush_m = 1e-9;
+/// Facets whose unit normals differ by at most this and whose offsets by at most this per metre lie in one
+/// plane (rounding of coplanar points' triangles is about 1e-15).
+constexpr double kCoplanar = 1e-9;
+
 /// Re-orients the planes of the facets in `chosen` (each is bound by an input point, its normal taken from
 /// box points): per facet a compass search over normals n, its offset min_{w in its cone} n.w over the
 /// cone's input star vertices (each stays outside, as the paper's push keeps them), maximising the volume
@@ -59,7 +66,8 @@ namespace {
 /// them against the others' cones uncut tilted planes into each other (KITTI mean 353 m^3 against 383).
 void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vector<PointRef>& star_refs,
                       const ConvexHull3& hull, const std::vector<int>& cone_start,
-                      const std::vector<int>& cone_members, const std::vector<int>& chosen, Planes& planes) {
+                      const std::vector<int>& cone_members, const std::vector<std::vector<int>>& groups,
+                      Planes& planes) {
   const auto& triangles = hull.triangles();
   const std::size_t n_facets = triangles.size();
   struct Cone {
@@ -85,28 +93,37 @@ void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vecto
     if (n.dot(c.v[0]) <= offset && n.dot(c.v[1]) <= offset && n.dot(c.v[2]) <= offset) return 0.0;
     return c.volume - clipped_tetra_volume(c.v[0], c.v[1], c.v[2], n, offset);
   };
-  for (int facet : chosen) {
+  for (const std::vector<int>& group : groups) {
     auto offset_of = [&](const Eigen::Vector3d& n, int& binding) {
       double offset = std::numeric_limits<double>::infinity();
-      for (int m = cone_start[facet]; m < cone_start[facet + 1]; ++m) {
-        const double depth = n.dot(star[cone_members[m]]);
-        if (depth < offset) offset = depth, binding = cone_members[m];
+      for (int facet : group) {
+        for (int m = cone_start[facet]; m < cone_start[facet + 1]; ++m) {
+          const double depth = n.dot(star[cone_members[m]]);
+          if (depth < offset) offset = depth, binding = cone_members[m];
+        }
       }
       return offset;
     };
-    // The facet's own cone counts uncut (its cut is what is being chosen), the others at their planes.
-    const Cone own = make_cone(static_cast<std::size_t>(facet), 1.0);
-    const Cone own_cut =
-        make_cone(static_cast<std::size_t>(facet), planes[facet].offset / hull.offsets()[facet]);
+    // The group's own cones count uncut (their cut is what is being chosen), the others at their planes.
+    std::vector<Cone> own, own_cut;
+    for (int facet : group) {
+      own.push_back(make_cone(static_cast<std::size_t>(facet), 1.0));
+      own_cut.push_back(
+          make_cone(static_cast<std::size_t>(facet), planes[facet].offset / hull.offsets()[facet]));
+    }
     auto kept = [&](const Eigen::Vector3d& n, double offset) {
       double loss = 0.0;
       for (const Cone& c : cones) {
         if (c.reach <= offset) break;
         loss += cut(c, n, offset);
       }
-      // own_cut is among `cones`: count the uncut cone instead.
-      return own.volume - cut(own, n, offset) - (own_cut.volume - cut(own_cut, n, offset)) - loss;
+      // own_cut is among `cones`: count the uncut cones instead.
+      double volume = -loss;
+      for (std::size_t g = 0; g < own.size(); ++g)
+        volume += own[g].volume - cut(own[g], n, offset) - (own_cut[g].volume - cut(own_cut[g], n, offset));
+      return volume;
     };
+    const int facet = group.front();
     Eigen::Vector3d best_n = planes[facet].n;
     int own_binding = -1, best_binding = -1;  // best_binding: of the best tilted plane, if any
     double best_offset = offset_of(best_n, own_binding);
@@ -115,11 +132,16 @@ void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vecto
     // Compass search on the sphere of normals: steps of 0.4 (22 degrees) down to 0.025 (1.4 degrees), four
     // directions each, turned by 45 degrees from one step size to the next. Four directions instead of eight
     // gave the same volume on the KITTI scans (384 against 383 m^3) at half the cost.
+    // The search directions come from one sideways axis fixed per facet and projected on the current
+    // normal: Eigen's unitOrthogonal() switches axes where two components of its argument are equal, so
+    // a rounding-level change of the normal (a cloud moved 1e6 m away) could turn the whole search.
+    const Eigen::Vector3d sideways = planes[facet].n.unitOrthogonal();
     int level = 0;
     for (double step = 0.4; step > 0.02; step *= 0.5, ++level) {
       for (bool moved = true; moved;) {
         moved = false;
-        const Eigen::Vector3d e1 = best_n.unitOrthogonal(), e2 = best_n.cross(e1);
+        const Eigen::Vector3d e1 = (sideways - sideways.dot(best_n) * best_n).normalized();
+        const Eigen::Vector3d e2 = best_n.cross(e1);
         const Eigen::Vector3d centre = best_n;
         for (int k = 0; k < 4; ++k) {
           const double angle = (k + 0.5 * (level % 2)) * M_PI / 2.0;
@@ -134,13 +156,15 @@ void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vecto
         }
       }
     }
-    if (best_binding < 0) continue;  // the facet's own plane was best
-    Plane& p = planes[facet];
-    p.n = best_n;
-    p.offset = best_offset;
-    p.source.kind = PlaneSource::Kind::fixed;
-    p.source.fixed_normal = best_n;
-    p.source.offset_ref = star_refs[best_binding];
+    if (best_binding < 0) continue;  // the group's own plane was best
+    for (int member : group) {
+      Plane& p = planes[member];
+      p.n = best_n;
+      p.offset = best_offset;
+      p.source.kind = PlaneSource::Kind::fixed;
+      p.source.fixed_normal = best_n;
+      p.source.offset_ref = star_refs[best_binding];
+    }
   }
 }
 
@@ -204,14 +228,37 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
     const auto& refs = planes[i].source.normal_refs;
     const bool virtual_normal = refs[0].kind == PointRef::Kind::box || refs[1].kind == PointRef::Kind::box ||
                                 refs[2].kind == PointRef::Kind::box;
+    // Pushed by more than rounding: a duplicate of a hull vertex "pushes" its facets by 1e-16 m, and
+    // re-orienting on that would make the result depend on rounding (a cloud moved 1e6 m away).
+    const double push_m = hull.offsets()[i] - planes[i].offset;
     if (virtual_normal && planes[i].source.offset_ref.kind == PointRef::Kind::input &&
-        planes[i].offset < hull.offsets()[i])
+        push_m > kMinPush_m * (1.0 + hull.offsets()[i]))
       chosen.push_back(static_cast<int>(i));
   }
   if (chosen.empty()) return planes;
-  for (int i : chosen)  // the facet's own input vertices stay outside its re-oriented plane too
-    for (int k = 0; k < 3; ++k)
-      if (star_refs[triangles[i][k]].kind == PointRef::Kind::input) in_cone.emplace_back(i, triangles[i][k]);
+  // Each chosen facet with every facet in its plane (the box's faces are sampled on a grid, so their
+  // facets are coplanar and triangulated one way or another by rounding): the group is searched as one,
+  // over the union of its cones, so that the result does not depend on that triangulation.
+  std::vector<std::vector<int>> groups;
+  std::vector<char> grouped(n_facets, 0);
+  for (int i : chosen) {
+    if (grouped[i]) continue;
+    const double tolerance_m = kCoplanar * (1.0 + hull.offsets()[i]);
+    std::vector<int> group;
+    for (std::size_t j = 0; j < n_facets; ++j) {
+      if (!grouped[j] && (hull.normals()[j] - hull.normals()[i]).norm() <= kCoplanar &&
+          std::abs(hull.offsets()[j] - hull.offsets()[i]) <= tolerance_m) {
+        grouped[j] = 1;
+        group.push_back(static_cast<int>(j));
+      }
+    }
+    groups.push_back(std::move(group));
+  }
+  for (const auto& group : groups)  // the facets' own input vertices stay outside the re-oriented plane too
+    for (int i : group)
+      for (int k = 0; k < 3; ++k)
+        if (star_refs[triangles[i][k]].kind == PointRef::Kind::input)
+          in_cone.emplace_back(i, triangles[i][k]);
   std::sort(in_cone.begin(), in_cone.end());
   std::vector<int> cone_start(n_facets + 1, 0), cone_members(in_cone.size());
   for (std::size_t m = 0; m < in_cone.size(); ++m) {
@@ -219,7 +266,7 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
     cone_members[m] = in_cone[m].second;
   }
   for (std::size_t i = 0; i < n_facets; ++i) cone_start[i + 1] += cone_start[i];
-  orient_by_volume(star_local, star_refs, hull, cone_start, cone_members, chosen, planes);
+  orient_by_volume(star_local, star_refs, hull, cone_start, cone_members, groups, planes);
   return planes;
 }
 
