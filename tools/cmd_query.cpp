@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_json.hpp"
-#include "mapping/map_query.hpp"
-#include "mapping/map_query_corridor.hpp"
-#include "mapping/map_query_report.hpp"
+#include "mapping/mapfile/map_file.hpp"
+#include "mapping/query/map_json.hpp"
+#include "mapping/query/map_query.hpp"
+#include "mapping/query/map_query_corridor.hpp"
+#include "mapping/query/map_query_report.hpp"
 #include "tools/command_registry.hpp"
 
 namespace {
@@ -185,7 +185,9 @@ const bool registered = topomap::tools::register_command(
        sub.add_option("map", opt->map, "map file written by topomap build")->required();
        sub.add_option("question", opt->question, "info | contains | connected | path | corridor | polytope")
            ->required();
-       sub.add_option("arguments", opt->arguments, "coordinates (metres, world frame) or polytope ids");
+       sub.add_option("arguments", opt->arguments,
+                      "coordinates (metres, world frame) or polytope ids, as the question needs (default: "
+                      "none, as info needs)");
        sub.add_flag("--json", opt->json, "one JSON object instead of text (docs/formats.md)");
        sub.add_option("--poses", opt->poses,
                       "poses placing 'polytope ID': optimised (default, also optimized) or odometry");

@@ -5,19 +5,18 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "io/atomic_file.hpp"
-#include "io/error.hpp"
-#include "mapping/map_file.hpp"
-#include "mapping/map_view_data.hpp"
+#include "mapping/export/map_export_loops.hpp"
+#include "mapping/export/map_export_svg_writer.hpp"
+#include "mapping/export/map_view_data.hpp"
+#include "mapping/mapfile/map_file.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"
 
@@ -32,7 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace mp = topomap::mapping;
-using topomap::io::IoError;
 
 struct Options {
   std::string map, out, metrics;
@@ -40,79 +38,6 @@ struct Options {
   std::vector<double> path;
   std::size_t points = 0;
 };
-
-/// Fills request.loops from metrics.json's `loop_keyframes` ([[old, new], ...], written by `topomap
-/// build`). Without --metrics, the metrics.json beside the map is used when there is one and it belongs
-/// to this map (same keyframe and polytope counts); an explicit file that does not is an error.
-void read_loops(const Options& o, const mp::TopoMap& map, mp::ViewRequest& request) {
-  const bool given = !o.metrics.empty();
-  const std::string file = given ? o.metrics : (fs::path(o.map).parent_path() / "metrics.json").string();
-  if (!given && !fs::exists(file)) {
-    request.loops_source = "no metrics.json beside the map: loop closures unknown";
-    return;
-  }
-  topomap::io::require_regular_file(file, given ? "--metrics" : "metrics.json beside the map");
-  std::ifstream in(file, std::ios::binary);
-  nlohmann::json metrics;
-  try {
-    in >> metrics;
-  } catch (const nlohmann::json::exception& e) {
-    throw IoError(file, std::string("is not JSON: ") + e.what());
-  }
-  if (!metrics.is_object()) throw IoError(file, "expected a JSON object (metrics.json of topomap build)");
-  for (const auto& [key, count] : {std::pair<const char*, std::size_t>{"keyframes", map.keyframes.size()},
-                                   {"polytopes", map.polytopes.size()}}) {
-    if (metrics.contains(key) && metrics[key] != count) {
-      const std::string why = "/" + std::string(key) + " is " + metrics[key].dump() + " but the map " +
-                              o.map + " has " + std::to_string(count) + ": not the metrics of this map";
-      if (given) throw IoError(file, why);
-      std::cerr << "view: " << file << ": " << why << "; loop closures not shown\n";
-      request.loops_source = file + " belongs to another build: loop closures unknown";
-      return;
-    }
-  }
-  if (!metrics.contains("loop_keyframes")) {
-    request.loops_source = file + " has no loop_keyframes (an older build): loop closures unknown";
-    return;
-  }
-  const nlohmann::json& loops = metrics["loop_keyframes"];
-  if (!loops.is_array()) throw IoError(file, "/loop_keyframes: expected an array of [old, new] keyframe ids");
-  std::vector<std::pair<mp::KeyframeId, mp::KeyframeId>> pairs;
-  for (std::size_t k = 0; k < loops.size(); ++k) {
-    const nlohmann::json& pair = loops[k];
-    if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number_unsigned() ||
-        !pair[1].is_number_unsigned())
-      throw IoError(file, "/loop_keyframes/" + std::to_string(k) +
-                              ": expected [old keyframe, new keyframe], found " + pair.dump());
-    pairs.emplace_back(pair[0].get<mp::KeyframeId>(), pair[1].get<mp::KeyframeId>());
-  }
-  request.loops = std::move(pairs);
-  request.loops_source = file;
-}
-
-/// `text` with & < > " as HTML character references.
-std::string html_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// Replaces the one `marker` of the template by `text`.
 void fill(std::string& page, const std::string& marker, std::string_view text) {
@@ -141,7 +66,10 @@ std::string script_safe(const std::string& json) {
 int run(const Options& o) {
   const std::string out = o.out.empty() ? fs::path(o.map).replace_extension(".html").string() : o.out;
   std::vector<topomap::io::NamedPath> inputs = {{"map", o.map}};
-  if (!o.metrics.empty()) inputs.push_back({"--metrics", o.metrics});
+  inputs.push_back(o.metrics.empty()
+                       ? topomap::io::NamedPath{"metrics.json beside the map",
+                                                (fs::path(o.map).parent_path() / "metrics.json").string()}
+                       : topomap::io::NamedPath{"--metrics", o.metrics});
   topomap::io::require_distinct_paths(inputs, {{"--out", out}});
   topomap::io::require_regular_file(o.map, "map");
   const mp::TopoMap map = mp::load_map(o.map);
@@ -154,12 +82,16 @@ int run(const Options& o) {
     request.path = std::make_pair(Eigen::Vector3d(o.path[0], o.path[1], o.path[2]),
                                   Eigen::Vector3d(o.path[3], o.path[4], o.path[5]));
   }
-  read_loops(o, map, request);
+  // The build's loop closures: metrics.json (given, or the one beside the map), as export reads them.
+  mp::LoopRecords loops = mp::read_loop_records(o.map, o.metrics, map);
+  if (!loops.warning.empty()) std::cerr << "view: " << loops.warning << "\n";
+  request.loops = std::move(loops.loops);
+  request.loops_source = std::move(loops.source);
   mp::ViewStats stats;
   const std::string data = mp::view_data_json(map, request, stats);
 
   std::string page(topomap::tools::viewer_template());
-  fill(page, "<!--TOPOMAP_TITLE-->", html_escaped(request.map_file));
+  fill(page, "<!--TOPOMAP_TITLE-->", mp::svg::escaped(request.map_file));
   fill(page, "/*TOPOMAP_STYLE*/", topomap::tools::viewer_style());
   fill(page, "/*TOPOMAP_DATA*/", script_safe(data));
   fill(page, "/*TOPOMAP_SCRIPT*/", topomap::tools::viewer_script());
@@ -194,7 +126,8 @@ const bool registered = topomap::tools::register_command(
                       "optimised (also optimized) or odometry")
            ->check(CLI::IsMember({"both", "optimised", "optimized", "odometry"}));
        sub.add_option("--path", opt->path,
-                      "a path query from X1 Y1 Z1 to X2 Y2 Z2 (world frame, m): its waypoints and polytopes")
+                      "a path query from X1 Y1 Z1 to X2 Y2 Z2 (world frame, m): its waypoints and polytopes "
+                      "(default: none)")
            ->expected(6)
            ->check(topomap::tools::finite_in(-1e7, 1e7, "m"));
        sub.add_option("--points", opt->points,

@@ -5,8 +5,13 @@ set(TOPOMAP_SIMULATED_SCAN_TESTS test_icp_odometry)
 foreach(source ${TOPOMAP_MAPPING_TESTS})
   get_filename_component(name ${source} NAME_WE)
   if(name IN_LIST TOPOMAP_SIMULATED_SCAN_TESTS)
-    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_simulate)
+    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support topomap_simulate)
   else()
-    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping)
+    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support)
   endif()
 endforeach()
+
+# mapping/'s groups include only the groups below them (docs/architecture.md); a CMake script, no build.
+add_test(NAME mapping_group_includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_group_includes.cmake)

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "mapping/map_geometry.hpp"
-#include "mapping/synthetic_map.hpp"
+#include "mapping/geometry/map_geometry.hpp"
+#include "tests/support/synthetic_map.hpp"
 
 namespace topomap::mapping::testing {
 

@@ -1,11 +1,11 @@
 // Loop closure on its own: candidate selection (gap, radius widened by drift, nearest first, budget),
 // registration recovering a known motion with each back end, and verification accepting a revisit with
 // drifted estimates while refusing a different place. Until now only the end-to-end sequence covered these.
-#include "mapping/loop_closure.hpp"
+#include "mapping/place/loop_closure.hpp"
 
 #include <gtest/gtest.h>
 
-#include "mapping/registration.hpp"
+#include "mapping/odometry/registration.hpp"
 #include "street_scene.hpp"
 
 namespace topomap::mapping {
@@ -65,7 +65,7 @@ TEST_P(RegisterClouds, RecoversAKnownMotion) {
   const std::vector<Eigen::Vector3d> target = seen_from(scene, Eigen::Isometry3d::Identity());
   const std::vector<Eigen::Vector3d> source = seen_from(scene, T_target_source);
   RegistrationOptions options;
-  options.method = GetParam();
+  options.method = GetParam() == "icp" ? RegistrationMethod::icp : RegistrationMethod::gicp;
   options.voxel_size = 0.3;
   const RegistrationResult r = register_clouds(source, target, pose(0.7, -0.2, 3.0), options);
   ASSERT_TRUE(r.converged);

@@ -1,0 +1,260 @@
+#include "mapping/pipeline/keyframe_manager.hpp"
+
+#include <chrono>
+#include <new>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "mapping/geometry/connectivity.hpp"
+#include "mapping/geometry/reproject.hpp"
+#include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/pipeline/polytope_factory.hpp"
+#include "mapping/place/loop_closure.hpp"
+#include "mapping/place/ring_key_index.hpp"
+#include "polytope/observation.hpp"
+#include "posegraph/pose_graph.hpp"
+#include "posegraph/solver.hpp"
+
+namespace topomap::mapping {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Information of [translation; vec(q)] from standard deviations; vec(q) is half the rotation angle.
+posegraph::Matrix6d information(double sigma_translation, double sigma_rotation) {
+  posegraph::Matrix6d omega = posegraph::Matrix6d::Zero();
+  const double sigma_q = 0.5 * sigma_rotation;
+  omega.diagonal() << Eigen::Vector3d::Constant(1.0 / (sigma_translation * sigma_translation)),
+      Eigen::Vector3d::Constant(1.0 / (sigma_q * sigma_q));
+  return omega;
+}
+
+posegraph::RobustLoss loop_loss(const MappingConfig& config) {
+  switch (config.loop_loss) {
+    case LoopLoss::huber:
+      return posegraph::RobustLoss::huber(config.loop_loss_scale);
+    case LoopLoss::cauchy:
+      return posegraph::RobustLoss::cauchy(config.loop_loss_scale);
+    case LoopLoss::none:
+      break;
+  }
+  return posegraph::RobustLoss::none();
+}
+}  // namespace
+
+std::string why_unobserved(const std::vector<Eigen::Vector3d>& scan_local, const MappingConfig& config) {
+  polytope::ObservationRule rule;
+  rule.min_points = static_cast<std::size_t>(std::max(0, config.keyframe_min_points));
+  rule.min_azimuth_coverage = config.keyframe_min_azimuth_coverage;
+  // Points the polytope never sees (vehicle returns nearer than min_point_range) observe nothing either.
+  rule.near_range_m = std::max(rule.near_range_m, config.min_point_range);
+  return polytope::why_unobserved(polytope::observe(scan_local, Eigen::Vector3d::Zero(), rule.near_range_m),
+                                  rule);
+}
+
+KeyframeManager::KeyframeManager(const MappingConfig& config, std::function<void(const std::string&)> log)
+    : config_(config), log_(std::move(log)), graph_(std::make_unique<posegraph::PoseGraph>()) {
+  config_.validate();
+  if (config_.loop_descriptor) places_ = std::make_unique<PlaceDatabase>(scan_context_options(config_));
+}
+
+KeyframeManager::~KeyframeManager() = default;
+
+bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world,
+                                     const Eigen::Vector3d& velocity) const {
+  if (!has_current_polytope_) return true;
+  const MapPolytope& p = map_.polytopes[current_polytope_];
+  // The margin is capped at half the polytope's depth at its own sensor position: a 3 m tall box leaves
+  // 1.5 m above and below the sensor, and a larger margin would make a keyframe at every frame.
+  const Eigen::Vector3d query = map_.keyframes[p.anchor].T_world_keyframe * p.query_local;
+  const double depth = -(p.A_world * query - p.b_world).maxCoeff();
+  const double margin = std::min(config_.exit_margin, 0.5 * depth);
+  // Leave now, or be outside the polytope itself at the next frame at this velocity: the new keyframe
+  // is then still inside the old polytope, so consecutive polytopes overlap.
+  return !p.contains(position_world, -margin) || !p.contains(position_world + velocity);
+}
+
+void KeyframeManager::add_frame(std::size_t frame_index, double time,
+                                const std::vector<Eigen::Vector3d>& scan_local,
+                                const Eigen::Isometry3d& T_odom_lidar) {
+  ++stats_.frames;
+  const Eigen::Isometry3d T_world_lidar = T_world_odom_ * T_odom_lidar;
+  const Eigen::Vector3d position = T_world_lidar.translation();
+  const Eigen::Vector3d velocity =
+      stats_.frames > 1 ? Eigen::Vector3d(position - last_position_) : Eigen::Vector3d::Zero();
+  last_position_ = position;
+  if (needs_keyframe(position, velocity))
+    make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
+}
+
+void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
+                                    const std::vector<Eigen::Vector3d>& scan_local,
+                                    const Eigen::Isometry3d& T_odom_lidar,
+                                    const Eigen::Isometry3d& T_world_lidar) {
+  const std::string unobserved = why_unobserved(scan_local, config_);
+  if (!unobserved.empty()) {
+    ++stats_.keyframes_unobserved;
+    ++stats_.skipped["keyframe scan observed too little"];
+    if (log_ && stats_.keyframes_unobserved <= 5)
+      log_("frame " + std::to_string(frame_index) + ": no keyframe: " + unobserved);
+    return;
+  }
+  Keyframe kf;
+  kf.id = static_cast<KeyframeId>(map_.keyframes.size());
+  kf.frame_index = frame_index;
+  kf.time = time;
+  kf.T_world_keyframe_odometry = T_odom_lidar;
+  kf.T_world_keyframe = T_world_lidar;
+  kf.points_local =
+      voxel_downsample(scan_local, config_.voxel_size, config_.min_point_range, config_.max_point_range);
+  map_.keyframes.push_back(std::move(kf));
+
+  const auto start = Clock::now();
+  MapPolytope polytope;
+  PolytopeFailure failure;
+  bool made = false;
+  try {
+    made = make_polytope(map_, map_.keyframes.back().id, scan_local, config_, polytope, failure);
+  } catch (const std::bad_alloc&) {
+    // One oversized scan costs its keyframe, not the run (the keyframe is dropped below).
+    failure.reason =
+        "out of memory generating the polytope of " + std::to_string(scan_local.size()) + " points";
+  } catch (const std::length_error& e) {
+    failure.reason = std::string("polytope too large to generate: ") + e.what();
+  }
+  stats_.polytope_seconds += seconds_since(start);
+  if (!made) {
+    // Drop the keyframe: the next frame tries again; the odometry chain stays intact.
+    map_.keyframes.pop_back();
+    ++stats_.polytope_failures;
+    ++stats_.skipped["polytope generation failed"];
+    if (log_ && stats_.polytope_failures <= 5)
+      log_("frame " + std::to_string(frame_index) + ": " + failure.reason);
+    return;
+  }
+  const Keyframe& added = map_.keyframes.back();
+  graph_->add_node(added.id, added.T_world_keyframe);
+  if (added.id > 0) {
+    const Keyframe& prev = map_.keyframes[added.id - 1];
+    graph_->add_odometry_edge(
+        prev.id, added.id, prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry,
+        information(config_.odometry_sigma_translation, config_.odometry_sigma_rotation));
+  }
+  current_polytope_ = polytope.id;
+  has_current_polytope_ = true;
+  map_.polytopes.push_back(std::move(polytope));
+  if (places_) {
+    const auto describe_start = Clock::now();
+    places_->add(added.id, added.points_local);
+    stats_.descriptor_seconds += seconds_since(describe_start);
+  }
+  if (config_.loop_closure && close_loops(added.id)) solve_and_deform();
+}
+
+bool KeyframeManager::close_loops(KeyframeId current) {
+  const auto gather_start = Clock::now();
+  const std::vector<LoopCandidate> candidates = gather_loop_candidates(map_, places_.get(), current, config_);
+  stats_.descriptor_seconds += seconds_since(gather_start);
+  for (const LoopCandidate& candidate : candidates) {
+    const KeyframeId old = candidate.keyframe;
+    ++(candidate.seed.from_descriptor ? stats_.candidates_seeded : stats_.candidates_exhaustive);
+    const auto start = Clock::now();
+    LoopCheck check;
+    std::optional<LoopClosure> loop;
+    try {
+      loop = verify_loop(map_, old, current, candidate.seed, config_, &check);
+    } catch (const std::bad_alloc&) {
+      ++stats_.skipped["loop verification out of memory"];  // a candidate lost, the map unchanged
+    }
+    stats_.registration_seconds += seconds_since(start);
+    if (!loop) {
+      ++stats_.loops_rejected;
+      continue;
+    }
+    graph_->add_loop_edge(old, current, loop->T_old_new,
+                          information(config_.loop_sigma_translation, config_.loop_sigma_rotation),
+                          loop_loss(config_));
+    loops_.emplace_back(old, current);
+    ++stats_.loops_accepted;
+    if (candidate.seed.from_descriptor) ++stats_.loops_from_descriptor;
+    if (candidate.seed.from_descriptor && !candidate.by_position) ++stats_.loops_descriptor_only;
+    if (log_) {
+      std::ostringstream msg;
+      msg << "loop: keyframe " << current << " -> " << old << " (frames "
+          << map_.keyframes[current].frame_index << " -> " << map_.keyframes[old].frame_index << "), "
+          << (candidate.seed.from_descriptor
+                  ? "descriptor distance " + std::to_string(candidate.seed.descriptor_distance) +
+                        (candidate.by_position ? "" : " (descriptor only)")
+                  : std::string("by position"))
+          << ", inliers " << check.inlier_ratio << " at RMSE " << check.inlier_rmse << " m";
+      log_(msg.str());
+    }
+    return true;  // one verified loop per keyframe is enough to pull the graph in
+  }
+  return false;
+}
+
+namespace {
+/// The graph with every loop's robust loss widened `factor` times: nearly least squares.
+posegraph::PoseGraph with_widened_losses(const posegraph::PoseGraph& graph, double factor) {
+  posegraph::PoseGraph wide(graph.dimension());
+  for (const auto& node : graph.nodes()) wide.add_node(node.id, node.T_world_node, node.fixed);
+  for (posegraph::Edge edge : graph.edges()) {
+    edge.loss.scale *= factor;
+    wide.add_edge(edge);
+  }
+  return wide;
+}
+}  // namespace
+
+void KeyframeManager::solve_and_deform() {
+  const auto start = Clock::now();
+  posegraph::SolverOptions options;
+  options.max_iterations = config_.solver_max_iterations;
+  options.num_threads = config_.solver_threads;
+  // A robust loss alone would treat the first loop, metres away from the drifted odometry, as an
+  // outlier. So first solve with the losses widened (the loops pull the graph in), then with the
+  // configured ones from there (a loop that disagrees with the others is then down-weighted, and left
+  // out when its chi2 stays above loop_reject_chi2).
+  constexpr double kWidening = 100.0;
+  posegraph::PoseGraph wide = with_widened_losses(*graph_, kWidening);
+  const posegraph::SolveSummary first = posegraph::solve(wide, options);
+  if (first.usable) {
+    for (const auto& node : wide.nodes()) graph_->set_pose(node.id, node.T_world_node);
+  }
+  options.reject_loop_chi2 = config_.loop_reject_chi2;
+  const posegraph::SolveSummary summary = posegraph::solve(*graph_, options);
+  ++stats_.solves;
+  stats_.loops_rejected_by_solve = summary.rejected_edges.size();
+  if (!summary.usable) {
+    ++stats_.skipped["pose-graph solve unusable: " + summary.message];
+    return;
+  }
+  io::Poses poses;
+  for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));
+  const ReprojectStats deform = reproject(map_, poses);
+  stats_.deformation_points_inside += deform.points_inside;
+  for (PolytopeId id : deform.violated) {
+    PolytopeFailure failure;
+    if (regenerate_polytope(map_, id, config_, failure)) {
+      ++stats_.polytopes_repaired;
+    } else {
+      ++stats_.skipped["repair after deformation failed: polytope left with points inside"];
+      if (log_) log_("polytope " + std::to_string(id) + ": repair failed: " + failure.reason);
+    }
+  }
+  const Keyframe& last = map_.keyframes.back();
+  T_world_odom_ = last.T_world_keyframe * last.T_world_keyframe_odometry.inverse();
+  update_connectivity(map_, config_.connectivity_min_depth);
+  stats_.solve_seconds += seconds_since(start);
+}
+
+void KeyframeManager::finish() {
+  update_connectivity(map_, config_.connectivity_min_depth);
+}
+
+}  // namespace topomap::mapping
