@@ -8,6 +8,7 @@ add_library(topomap_polytope STATIC
   convex_hull_compute.cpp
   convex_hull_mesh.cpp
   convexify.cpp
+  convexify_orient.cpp
   corridor.cpp
   corridor_check.cpp
   corridor_grid.cpp

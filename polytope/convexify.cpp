@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "polytope/convexify_orient.hpp"
 #include "polytope/seeded_hull.hpp"
 
 namespace topomap::polytope {
@@ -50,122 +51,20 @@ double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, 
 
 namespace {
 
-/// A facet counts as pushed by an input point when its plane moved by more than this, metres per metre
-/// of its distance from the query (1e-9 m near the query: far above rounding, far below any real gap).
+/// A face counts as pushed by an input point when its plane moved by more than this, metres per metre of
+/// its distance from the query (1e-9 m near the query: far above rounding, far below any real gap).
 constexpr double kMinPush_m = 1e-9;
-/// Facets whose unit normals differ by at most this and whose offsets by at most this per metre lie in one
-/// plane (rounding of coplanar points' triangles is about 1e-15).
-constexpr double kCoplanar = 1e-9;
 
-/// Re-orients the planes of the facets in `chosen` (each is bound by an input point, its normal taken from
-/// box points): per facet a compass search over normals n, its offset min_{w in its cone} n.w over the
-/// cone's input star vertices (each stays outside, as the paper's push keeps them), maximising the volume
-/// the plane keeps of a stand-in for the polytope: every facet's cone from the query cut at its pushed
-/// plane, the facet's own cone uncut. The facet's own normal is the starting point, so the stand-in never
-/// loses volume. Each facet is searched alone (the stand-in keeps the others' paper planes): searching
-/// them against the others' cones uncut tilted planes into each other (KITTI mean 353 m^3 against 383).
-void orient_by_volume(const std::vector<Eigen::Vector3d>& star, const std::vector<PointRef>& star_refs,
-                      const ConvexHull3& hull, const std::vector<int>& cone_start,
-                      const std::vector<int>& cone_members, const std::vector<std::vector<int>>& groups,
-                      Planes& planes) {
-  const auto& triangles = hull.triangles();
-  const std::size_t n_facets = triangles.size();
-  struct Cone {
-    std::array<Eigen::Vector3d, 3> v;  ///< the tetrahedron (query, v0, v1, v2)
-    double volume;                     ///< m^3
-    double reach;                      ///< largest |v_k|: a plane at least this far from the query keeps all
-  };
-  // Each facet's cone from the query cut at its pushed plane, farthest reaching first: a plane at offset d
-  // (its distance from the query) cuts only cones that reach beyond d.
-  thread_local std::vector<Cone> cones;
-  cones.resize(n_facets);
-  auto make_cone = [&](std::size_t i, double scale) {
-    Cone c;
-    for (int k = 0; k < 3; ++k) c.v[k] = scale * star[triangles[i][k]];
-    c.volume = std::abs(c.v[0].dot(c.v[1].cross(c.v[2]))) / 6.0;
-    c.reach = std::max({c.v[0].norm(), c.v[1].norm(), c.v[2].norm()});
-    return c;
-  };
-  for (std::size_t i = 0; i < n_facets; ++i) cones[i] = make_cone(i, planes[i].offset / hull.offsets()[i]);
-  std::sort(cones.begin(), cones.end(), [](const Cone& x, const Cone& y) { return x.reach > y.reach; });
-  // Volume a plane takes off a cone.
-  auto cut = [](const Cone& c, const Eigen::Vector3d& n, double offset) {
-    if (n.dot(c.v[0]) <= offset && n.dot(c.v[1]) <= offset && n.dot(c.v[2]) <= offset) return 0.0;
-    return c.volume - clipped_tetra_volume(c.v[0], c.v[1], c.v[2], n, offset);
-  };
-  for (const std::vector<int>& group : groups) {
-    auto offset_of = [&](const Eigen::Vector3d& n, int& binding) {
-      double offset = std::numeric_limits<double>::infinity();
-      for (int facet : group) {
-        for (int m = cone_start[facet]; m < cone_start[facet + 1]; ++m) {
-          const double depth = n.dot(star[cone_members[m]]);
-          if (depth < offset) offset = depth, binding = cone_members[m];
-        }
-      }
-      return offset;
-    };
-    // The group's own cones count uncut (their cut is what is being chosen), the others at their planes.
-    std::vector<Cone> own, own_cut;
-    for (int facet : group) {
-      own.push_back(make_cone(static_cast<std::size_t>(facet), 1.0));
-      own_cut.push_back(
-          make_cone(static_cast<std::size_t>(facet), planes[facet].offset / hull.offsets()[facet]));
-    }
-    auto kept = [&](const Eigen::Vector3d& n, double offset) {
-      double loss = 0.0;
-      for (const Cone& c : cones) {
-        if (c.reach <= offset) break;
-        loss += cut(c, n, offset);
-      }
-      // own_cut is among `cones`: count the uncut cones instead.
-      double volume = -loss;
-      for (std::size_t g = 0; g < own.size(); ++g)
-        volume += own[g].volume - cut(own[g], n, offset) - (own_cut[g].volume - cut(own_cut[g], n, offset));
-      return volume;
-    };
-    const int facet = group.front();
-    Eigen::Vector3d best_n = planes[facet].n;
-    int own_binding = -1, best_binding = -1;  // best_binding: of the best tilted plane, if any
-    double best_offset = offset_of(best_n, own_binding);
-    double best = kept(best_n, best_offset);
-    const double min_offset = 0.25 * best_offset;  // a tilt may not bring the plane much nearer the query
-    // Compass search on the sphere of normals: steps of 0.4 (22 degrees) down to 0.025 (1.4 degrees), four
-    // directions each, turned by 45 degrees from one step size to the next. Four directions instead of eight
-    // gave the same volume on the KITTI scans (384 against 383 m^3) at half the cost.
-    // The search directions come from one sideways axis fixed per facet and projected on the current
-    // normal: Eigen's unitOrthogonal() switches axes where two components of its argument are equal, so
-    // a rounding-level change of the normal (a cloud moved 1e6 m away) could turn the whole search.
-    const Eigen::Vector3d sideways = planes[facet].n.unitOrthogonal();
-    int level = 0;
-    for (double step = 0.4; step > 0.02; step *= 0.5, ++level) {
-      for (bool moved = true; moved;) {
-        moved = false;
-        const Eigen::Vector3d e1 = (sideways - sideways.dot(best_n) * best_n).normalized();
-        const Eigen::Vector3d e2 = best_n.cross(e1);
-        const Eigen::Vector3d centre = best_n;
-        for (int k = 0; k < 4; ++k) {
-          const double angle = (k + 0.5 * (level % 2)) * M_PI / 2.0;
-          const Eigen::Vector3d n =
-              (centre + step * (std::cos(angle) * e1 + std::sin(angle) * e2)).normalized();
-          int binding = -1;
-          const double offset = offset_of(n, binding);
-          if (!(offset > min_offset)) continue;
-          const double volume = kept(n, offset);
-          if (volume > best + 1e-9 * std::abs(best) + 1e-12)  // strictly more (m^3): the search ends
-            best = volume, best_n = n, best_offset = offset, best_binding = binding, moved = true;
-        }
-      }
-    }
-    if (best_binding < 0) continue;  // the group's own plane was best
-    for (int member : group) {
-      Plane& p = planes[member];
-      p.n = best_n;
-      p.offset = best_offset;
-      p.source.kind = PlaneSource::Kind::fixed;
-      p.source.fixed_normal = best_n;
-      p.source.offset_ref = star_refs[best_binding];
-    }
+/// Whether x (norm x_norm) is in facet g's closed cone from the query: on the inner side of each of its
+/// three side planes, or within 1e-9 of it relative to the lengths involved (rounding of the cross products).
+bool in_cone(const ConvexHull3& hull, const std::vector<double>& star_norm, int g, const Eigen::Vector3d& x,
+             double x_norm) {
+  const auto& t = hull.triangles()[g];
+  for (int k = 0; k < 3; ++k) {
+    const double scale = star_norm[t[k]] * star_norm[t[(k + 1) % 3]] * x_norm;
+    if (hull.edge_normals()[g][k].dot(x) < -1e-9 * scale) return false;
   }
+  return true;
 }
 
 }  // namespace
@@ -192,10 +91,7 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
   for (std::size_t v = 0; v < star_local.size(); ++v) star_norm[v] = star_local[v].norm();
   std::vector<char> on_hull(star_local.size(), 0);
   for (int v : hull.vertices()) on_hull[v] = 1;
-  thread_local std::vector<std::pair<int, int>> in_cone;  // (facet, input star vertex in its cone)
-  in_cone.clear();
   auto push = [&](int facet, std::size_t v) {
-    if (star_refs[v].kind == PointRef::Kind::input) in_cone.emplace_back(facet, static_cast<int>(v));
     const double depth = planes[facet].n.dot(star_local[v]);
     if (depth < planes[facet].offset) {
       planes[facet].offset = depth;
@@ -209,64 +105,62 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
     facet = hull.locate(x, facet);  // the facet whose cone (apex: the query) holds x
     push(facet, v);
     // A vertex on a cone boundary belongs to the neighbouring cone as well.
-    const double x_norm = x.norm();
-    for (int g : hull.neighbors()[facet]) {
-      const auto& t = triangles[g];
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) {
-        const double scale = star_norm[t[k]] * star_norm[t[(k + 1) % 3]] * x_norm;
-        inside = hull.edge_normals()[g][k].dot(x) >= -1e-9 * scale;
-      }
-      if (inside) push(g, v);
-    }
+    for (int g : hull.neighbors()[facet])
+      if (in_cone(hull, star_norm, g, x, star_norm[v])) push(g, v);
   }
-  // A facet with a box point among its vertices whose plane an input point binds: the orientation came from
-  // virtual points, the constraint from a measured one (KITTI: the box floor's facets pushed up to points
-  // 0.5 m below the sensor, a horizontal plane where a tilted one keeps far more).
+  // A face of H with a box point among its vertices whose plane an input point binds: the orientation came
+  // from virtual points, the constraint from a measured one (KITTI: the box floor pushed up to points 0.5 m
+  // below the sensor, a horizontal plane where a tilted one keeps far more). Faces, not facets: the box's
+  // faces are sampled on a grid, so their facets are coplanar and triangulated one way or another by
+  // rounding, and the choice of plane must not depend on that (a cloud moved 1e6 m away).
+  thread_local detail::HullFaces faces;
+  detail::coplanar_faces(hull, faces);
+  thread_local detail::OrientInput in;
+  in.star = &star_local, in.hull = &hull, in.faces = &faces;
+  in.face_offset.assign(static_cast<std::size_t>(faces.count()), std::numeric_limits<double>::infinity());
   std::vector<int> chosen;
-  for (std::size_t i = 0; i < n_facets; ++i) {
-    const auto& refs = planes[i].source.normal_refs;
-    const bool virtual_normal = refs[0].kind == PointRef::Kind::box || refs[1].kind == PointRef::Kind::box ||
-                                refs[2].kind == PointRef::Kind::box;
+  for (int f = 0; f < faces.count(); ++f) {
+    bool virtual_normal = false;
+    const PointRef* binding = nullptr;
+    for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+      const Plane& p = planes[faces.facets[k]];
+      for (const PointRef& r : p.source.normal_refs)
+        virtual_normal = virtual_normal || r.kind == PointRef::Kind::box;
+      if (p.offset < in.face_offset[f]) in.face_offset[f] = p.offset, binding = &p.source.offset_ref;
+    }
     // Pushed by more than rounding: a duplicate of a hull vertex "pushes" its facets by 1e-16 m, and
-    // re-orienting on that would make the result depend on rounding (a cloud moved 1e6 m away).
-    const double push_m = hull.offsets()[i] - planes[i].offset;
-    if (virtual_normal && planes[i].source.offset_ref.kind == PointRef::Kind::input &&
-        push_m > kMinPush_m * (1.0 + hull.offsets()[i]))
-      chosen.push_back(static_cast<int>(i));
+    // re-orienting on that would make the result depend on rounding.
+    const double d = hull.offsets()[faces.facets[faces.start[f]]];
+    if (virtual_normal && binding->kind == PointRef::Kind::input &&
+        d - in.face_offset[f] > kMinPush_m * (1.0 + d))
+      chosen.push_back(f);
   }
   if (chosen.empty()) return planes;
-  // Each chosen facet with every facet in its plane (the box's faces are sampled on a grid, so their
-  // facets are coplanar and triangulated one way or another by rounding): the group is searched as one,
-  // over the union of its cones, so that the result does not depend on that triangulation.
-  std::vector<std::vector<int>> groups;
-  std::vector<char> grouped(n_facets, 0);
-  for (int i : chosen) {
-    if (grouped[i]) continue;
-    const double tolerance_m = kCoplanar * (1.0 + hull.offsets()[i]);
-    std::vector<int> group;
-    for (std::size_t j = 0; j < n_facets; ++j) {
-      if (!grouped[j] && (hull.normals()[j] - hull.normals()[i]).norm() <= kCoplanar &&
-          std::abs(hull.offsets()[j] - hull.offsets()[i]) <= tolerance_m) {
-        grouped[j] = 1;
-        group.push_back(static_cast<int>(j));
+  // Per chosen face, the input star vertices in its cone: the union of its facets' cones, closed (a vertex
+  // within rounding of a cone's side counts), each facet's cone tested directly. Not the facets the push
+  // above located them in: a vertex on the face's rim lies on the side of several cones, and which of them
+  // the walk and the neighbour test find depends on how the rim is triangulated (and qhull, when it takes
+  // over, triangulates it quite differently). A vertex counted in too many cones only constrains the plane
+  // more; each one in the face's cone must stay outside, as the paper's push keeps it.
+  in.cone_start.assign(1, 0);
+  in.cone_members.clear();
+  for (std::size_t c = 0; c < chosen.size(); ++c) {
+    const int f = chosen[c];
+    const Eigen::Vector3d& n = hull.normals()[faces.facets[faces.start[f]]];
+    for (std::size_t v = 0; v < star_local.size(); ++v) {
+      const Eigen::Vector3d& x = star_local[v];
+      if (star_refs[v].kind != PointRef::Kind::input || !(n.dot(x) > 0.0)) continue;
+      for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+        const int g = faces.facets[k];
+        if (in_cone(hull, star_norm, g, x, star_norm[v])) {
+          in.cone_members.push_back(static_cast<int>(v));
+          break;
+        }
       }
     }
-    groups.push_back(std::move(group));
+    in.cone_start.push_back(static_cast<int>(in.cone_members.size()));
   }
-  for (const auto& group : groups)  // the facets' own input vertices stay outside the re-oriented plane too
-    for (int i : group)
-      for (int k = 0; k < 3; ++k)
-        if (star_refs[triangles[i][k]].kind == PointRef::Kind::input)
-          in_cone.emplace_back(i, triangles[i][k]);
-  std::sort(in_cone.begin(), in_cone.end());
-  std::vector<int> cone_start(n_facets + 1, 0), cone_members(in_cone.size());
-  for (std::size_t m = 0; m < in_cone.size(); ++m) {
-    ++cone_start[in_cone[m].first + 1];
-    cone_members[m] = in_cone[m].second;
-  }
-  for (std::size_t i = 0; i < n_facets; ++i) cone_start[i + 1] += cone_start[i];
-  orient_by_volume(star_local, star_refs, hull, cone_start, cone_members, groups, planes);
+  detail::orient_faces(in, star_refs, chosen, planes);
   return planes;
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <random>
 #include <vector>
 
@@ -112,6 +113,72 @@ TEST(Convexify, APointNearTheFloorDoesNotLowerTheWholeCeilingOfTheFloor) {
   EXPECT_TRUE(poly.contains(Eigen::Vector3d(6.0, 2.0, -1.2))) << "volume " << poly.volume();
   // With the horizontal plane (main before issue 16): 405.9 m^3; with the tilted one 449.7 m^3.
   EXPECT_GT(poly.volume(), 430.0);
+}
+
+/// The star vertices of `poly` (query frame) from their references.
+std::vector<Eigen::Vector3d> star_of(const Polytope& poly, const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector3d> star;
+  for (const PointRef& r : poly.star_vertices)
+    star.push_back((r.kind == PointRef::Kind::input ? points[r.index] : poly.box_points[r.index]) -
+                   poly.query);
+  return star;
+}
+
+/// Each facet's triangle as its three star vertices (in the original order), sorted.
+std::vector<std::array<int, 3>> triangles_of(const ConvexHull3& hull, const std::vector<int>& original) {
+  std::vector<std::array<int, 3>> out;
+  for (const auto& t : hull.triangles()) {
+    std::array<int, 3> u{original[t[0]], original[t[1]], original[t[2]]};
+    std::sort(u.begin(), u.end());
+    out.push_back(u);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The distinct re-oriented planes (PlaneSource::Kind::fixed) as (normal, offset), sorted.
+std::vector<std::array<double, 4>> reoriented(const Planes& planes) {
+  std::vector<std::array<double, 4>> out;
+  for (const Plane& p : planes)
+    if (p.source.kind == PlaneSource::Kind::fixed) out.push_back({p.n.x(), p.n.y(), p.n.z(), p.offset});
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+TEST(Convexify, ReorientedPlanesDoNotDependOnHowTheHullTriangulatesAFace) {
+  // The box faces are sampled on a grid and the walls' bottom rows lie on the box floor, so the hull's faces
+  // there are many coplanar points, which the hull triangulates one way or another by rounding (a cloud far
+  // from the origin, GenerateStress): the planes chosen for a face must be the same either way. Each star
+  // vertex is moved by up to 6e-11 m per coordinate, the rounding of coordinates near 1e6 m.
+  Options options;
+  options.box.min.z() = -1.5, options.box.max.z() = 1.5;
+  options.box_face_samples = 3;
+  const std::vector<Eigen::Vector3d> points = walls_and_cluster();
+  const Polytope poly = generate(points, Eigen::Vector3d::Zero(), options);
+  const std::vector<Eigen::Vector3d> star = star_of(poly, points);
+  std::vector<int> identity(star.size());
+  for (std::size_t v = 0; v < star.size(); ++v) identity[v] = static_cast<int>(v);
+  ConvexHull3 hull;
+  const auto reference_planes = reoriented(convexify(star, poly.star_vertices, 1e-9, hull));
+  const auto reference_triangles = triangles_of(hull, identity);
+  ASSERT_FALSE(reference_planes.empty()) << "no face was re-oriented";
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-6e-11, 6e-11);
+  int retriangulated = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<Eigen::Vector3d> perturbed;
+    for (const Eigen::Vector3d& v : star) perturbed.push_back(v + testing::random_vector(jitter, rng));
+    const auto planes = reoriented(convexify(perturbed, poly.star_vertices, 1e-9, hull));
+    retriangulated += triangles_of(hull, identity) != reference_triangles ? 1 : 0;
+    ASSERT_EQ(planes.size(), reference_planes.size()) << "trial " << trial;
+    // The same planes up to the rounding (a different search path would differ by its steps, 0.025 or more).
+    for (std::size_t i = 0; i < planes.size(); ++i)
+      for (int k = 0; k < 4; ++k)
+        EXPECT_NEAR(planes[i][k], reference_planes[i][k], 1e-7) << "trial " << trial;
+  }
+  // The perturbations did triangulate the faces differently (else this test would show nothing).
+  EXPECT_GT(retriangulated, 5);
 }
 
 TEST(Convexify, KittiBoxABottomPlanesFollowTheMeasuredPoints) {
