@@ -124,19 +124,24 @@ int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local,
     const Eigen::Vector3d& p = points_local[j];
     const auto [distance, nearest] = outermost(planes, p);
     if (distance >= -tolerance) continue;  // already cut off by an added plane
-    Plane plane;
-    const Plane& near = planes[nearest];
+    Plane& near = planes[nearest];
     const double shifted = near.n.dot(p);
     if (shifted >= margin + tolerance && near.source.kind != PlaneSource::Kind::ray) {
-      plane.n = near.n;
-      plane.offset = shifted;
-      plane.source = near.source;
-      if (near.source.kind == PlaneSource::Kind::box) plane.source.kind = PlaneSource::Kind::axis;
-    } else {
-      plane.n = p.normalized();
-      plane.offset = p.norm();
-      plane.source.kind = PlaneSource::Kind::ray;
+      // The nearest plane is moved onto the point, not copied: the tighter copy makes the original
+      // redundant anyway, and a copy within about the tolerance of it (a point 1.01e-9 m inside) was
+      // dropped by the redundancy removal as a face of fewer than three distinct vertices, so the point
+      // came back on every pass until verify-and-repair gave up (GenerateStress, seed 16085 moved 1e6 m).
+      near.offset = shifted;
+      if (near.source.kind == PlaneSource::Kind::box) near.source.kind = PlaneSource::Kind::axis;
+      near.source.offset_ref = refs[j];
+      near.source.offset_at_margin = false;
+      ++added;
+      continue;
     }
+    Plane plane;
+    plane.n = p.normalized();
+    plane.offset = p.norm();
+    plane.source.kind = PlaneSource::Kind::ray;
     plane.source.offset_ref = refs[j];
     plane.source.offset_at_margin = false;
     planes.push_back(plane);

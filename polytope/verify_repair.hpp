@@ -22,9 +22,10 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
                     double bounding_radius = std::numeric_limits<double>::infinity(),
                     std::size_t max_violators = std::numeric_limits<std::size_t>::max());
 
-/// Adds, for each violator not yet cut off, a plane through it: the nearest plane shifted onto the point
-/// when that keeps the query at least `margin` inside, else the plane normal to the ray from the query.
-/// Shallowest violators first, so that one new plane cuts off several. Returns the number of planes added.
+/// Puts, for each violator not yet cut off, a plane through it: moves the nearest plane onto the point
+/// (parallel, towards the query) when that keeps the query at least `margin` inside, else adds the plane
+/// normal to the ray from the query. Shallowest violators first, so that one plane cuts off several.
+/// Returns the number of planes moved or added.
 int repair(Planes& planes, const std::vector<Eigen::Vector3d>& points_local,
            const std::vector<PointRef>& refs, const std::vector<int>& violators, double margin,
            double tolerance);
