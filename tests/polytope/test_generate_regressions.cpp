@@ -1,6 +1,7 @@
 // The failure modes listed in ../shared/bench/polytope/README.md, bad input, and the benchmark scenes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -75,8 +76,18 @@ TEST(Regressions, ObstacleWithExactZeroCoordinatesIsRespected) {
     }
   const Polytope poly = generate(pts, Eigen::Vector3d::Zero());
   EXPECT_EQ(strictly_inside(poly, pts), 0u);
-  EXPECT_LE(poly.volume(), 8.0 * 0.5 * 0.5 * 0.5 + 1e-9);  // inside the octahedron's bounding cube
-  EXPECT_GE(poly.volume(), 4.0 / 3.0 * 0.125 - 1e-9);      // at least the octahedron itself
+  // Each point bounds the polytope along its axis: the ray from the query through it leaves the polytope
+  // no farther than the point. (The star hull here is the box, pushed in to the six points; before issue 16
+  // that gave the cube through them, volume 1. The convexification now tilts those planes, which box points
+  // oriented, through the points: the polytope reaches between the axes, every point still on its boundary.)
+  for (const Eigen::Vector3d& p : pts) {
+    const Eigen::Vector3d d = p.normalized();
+    double exit = std::numeric_limits<double>::infinity();  // metres from the query along d
+    for (Eigen::Index i = 0; i < poly.b.size(); ++i)
+      if (poly.A.row(i).dot(d) > 0.0) exit = std::min(exit, poly.b[i] / poly.A.row(i).dot(d));
+    EXPECT_LE(exit, 0.5 + 1e-9) << "point " << p.transpose();
+  }
+  EXPECT_GE(poly.volume(), 4.0 / 3.0 * 0.125 - 1e-9);  // at least the octahedron itself
 }
 
 TEST(Regressions, EmptyHalfSpaceThatIsNotAxisAlignedIsNotASliver) {
