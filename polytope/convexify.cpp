@@ -136,27 +136,39 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
       chosen.push_back(f);
   }
   if (chosen.empty()) return planes;
-  // Per chosen face, the input star vertices in its cone: the union of its facets' cones, closed (a vertex
-  // within rounding of a cone's side counts), each facet's cone tested directly. Not the facets the push
-  // above located them in: a vertex on the face's rim lies on the side of several cones, and which of them
-  // the walk and the neighbour test find depends on how the rim is triangulated (and qhull, when it takes
-  // over, triangulates it quite differently). A vertex counted in too many cones only constrains the plane
-  // more; each one in the face's cone must stay outside, as the paper's push keeps it.
+  // Per chosen face, the input star vertices in its cone, closed (a vertex within rounding of its side
+  // counts). Not from the facets the push above located them in: a vertex on the face's rim lies on the side
+  // of several cones, and which of them the walk and the neighbour test find depends on how the rim is
+  // triangulated (and qhull, when it takes over, triangulates it quite differently). The face is a convex
+  // polygon, so its cone is the intersection of the half-spaces of its rim edges' side planes (through the
+  // query), whatever the triangulation inside: each vertex is tested against those. A vertex counted in too
+  // many cones only constrains the plane more; each one in the face's cone must stay outside.
   in.cone_start.assign(1, 0);
   in.cone_members.clear();
-  for (std::size_t c = 0; c < chosen.size(); ++c) {
-    const int f = chosen[c];
+  struct RimEdge {
+    Eigen::Vector3d normal;  ///< a x b for the rim edge (a, b): into the face's cone, not unit
+    double scale;            ///< |a| |b|, metres^2
+  };
+  std::vector<RimEdge> rim;
+  for (int f : chosen) {
+    rim.clear();
+    for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+      const int g = faces.facets[k];
+      for (int e = 0; e < 3; ++e) {
+        const int across = hull.neighbors()[g][e];
+        if (across >= 0 && faces.face_of[across] == f) continue;
+        const double scale = star_norm[triangles[g][e]] * star_norm[triangles[g][(e + 1) % 3]];
+        rim.push_back({hull.edge_normals()[g][e], scale});
+      }
+    }
     const Eigen::Vector3d& n = hull.normals()[faces.facets[faces.start[f]]];
     for (std::size_t v = 0; v < star_local.size(); ++v) {
       const Eigen::Vector3d& x = star_local[v];
       if (star_refs[v].kind != PointRef::Kind::input || !(n.dot(x) > 0.0)) continue;
-      for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
-        const int g = faces.facets[k];
-        if (in_cone(hull, star_norm, g, x, star_norm[v])) {
-          in.cone_members.push_back(static_cast<int>(v));
-          break;
-        }
-      }
+      bool inside = true;
+      for (std::size_t r = 0; r < rim.size() && inside; ++r)
+        inside = rim[r].normal.dot(x) >= -1e-9 * rim[r].scale * star_norm[v];
+      if (inside) in.cone_members.push_back(static_cast<int>(v));
     }
     in.cone_start.push_back(static_cast<int>(in.cone_members.size()));
   }
