@@ -19,3 +19,4 @@ topomap_add_test(test_corridor_seeding SOURCES test_corridor_seeding.cpp LIBS to
 # The plane reduction on hand-made scenes, and on the benchmark maps (skipped when ../shared is absent).
 topomap_add_test(test_corridor_reduce SOURCES test_corridor_reduce.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)
+topomap_add_test(test_convexify SOURCES test_convexify.cpp LIBS topomap_polytope topomap_io)
