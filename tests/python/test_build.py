@@ -16,7 +16,7 @@ import topomap
 # Keys of metrics.json that are wall-clock times or the process's peak memory: they differ between any two
 # runs.
 TIMING_KEYS = {"seconds", "frames_per_second", "polytope_seconds", "solve_seconds", "registration_seconds",
-               "peak_rss_mb"}
+               "peak_rss_mb", "cpu_seconds", "frames_per_cpu_second"}
 FRAMES = 60
 
 
