@@ -33,3 +33,5 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(topomap_mapping_pipeline PRIVATE OpenMP::OpenMP_CXX)
   target_compile_definitions(topomap_mapping_pipeline PRIVATE TOPOMAP_HAVE_OPENMP=1)
 endif()
+# The installed topomapConfig.cmake finds OpenMP for its users exactly when this build linked it.
+set(TOPOMAP_USES_OPENMP "${OpenMP_CXX_FOUND}" CACHE INTERNAL "topomap_mapping_pipeline links OpenMP::OpenMP_CXX")
