@@ -7,7 +7,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   clang-14 libclang-rt-14-dev clang-format
-  libeigen3-dev libceres-dev libpcl-dev libcgal-dev libqhull-dev libtbb-dev
+  libeigen3-dev libceres-dev libpcl-dev libcgal-dev libqhull-dev libtbb-dev libomp-dev
   nlohmann-json3-dev libcli11-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin libpng-dev libboost-dev
