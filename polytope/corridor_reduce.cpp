@@ -100,8 +100,6 @@ void load(const Polytope& p, const Box& box, Work& w) {
     w.d.push_back(f % 2 ? box.max[axis] : -box.min[axis]);
     w.source.push_back(s);
   }
-  for (std::size_t k = 0; k < w.n.size(); ++k)
-    if (w.source[k].kind == PlaneSource::Kind::box) w.pinned |= Mask{1} << k;
 }
 
 /// The polytope of the active planes (A, b, sources, vertices, faces, volume), built about p.query.
@@ -154,7 +152,9 @@ bool reduce_planes(Polytope& p, const std::vector<Eigen::Vector3d>& points, cons
   w.pinned = 0;
   load(p, box, w);
   const int m = static_cast<int>(w.n.size());
-  if (m > kMaxPlanes) return false;
+  if (m > kMaxPlanes) return false;  // one bit per plane: more planes are left as they are
+  for (int k = 0; k < m; ++k)
+    if (w.source[static_cast<std::size_t>(k)].kind == PlaneSource::Kind::box) w.pinned |= Mask{1} << k;
   w.active = m == kMaxPlanes ? ~Mask{0} : (Mask{1} << m) - 1;
   const std::size_t n_points = points.size();
   w.x.resize(n_points), w.y.resize(n_points), w.z.resize(n_points);
