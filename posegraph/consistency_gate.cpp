@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "posegraph/chi2_statistics.hpp"
 #include "posegraph/loop_cycles.hpp"
 #include "posegraph/max_consistent_set.hpp"
 #include "posegraph/odometry_chain.hpp"
@@ -13,10 +14,11 @@ namespace topomap::posegraph {
 
 namespace {
 
-/// Medians of chi-squared variables with 1, 3 and 6 degrees of freedom.
-constexpr double kChi2Median1 = 0.4549;
-constexpr double kChi2Median3 = 2.366;
-constexpr double kChi2Median6 = 5.348;
+using detail::kChi2Median1;
+using detail::kChi2Median3;
+using detail::kChi2Median6;
+using detail::median;
+
 /// The range of the fitted variance factors: below it an exactly consistent graph would call rounding
 /// noise inconsistent; above it the information would be a billion times too confident in sigma.
 constexpr double kMinScale = 1e-12;
@@ -25,13 +27,6 @@ constexpr double kMaxScale = 1e6;
 constexpr int kBisectionSteps = 40;
 /// Pair cycles the translation factor is fitted on at most (evenly spaced among the candidates).
 constexpr std::size_t kFitPairs = 2000;
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 }  // namespace
 

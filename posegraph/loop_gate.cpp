@@ -2,27 +2,22 @@
 
 #include <algorithm>
 
+#include "posegraph/chi2_statistics.hpp"
 #include "posegraph/edge_error.hpp"
 
 namespace topomap::posegraph {
 
 namespace {
 
-/// Medians of chi-squared variables with 3 and 6 degrees of freedom (the SE(2) and SE(3) edge errors).
-constexpr double kChi2Median3 = 2.366;
-constexpr double kChi2Median6 = 5.348;
+using detail::kChi2Median3;
+using detail::kChi2Median6;
+using detail::median;
+
 /// The residual level's floor, chi2 units: below it an exactly consistent graph would reject its loops
 /// for rounding noise.
 constexpr double kMinResidualLevel = 1e-9;
 /// Fewer odometry edges than this give no median worth the name; every edge in use is taken instead.
 constexpr std::size_t kMinOdometryEdges = 5;
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 }  // namespace
 
