@@ -83,23 +83,32 @@ def main():
             if args.graph and graph != args.graph:
                 continue
             path = os.path.join(data, graph + ".g2o")
-            if graph not in clean:
-                clean[graph] = os.path.join(tmp, graph + "-clean.g2o")
-                pgo(binary, path, "--out", clean[graph])
+            clean_solution(binary, path, graph, tmp, clean)
             extra = ["--false-loops", str(fraction), "--false-loop-kind", kind, "--seed", args.seed] if fraction > 0 else []
             runs = [pgo(binary, path, "--loss", loss, "--loss-scale", str(scale), "--reject-chi2", str(reject),
                         "--reject-calibrated", str(calibrated), "--iterations", str(iterations),
                         "--compare", clean[graph], *extra) for _ in range(args.runs)]
             r = runs[0]
             seconds = statistics.median(run["seconds"] for run in runs)
-            d, a = r["distance"], r["distance_aligned"]
             print(f"| {graph} | {r['false_loops_added']} ({kind if fraction > 0 else '-'}) | {loss} ({scale:g}) | "
                   f"{reject:g} | {calibrated:g} | {r['rejected_loops']} ({r['rejected_false_loops']}) | "
                   f"{'yes' if r['converged'] else 'no'} | {r['iterations']} | {seconds:.1f} | "
-                  f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
-                  f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
-                  f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |",
-                  flush=True)
+                  f"{error_columns(r)}", flush=True)
+
+
+def error_columns(r):
+    """The last five columns of both tables: chi2 of the true edges, then the distance to the clean solution."""
+    d, a = r["distance"], r["distance_aligned"]
+    return (f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
+            f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
+            f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |")
+
+
+def clean_solution(binary, path, graph, tmp, clean):
+    """The graph solved without false loops, once per graph: the reference every row is compared with."""
+    if graph not in clean:
+        clean[graph] = os.path.join(tmp, graph + "-clean.g2o")
+        pgo(binary, path, "--out", clean[graph])
 
 
 def consistency_rows(binary, data, args):
@@ -113,19 +122,13 @@ def consistency_rows(binary, data, args):
             if args.graph and graph != args.graph:
                 continue
             path = os.path.join(data, graph + ".g2o")
-            if graph not in clean:
-                clean[graph] = os.path.join(tmp, graph + "-clean.g2o")
-                pgo(binary, path, "--out", clean[graph])
+            clean_solution(binary, path, graph, tmp, clean)
             extra = ["--false-loops", "0.1", "--false-loop-kind", kind, "--seed", args.seed] if kind != "-" else []
             r = pgo(binary, path, *CONSISTENCY, "--compare", clean[graph], *extra)
-            d, a = r["distance"], r["distance_aligned"]
             print(f"| {graph} | {r['false_loops_added']} ({kind}) | {r['rejected_loops']} ({r['rejected_false_loops']}) | "
                   f"{r['rejected_inconsistent']} ({r['rejected_inconsistent_false']}) | {r['consistency_pairs_tested']} | "
                   f"{r['total_seconds']:.1f} | {'yes' if r['converged'] else 'no'} | "
-                  f"{r['compare_chi2_at_result']:.6g} ({r['compare_chi2']:.6g}) | "
-                  f"{d['rms_translation_m']:.3g} / {d['max_translation_m']:.3g} | "
-                  f"{a['rms_translation_m']:.3g} / {a['max_translation_m']:.3g} | {d['max_rotation_rad']:.3g} |",
-                  flush=True)
+                  f"{error_columns(r)}", flush=True)
 
 
 if __name__ == "__main__":
