@@ -10,11 +10,13 @@ add_library(topomap_polytope STATIC
   convex_hull_compute.cpp
   convex_hull_mesh.cpp
   convexify.cpp
+  convexify_orient.cpp
   corridor.cpp
   corridor_check.cpp
   corridor_grid.cpp
   corridor_path.cpp
   corridor_piece.cpp
+  corridor_reduce.cpp
   deepest_point.cpp
   enlarge.cpp
   observation.cpp

@@ -1,10 +1,73 @@
 #include "polytope/convexify.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "polytope/convexify_orient.hpp"
 #include "polytope/seeded_hull.hpp"
 
 namespace topomap::polytope {
+
+double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                            const Eigen::Vector3d& n, double offset) {
+  auto tetra = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                  const Eigen::Vector3d& s) { return std::abs((q - p).dot((r - p).cross(s - p))) / 6.0; };
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  const double whole = std::abs(a.dot(b.cross(c))) / 6.0;
+  const Eigen::Vector3d* v[3] = {&a, &b, &c};
+  double d[3];  // signed distances beyond the plane; the apex is at -offset
+  int beyond[3], inside[3], n_beyond = 0, n_inside = 0;
+  for (int k = 0; k < 3; ++k) {
+    d[k] = n.dot(*v[k]) - offset;
+    if (d[k] > 0.0)
+      beyond[n_beyond++] = k;
+    else
+      inside[n_inside++] = k;
+  }
+  // Where the plane crosses the edge from p (distance dp <= 0) to q (distance dq > 0).
+  auto cross = [](const Eigen::Vector3d& p, double dp, const Eigen::Vector3d& q,
+                  double dq) -> Eigen::Vector3d { return p + (-dp / (dq - dp)) * (q - p); };
+  if (n_beyond == 0) return whole;
+  if (n_beyond == 3) {  // the corner at the apex is kept
+    double kept = whole;
+    for (int k = 0; k < 3; ++k) kept *= offset / (d[k] + offset);
+    return kept;
+  }
+  if (n_beyond == 1) {  // the corner at the vertex beyond is cut off
+    const int x = beyond[0];
+    double cut = whole * d[x] / (d[x] + offset);
+    for (int k = 0; k < 2; ++k) cut *= d[x] / (d[x] - d[inside[k]]);
+    return std::max(0.0, whole - cut);
+  }
+  // Two beyond (x, y), the apex and z kept: a prism with triangles (o, o->x, o->y) and (z, z->x, z->y).
+  const int x = beyond[0], y = beyond[1], z = inside[0];
+  const Eigen::Vector3d ox = cross(o, -offset, *v[x], d[x]), oy = cross(o, -offset, *v[y], d[y]);
+  const Eigen::Vector3d zx = cross(*v[z], d[z], *v[x], d[x]), zy = cross(*v[z], d[z], *v[y], d[y]);
+  return tetra(o, ox, oy, *v[z]) + tetra(ox, oy, *v[z], zy) + tetra(ox, *v[z], zx, zy);
+}
+
+namespace {
+
+/// A face counts as pushed by an input point when its plane moved by more than this, metres per metre of
+/// its distance from the query (1e-9 m near the query: far above rounding, far below any real gap).
+constexpr double kMinPush_m = 1e-9;
+
+/// Whether x (norm x_norm) is in facet g's closed cone from the query: on the inner side of each of its
+/// three side planes, or within 1e-9 of it relative to the lengths involved (rounding of the cross products).
+bool in_cone(const ConvexHull3& hull, const std::vector<double>& star_norm, int g, const Eigen::Vector3d& x,
+             double x_norm) {
+  const auto& t = hull.triangles()[g];
+  for (int k = 0; k < 3; ++k) {
+    const double scale = star_norm[t[k]] * star_norm[t[(k + 1) % 3]] * x_norm;
+    if (hull.edge_normals()[g][k].dot(x) < -1e-9 * scale) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vector<PointRef>& star_refs,
                  double tolerance, ConvexHull3& hull) {
@@ -42,17 +105,74 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
     facet = hull.locate(x, facet);  // the facet whose cone (apex: the query) holds x
     push(facet, v);
     // A vertex on a cone boundary belongs to the neighbouring cone as well.
-    const double x_norm = x.norm();
-    for (int g : hull.neighbors()[facet]) {
-      const auto& t = triangles[g];
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k) {
-        const double scale = star_norm[t[k]] * star_norm[t[(k + 1) % 3]] * x_norm;
-        inside = hull.edge_normals()[g][k].dot(x) >= -1e-9 * scale;
-      }
-      if (inside) push(g, v);
-    }
+    for (int g : hull.neighbors()[facet])
+      if (in_cone(hull, star_norm, g, x, star_norm[v])) push(g, v);
   }
+  // A face of H with a box point among its vertices whose plane an input point binds: the orientation came
+  // from virtual points, the constraint from a measured one (KITTI: the box floor pushed up to points 0.5 m
+  // below the sensor, a horizontal plane where a tilted one keeps far more). Faces, not facets: the box's
+  // faces are sampled on a grid, so their facets are coplanar and triangulated one way or another by
+  // rounding, and the choice of plane must not depend on that (a cloud moved 1e6 m away).
+  thread_local detail::HullFaces faces;
+  detail::coplanar_faces(hull, faces);
+  thread_local detail::OrientInput in;
+  in.star = &star_local, in.hull = &hull, in.faces = &faces;
+  in.face_offset.assign(static_cast<std::size_t>(faces.count()), std::numeric_limits<double>::infinity());
+  std::vector<int> chosen;
+  for (int f = 0; f < faces.count(); ++f) {
+    bool virtual_normal = false;
+    const PointRef* binding = nullptr;
+    for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+      const Plane& p = planes[faces.facets[k]];
+      for (const PointRef& r : p.source.normal_refs)
+        virtual_normal = virtual_normal || r.kind == PointRef::Kind::box;
+      if (p.offset < in.face_offset[f]) in.face_offset[f] = p.offset, binding = &p.source.offset_ref;
+    }
+    // Pushed by more than rounding: a duplicate of a hull vertex "pushes" its facets by 1e-16 m, and
+    // re-orienting on that would make the result depend on rounding.
+    const double d = hull.offsets()[faces.facets[faces.start[f]]];
+    if (virtual_normal && binding->kind == PointRef::Kind::input &&
+        d - in.face_offset[f] > kMinPush_m * (1.0 + d))
+      chosen.push_back(f);
+  }
+  if (chosen.empty()) return planes;
+  // Per chosen face, the input star vertices in its cone, closed (a vertex within rounding of its side
+  // counts). Not from the facets the push above located them in: a vertex on the face's rim lies on the side
+  // of several cones, and which of them the walk and the neighbour test find depends on how the rim is
+  // triangulated (and qhull, when it takes over, triangulates it quite differently). The face is a convex
+  // polygon, so its cone is the intersection of the half-spaces of its rim edges' side planes (through the
+  // query), whatever the triangulation inside: each vertex is tested against those. A vertex counted in too
+  // many cones only constrains the plane more; each one in the face's cone must stay outside.
+  in.cone_start.assign(1, 0);
+  in.cone_members.clear();
+  struct RimEdge {
+    Eigen::Vector3d normal;  ///< a x b for the rim edge (a, b): into the face's cone, not unit
+    double scale;            ///< |a| |b|, metres^2
+  };
+  std::vector<RimEdge> rim;
+  for (int f : chosen) {
+    rim.clear();
+    for (int k = faces.start[f]; k < faces.start[f + 1]; ++k) {
+      const int g = faces.facets[k];
+      for (int e = 0; e < 3; ++e) {
+        const int across = hull.neighbors()[g][e];
+        if (across >= 0 && faces.face_of[across] == f) continue;
+        const double scale = star_norm[triangles[g][e]] * star_norm[triangles[g][(e + 1) % 3]];
+        rim.push_back({hull.edge_normals()[g][e], scale});
+      }
+    }
+    const Eigen::Vector3d& n = hull.normals()[faces.facets[faces.start[f]]];
+    for (std::size_t v = 0; v < star_local.size(); ++v) {
+      const Eigen::Vector3d& x = star_local[v];
+      if (star_refs[v].kind != PointRef::Kind::input || !(n.dot(x) > 0.0)) continue;
+      bool inside = true;
+      for (std::size_t r = 0; r < rim.size() && inside; ++r)
+        inside = rim[r].normal.dot(x) >= -1e-9 * rim[r].scale * star_norm[v];
+      if (inside) in.cone_members.push_back(static_cast<int>(v));
+    }
+    in.cone_start.push_back(static_cast<int>(in.cone_members.size()));
+  }
+  detail::orient_faces(in, star_refs, chosen, planes);
   return planes;
 }
 

@@ -77,11 +77,8 @@ poly::Options polytope_options(const Options& o) {
   options.margin = o.margin;
   options.radius_factor = o.radius_factor;
   options.box_face_samples = o.box_samples;
-  if (o.mode != "paper" && o.mode != "large") throw std::invalid_argument("--mode must be paper or large");
-  options.mode = o.mode == "large" ? poly::Mode::large : poly::Mode::paper;
-  if (o.hull != "quickhull" && o.hull != "qhull")
-    throw std::invalid_argument("--hull must be quickhull or qhull");
-  options.hull = o.hull == "qhull" ? poly::HullBackend::qhull : poly::HullBackend::quickhull;
+  options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
+  options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
 }
 
