@@ -105,8 +105,8 @@ void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& quer
   const ChebyshevBall ball = chebyshev_ball(planes);
   out.interior_point = ball.centre + query;
   out.interior_depth = ball.radius;
-  out.faces = faces_local_;
-  order_faces_and_volume(out, query);
+  out.faces = faces_local_;  // ordered by the halfspace intersection
+  volume_of_ordered_faces(out, query);
 }
 
 Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "polytope/face_geometry.hpp"
 #include "polytope/halfspace_intersection_internal.hpp"
 #include "polytope/seeded_hull.hpp"
 
@@ -63,8 +64,10 @@ void merge_neighbours(std::vector<Eigen::Vector3d>& points, std::vector<double>&
       alone[static_cast<std::size_t>(a)] = 0;
     }
   id.assign(points.size(), -1);
-  std::vector<Eigen::Vector3d> merged;
-  std::vector<double> merged_errors;
+  thread_local std::vector<Eigen::Vector3d> merged;  // swapped with the output: buffers reused
+  thread_local std::vector<double> merged_errors;
+  merged.clear();
+  merged_errors.clear();
   for (std::size_t t = 0; t < points.size(); ++t) {
     const auto r = static_cast<std::size_t>(root(static_cast<int>(t)));
     if (id[r] < 0) {
@@ -104,63 +107,59 @@ void face_around(const ConvexHull3& hull, int i, int first_triangle, const std::
   std::reverse(face.begin(), face.end());
 }
 
-/// Twice the signed area of a face loop about `centre` along `n` (square metres): positive when the loop is
-/// counter-clockwise seen from the side n points to.
-double loop_area(const Eigen::Vector3d& n, const Eigen::Vector3d& centre,
-                 const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& face) {
-  Eigen::Vector3d area = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < face.size(); ++k)
-    area += (vertices[static_cast<std::size_t>(face[k])] - centre)
-                .cross(vertices[static_cast<std::size_t>(face[(k + 1) % face.size()])] - centre);
-  return n.dot(area);
-}
-
 /// Coplanar hull facets give (nearly) identical planes; their dual points would be too close for a
-/// well-conditioned dual hull. The indices of the planes kept: the tightest of each group.
-std::vector<int> without_duplicates(const Planes& planes, double tolerance) {
-  std::vector<int> order(planes.size());
+/// well-conditioned dual hull. `unique`: the indices of the planes kept, the tightest of each group. Depths
+/// are compared (offsets in the centre's frame), so that a dropped plane is within tolerance x (1 + |x -
+/// centre|_1) of its kept twin at any x, however far the frame's origin is (check_intersection allows that).
+void without_duplicates(const Planes& planes, const Eigen::Vector3d& centre, double tolerance,
+                        std::vector<int>& unique) {
+  thread_local std::vector<int> order;
+  order.resize(planes.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
     return planes[a].n.x() != planes[b].n.x() ? planes[a].n.x() < planes[b].n.x() : a < b;
   });
-  std::vector<char> dropped(planes.size(), 0);
+  thread_local std::vector<char> dropped;
+  dropped.assign(planes.size(), 0);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Plane& p = planes[order[i]];
     if (dropped[order[i]]) continue;
     for (std::size_t j = i + 1; j < order.size() && planes[order[j]].n.x() - p.n.x() <= tolerance; ++j) {
       const Plane& q = planes[order[j]];
+      const double p_depth = p.offset - p.n.dot(centre), q_depth = q.offset - q.n.dot(centre);
       if (dropped[order[j]] || (q.n - p.n).lpNorm<Eigen::Infinity>() > tolerance ||
-          std::abs(q.offset - p.offset) > tolerance)
+          std::abs(q_depth - p_depth) > tolerance)
         continue;
       // Prefer the tighter plane; on a tie the box face, which needs no points to rebuild, else the first.
       const bool q_box = q.source.kind == PlaneSource::Kind::box,
                  p_box = p.source.kind == PlaneSource::Kind::box;
       const bool keep_q =
-          q.offset < p.offset - kOffsetTie_m || (q.offset <= p.offset + kOffsetTie_m && q_box && !p_box);
+          q_depth < p_depth - kOffsetTie_m || (q_depth <= p_depth + kOffsetTie_m && q_box && !p_box);
       dropped[keep_q ? order[i] : order[j]] = 1;
       if (keep_q) break;
     }
   }
-  std::vector<int> unique;
-  unique.reserve(planes.size());
+  unique.clear();
   for (std::size_t i = 0; i < planes.size(); ++i)
     if (!dropped[i]) unique.push_back(static_cast<int>(i));
-  return unique;
 }
 
 /// The dual-hull intersection. Returns false (out.problem) when the planes do not bound a region around
 /// `centre`; a result it returns true for still has to pass the check.
 bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull,
                             HalfspaceIntersection& out) {
-  const std::vector<int> unique = without_duplicates(planes, kDuplicatePlaneTolerance);
+  thread_local std::vector<int> unique;
+  without_duplicates(planes, centre, kDuplicatePlaneTolerance, unique);
   out.vertices.clear();
   out.vertex_error_m.clear();
   out.face_plane.clear();
   out.volume_m3 = 0.0;
   out.exact = false;
   // Depths of the planes below the centre (metres); the dual point of plane i is n_i / depth_i.
-  std::vector<double> depth(unique.size());
-  std::vector<Eigen::Vector3d> dual(unique.size());
+  thread_local std::vector<double> depth;
+  thread_local std::vector<Eigen::Vector3d> dual;
+  depth.resize(unique.size());
+  dual.resize(unique.size());
   double scale = 0.0;  // 1 / the smallest depth, 1/m
   for (std::size_t i = 0; i < unique.size(); ++i) {
     const Plane& p = planes[static_cast<std::size_t>(unique[i])];
@@ -235,7 +234,7 @@ bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre,
     if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) continue;
     ++n_faces;
     const Plane& plane = planes[static_cast<std::size_t>(unique[i])];
-    out.volume_m3 += 0.5 * loop_area(plane.n, centre, out.vertices, face) * depth[i] / 3.0;
+    out.volume_m3 += loop_area_m2(plane.n, centre, out.vertices, face) * depth[i] / 3.0;
     out.face_plane.push_back(unique[i]);
   }
   out.faces.resize(n_faces);

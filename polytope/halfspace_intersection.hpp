@@ -15,7 +15,8 @@
 namespace topomap::polytope {
 
 /// Planes whose normals differ by at most this in every component (dimensionless, unit normals) and whose
-/// offsets differ by at most this in metres are one plane (the tighter is kept).
+/// depths below the interior point differ by at most this in metres are one plane (the tighter is kept); the
+/// check allows the dropped one to be crossed by this x (1 + the vertex's L1 distance from the interior, m).
 constexpr double kDuplicatePlaneTolerance = 1e-9;
 /// Vertices closer than this in every coordinate (metres) are one vertex (a vertex where more than three
 /// planes meet is found once per triple); for polytopes thinner than ~1e-5 m, kMergePerDepth times the

@@ -1,5 +1,6 @@
 // The check a floating-point halfspace intersection passes before it is trusted (else: exact fallback).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -7,92 +8,151 @@
 
 namespace topomap::polytope {
 
+namespace {
+
+/// Cells of the unit sphere for ordering normals, without trigonometry: the cube face of the normal's
+/// largest component (6), then a kCells x kCells grid on that face, rows walked alternately left and right
+/// so that consecutive cells are neighbours.
+constexpr int kCells = 8;
+
+int normal_cell(const Eigen::Vector3d& n) {
+  int axis = 0;
+  n.cwiseAbs().maxCoeff(&axis);
+  const double top = std::abs(n[axis]);
+  if (!(top > 0.0)) return 0;
+  const auto grid = [](double t) {  // t in [-1, 1]
+    return std::max(0, std::min(kCells - 1, static_cast<int>((t + 1.0) * 0.5 * kCells)));
+  };
+  const int row = grid(n[(axis + 1) % 3] / top);
+  int column = grid(n[(axis + 2) % 3] / top);
+  if (row % 2 == 1) column = kCells - 1 - column;
+  const int face = 2 * axis + (n[axis] < 0.0 ? 1 : 0);
+  return (face * kCells + row) * kCells + column;
+}
+
+}  // namespace
+
 std::string check_intersection(const Planes& planes, const Eigen::Vector3d& interior,
                                const HalfspaceIntersection& result) {
-  const auto& vertices = result.vertices;
-  if (result.faces.size() < 4 || vertices.size() < 4) return "fewer than four faces or vertices";
+  const std::size_t n_vertices = result.vertices.size();
+  if (result.faces.size() < 4 || n_vertices < 4) return "fewer than four faces or vertices";
   if (result.face_plane.size() != result.faces.size()) return "a face without its plane";
+  // Compact copies in the interior point's frame: vertex positions, and each plane as (normal, depth).
+  thread_local std::vector<Eigen::Vector3d> local;
+  thread_local std::vector<Eigen::Vector4d> plane_depth;
+  local.resize(n_vertices);
+  plane_depth.resize(planes.size());
   double reach = 0.0;  // metres: the farthest vertex from the interior point
-  for (const Eigen::Vector3d& v : vertices) reach = std::max(reach, (v - interior).norm());
+  for (std::size_t v = 0; v < n_vertices; ++v) {
+    local[v] = result.vertices[v] - interior;
+    reach = std::max(reach, local[v].norm());
+  }
   if (!(reach < kCheckReach_m))
     return "a vertex beyond " + std::to_string(kCheckReach_m) + " m, or not finite";
   double min_depth = std::numeric_limits<double>::infinity();
-  for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset - p.n.dot(interior));
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    const double depth = planes[i].offset - planes[i].n.dot(interior);
+    plane_depth[i] << planes[i].n, depth;
+    min_depth = std::min(min_depth, depth);
+  }
   const double tolerance = check_tolerance_m(reach, min_depth);
-  // The tolerance at vertex v: the check's plus the vertex's own error bound (ill-conditioned vertices).
-  const auto at_vertex = [&](int v) {
-    const auto i = static_cast<std::size_t>(v);
-    // Capped like the tolerance itself at kCheckPerDepth times the smallest depth: a thin slab's vertices
-    // stay held to a fraction of its thickness however ill-conditioned.
-    const double room = std::max(0.0, kCheckPerDepth * min_depth - tolerance);
-    return i < result.vertex_error_m.size() ? tolerance + std::min(result.vertex_error_m[i], room)
-                                            : tolerance;
+  // The allowance at each vertex: the check's tolerance plus the vertex's own error bound (ill-conditioned
+  // vertices), capped like the tolerance at kCheckPerDepth times the smallest depth, so that a thin slab's
+  // vertices stay held to a fraction of its thickness however ill-conditioned.
+  thread_local std::vector<double> allowance;
+  allowance.assign(n_vertices, tolerance);
+  const double room = std::max(0.0, kCheckPerDepth * min_depth - tolerance);
+  for (std::size_t v = 0; v < std::min(n_vertices, result.vertex_error_m.size()); ++v)
+    allowance[v] += std::min(result.vertex_error_m[v], room);
+  const auto height = [&](std::size_t plane, int v) {  // metres above the plane (> 0: outside)
+    const Eigen::Vector4d& p = plane_depth[plane];
+    return p.head<3>().dot(local[static_cast<std::size_t>(v)]) - p[3];
   };
-  thread_local std::vector<std::pair<int, int>> edges;
-  edges.clear();
+
+  // Every directed face edge a -> b, grouped by a (a counting sort: vertex a's edges are
+  // out[first[a]] .. out[first[a + 1]]), with the vertex after b in its face. Each face vertex on its plane.
+  struct HalfEdge {
+    int to, after;
+  };
+  thread_local std::vector<int> first, fill;
+  thread_local std::vector<HalfEdge> out;
+  first.assign(n_vertices + 1, 0);
+  std::size_t n_edges = 0;
   for (std::size_t f = 0; f < result.faces.size(); ++f) {
     const std::vector<int>& face = result.faces[f];
     if (face.size() < 3) return "a face of fewer than three vertices";
-    const Plane& p = planes.at(static_cast<std::size_t>(result.face_plane[f]));
-    const double depth = p.offset - p.n.dot(interior);
-    for (std::size_t k = 0; k < face.size(); ++k) {
-      const int a = face[k], b = face[(k + 1) % face.size()];
-      if (a < 0 || static_cast<std::size_t>(a) >= vertices.size()) return "a face vertex out of range";
-      if (p.n.dot(vertices[static_cast<std::size_t>(a)] - interior) < depth - at_vertex(a))
-        return "a face vertex off its plane";
-      edges.emplace_back(a, b);
+    const auto plane = static_cast<std::size_t>(result.face_plane[f]);
+    if (plane >= planes.size()) return "a face's plane out of range";
+    for (const int a : face) {
+      if (a < 0 || static_cast<std::size_t>(a) >= n_vertices) return "a face vertex out of range";
+      if (height(plane, a) < -allowance[static_cast<std::size_t>(a)]) return "a face vertex off its plane";
+      ++first[static_cast<std::size_t>(a) + 1];
     }
+    n_edges += face.size();
   }
-  // A closed convex surface: each directed edge once, with its reverse in the neighbouring face.
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t k = 0; k < edges.size(); ++k) {
-    if (k > 0 && edges[k] == edges[k - 1]) return "an edge shared by more than two faces";
-    const std::pair<int, int> reverse(edges[k].second, edges[k].first);
-    if (!std::binary_search(edges.begin(), edges.end(), reverse)) return "an edge on one face only";
-  }
-  const auto euler = static_cast<long>(vertices.size()) - static_cast<long>(edges.size() / 2) +
-                     static_cast<long>(result.faces.size());
-  if (euler != 2) return "V - E + F = " + std::to_string(euler) + ", not 2";
-  if (!(result.volume_m3 > 0.0)) return "volume " + std::to_string(result.volume_m3) + " m^3, not positive";
-  // Locally convex at every edge: the vertex after b in the face across edge a -> b (the face that has b ->
-  // a) is inside this face's plane. A closed, connected, locally convex polyhedral surface bounds a convex
-  // polytope, on whose edge graph a linear function has no local maximum but the global one.
-  thread_local std::vector<std::pair<std::pair<int, int>, int>> after;  // (b, a) -> the vertex after a there
-  after.clear();
+  for (std::size_t a = 1; a < first.size(); ++a) first[a] += first[a - 1];
+  fill.assign(first.begin(), first.end() - 1);
+  out.resize(n_edges);
   for (const std::vector<int>& face : result.faces)
     for (std::size_t k = 0; k < face.size(); ++k)
-      after.push_back({{face[k], face[(k + 1) % face.size()]}, face[(k + 2) % face.size()]});
-  std::sort(after.begin(), after.end());
+      out[static_cast<std::size_t>(fill[static_cast<std::size_t>(face[k])]++)] = {
+          face[(k + 1) % face.size()], face[(k + 2) % face.size()]};
+
+  // A closed surface: each directed edge once, with its reverse in the neighbouring face; and locally
+  // convex at every edge: the vertex after a in the face across edge a -> b (the face that has b -> a) is
+  // inside this face's plane.
+  for (std::size_t a = 0; a < n_vertices; ++a)
+    for (int k = first[a]; k < first[a + 1]; ++k)
+      for (int m = k + 1; m < first[a + 1]; ++m)
+        if (out[static_cast<std::size_t>(k)].to == out[static_cast<std::size_t>(m)].to)
+          return "an edge shared by more than two faces";
   for (std::size_t f = 0; f < result.faces.size(); ++f) {
     const std::vector<int>& face = result.faces[f];
-    const Plane& p = planes[static_cast<std::size_t>(result.face_plane[f])];
-    const double depth = p.offset - p.n.dot(interior);
+    const auto plane = static_cast<std::size_t>(result.face_plane[f]);
     for (std::size_t k = 0; k < face.size(); ++k) {
-      const std::pair<int, int> reverse(face[(k + 1) % face.size()], face[k]);
-      const auto it = std::lower_bound(after.begin(), after.end(), std::make_pair(reverse, -1));
-      if (it == after.end() || it->first != reverse) return "an edge on one face only";
-      if (p.n.dot(vertices[static_cast<std::size_t>(it->second)] - interior) > depth + at_vertex(it->second))
+      const int a = face[k], b = face[(k + 1) % face.size()];
+      int across = -1;
+      for (int e = first[static_cast<std::size_t>(b)]; e < first[static_cast<std::size_t>(b) + 1]; ++e)
+        if (out[static_cast<std::size_t>(e)].to == a) across = out[static_cast<std::size_t>(e)].after;
+      if (across < 0) return "an edge on one face only";
+      if (height(plane, across) > allowance[static_cast<std::size_t>(across)])
         return "a vertex outside a face's plane";
     }
   }
-  // Every other plane: its farthest vertex, found by climbing the edge graph (edges sorted by their first
-  // vertex: vertex a's neighbours are first[a] .. first[a + 1]), from the last plane's farthest vertex.
-  thread_local std::vector<int> first;
-  first.assign(vertices.size() + 1, 0);
-  for (const auto& e : edges) ++first[static_cast<std::size_t>(e.first) + 1];
-  for (std::size_t a = 1; a < first.size(); ++a) first[a] += first[a - 1];
-  int at = 0;
-  for (const Plane& p : planes) {
-    double height = p.n.dot(vertices[static_cast<std::size_t>(at)] - interior);
-    for (bool climbed = true; climbed;) {
-      climbed = false;
-      for (int k = first[static_cast<std::size_t>(at)]; k < first[static_cast<std::size_t>(at) + 1]; ++k) {
-        const int b = edges[static_cast<std::size_t>(k)].second;
-        const double h = p.n.dot(vertices[static_cast<std::size_t>(b)] - interior);
-        if (h > height) height = h, at = b, climbed = true;
+  const auto euler =
+      static_cast<long>(n_vertices) - static_cast<long>(n_edges / 2) + static_cast<long>(result.faces.size());
+  if (euler != 2) return "V - E + F = " + std::to_string(euler) + ", not 2";
+  if (!(result.volume_m3 > 0.0)) return "volume " + std::to_string(result.volume_m3) + " m^3, not positive";
+
+  // Every plane: its farthest vertex, found by steepest ascent on the edge graph (a closed, connected,
+  // locally convex polyhedral surface bounds a convex polytope, on whose edge graph a linear function has
+  // no local maximum but the global one). The planes are visited in the order of their normals' cells on
+  // the unit sphere, so that each climb starts at the previous plane's top, near its own.
+  thread_local std::vector<std::pair<int, int>> by_cell;  // (cell of the normal, plane)
+  by_cell.clear();
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    by_cell.emplace_back(normal_cell(planes[i].n), static_cast<int>(i));
+  std::sort(by_cell.begin(), by_cell.end());
+  int at = result.faces[0][0];  // a vertex on the surface
+  for (const auto& cell_plane : by_cell) {
+    const auto plane = static_cast<std::size_t>(cell_plane.second);
+    double top = height(plane, at);
+    for (int from = -1; from != at;) {
+      from = at;
+      for (int k = first[static_cast<std::size_t>(from)]; k < first[static_cast<std::size_t>(from) + 1];
+           ++k) {
+        const int b = out[static_cast<std::size_t>(k)].to;
+        const double h = height(plane, b);
+        if (h > top) top = h, at = b;
       }
     }
-    if (height > p.offset - p.n.dot(interior) + at_vertex(at)) return "a vertex outside a plane";
+    // A plane dropped as a duplicate of a face's (within kDuplicatePlaneTolerance in normal and depth) may
+    // be crossed by that much per metre of the vertex's L1 distance from the interior point, plus once;
+    // capped like every allowance at kCheckPerDepth times the smallest depth (thin slabs stay tight).
+    const auto v = static_cast<std::size_t>(at);
+    const double duplicate = std::min(std::max(0.0, kCheckPerDepth * min_depth - allowance[v]),
+                                      kDuplicatePlaneTolerance * (1.0 + local[v].lpNorm<1>()));
+    if (top > allowance[v] + duplicate) return "a vertex outside a plane";
   }
   return {};
 }

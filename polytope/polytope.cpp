@@ -61,14 +61,27 @@ double order_face_loop(const Eigen::Vector3d& n, const std::vector<Eigen::Vector
     by_angle.emplace_back(pseudo_angle(w.dot(r), u.dot(r)), v);
   }
   std::sort(by_angle.begin(), by_angle.end());
+  for (std::size_t k = 0; k < by_angle.size(); ++k) face[k] = by_angle[k].second;
+  return loop_area_m2(n, centroid, vertices, face);
+}
+
+double loop_area_m2(const Eigen::Vector3d& n, const Eigen::Vector3d& centre,
+                    const std::vector<Eigen::Vector3d>& vertices, const std::vector<int>& face) {
   Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
-  for (std::size_t k = 0; k < by_angle.size(); ++k) {
-    face[k] = by_angle[k].second;
-    const Eigen::Vector3d& a = vertices[by_angle[k].second];
-    const Eigen::Vector3d& c = vertices[by_angle[(k + 1) % by_angle.size()].second];
-    area_vector += (a - centroid).cross(c - centroid);
+  for (std::size_t k = 0; k < face.size(); ++k)
+    area_vector += (vertices[static_cast<std::size_t>(face[k])] - centre)
+                       .cross(vertices[static_cast<std::size_t>(face[(k + 1) % face.size()])] - centre);
+  return 0.5 * n.dot(area_vector);
+}
+
+void volume_of_ordered_faces(Polytope& polytope, const Eigen::Vector3d& inside) {
+  polytope.volume_m3 = 0.0;
+  for (Eigen::Index i = 0; i < polytope.b.size(); ++i) {
+    const Eigen::Vector3d n = polytope.A.row(i).transpose();
+    const double area =
+        loop_area_m2(n, inside, polytope.vertices, polytope.faces[static_cast<std::size_t>(i)]);
+    polytope.volume_m3 += area * (polytope.b[i] - n.dot(inside)) / 3.0;
   }
-  return 0.5 * area_vector.dot(n);
 }
 
 void order_faces_and_volume(Polytope& polytope, const Eigen::Vector3d& inside) {

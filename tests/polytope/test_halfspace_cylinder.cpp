@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "polytope/deepest_point.hpp"
 #include "polytope/halfspace_intersection.hpp"
 #include "polytope/polytope.hpp"
 
@@ -41,6 +42,29 @@ TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
     EXPECT_GT(p.A.rows(), 1000) << "shift " << shift << " m";
     EXPECT_GT(p.volume_m3, 0.9 * 3.14159 * 36.0 * 2.8) << "the room's free space, shift " << shift << " m";
     EXPECT_LT(seconds, 5.0) << "shift " << shift << " m (the exact fallback took 6-17 s)";
+  }
+}
+
+// The map's mesh of the same polytopes (mapping/geometry: A x <= b about its deepest point, no plane sources)
+// takes the floating-point path too.
+TEST(HalfspaceCylinder, TheMeshOfEachPolytopeTakesTheFloatingPointPath) {
+  Options options;
+  options.box.min = Eigen::Vector3d(-10.0, -10.0, -1.5);
+  options.box.max = Eigen::Vector3d(10.0, 10.0, 1.5);
+  options.margin = 0.0;
+  options.mode = Mode::paper;
+  options.radius_factor = 3.5;
+  for (double shift : {0.0, 0.2, 0.4}) {
+    const Polytope p = generate(room_scan(shift), Eigen::Vector3d::Zero(), options);
+    DeepestPointLp lp;
+    const DeepestPoint deepest = lp.solve(p.A, p.b);
+    ASSERT_TRUE(deepest.solved);
+    HalfspaceIntersection mesh;
+    const std::size_t before = exact_fallback_count();
+    ASSERT_TRUE(intersect_halfspaces(p.A, p.b, deepest.point, mesh)) << mesh.problem;
+    EXPECT_EQ(exact_fallback_count() - before, 0u) << "shift " << shift << " m";
+    EXPECT_NEAR(mesh.volume_m3, p.volume_m3, 1e-6 * p.volume_m3) << "shift " << shift << " m";
+    EXPECT_EQ(mesh.faces.size(), static_cast<std::size_t>(p.A.rows())) << "shift " << shift << " m";
   }
 }
 
