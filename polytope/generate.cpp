@@ -63,7 +63,9 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
     if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
-    const bool bounded = remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_);
+    // Every point is verified against the kept planes below: the check need not hold dropped point planes.
+    const bool bounded = remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_,
+                                          CheckScope::kKeptAndBoxPlanes);
     out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
     if (!bounded) throw std::logic_error("polytope: redundancy removal found no bounded polytope");
     Planes box_faces;

@@ -244,10 +244,10 @@ bool dual_hull_intersection(const Planes& planes, const Eigen::Vector3d& centre,
 }  // namespace
 
 bool intersect_halfspaces(const Planes& planes, const Eigen::Vector3d& interior, ConvexHull3& hull,
-                          HalfspaceIntersection& out) {
+                          HalfspaceIntersection& out, CheckScope scope) {
   out.problem.clear();
   if (!dual_hull_intersection(planes, interior, hull, out)) return false;
-  const std::string why = check_intersection(planes, interior, out);
+  const std::string why = check_intersection(planes, interior, out, scope);
   if (why.empty()) return true;
   // The floating-point result contradicts itself (nearly parallel planes, thin slabs): exact arithmetic.
   exact_fallbacks.fetch_add(1, std::memory_order_relaxed);

@@ -60,13 +60,23 @@ bool intersect_halfspaces(const Planes& planes, const Eigen::Vector3d& interior,
 bool intersect_halfspaces(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b,
                           const Eigen::Vector3d& interior, HalfspaceIntersection& out);
 
+/// Which dropped (redundant) planes the check holds the result to.
+enum class CheckScope {
+  kEveryPlane,  ///< all of them: the result is the intersection of every input plane (the default)
+  /// Only those without points (box faces, and planes given without a source): for a caller that verifies
+  /// every point against the kept planes afterwards (generate()'s verify-and-repair), so that a plane
+  /// dropped by rounding cannot let a point in, and the result describes exactly the planes it keeps.
+  kKeptAndBoxPlanes,
+};
+
 /// The check every floating-point result passes before it is returned (the exact fallback runs otherwise):
-/// every vertex inside every plane and every face's vertices on its plane (within the kCheck* tolerance plus
-/// the vertex's own error bound, result.vertex_error_m, for vertices where nearly concurrent planes meet),
-/// every edge shared by exactly two faces in opposite directions, V - E + F = 2, volume > 0. Returns an empty
-/// string when it holds, else what failed.
+/// every vertex inside every plane in `scope` (faces' planes always) and every face's vertices on its plane
+/// (within the kCheck* tolerance plus the vertex's own error bound, result.vertex_error_m, for vertices where
+/// nearly concurrent planes meet), every edge shared by exactly two faces in opposite directions, V - E + F =
+/// 2, volume > 0. Returns an empty string when it holds, else what failed.
 std::string check_intersection(const Planes& planes, const Eigen::Vector3d& interior,
-                               const HalfspaceIntersection& result);
+                               const HalfspaceIntersection& result,
+                               CheckScope scope = CheckScope::kEveryPlane);
 
 /// How many intersections (in this process, all threads) failed the check and were computed exactly.
 std::size_t exact_fallback_count();

@@ -33,7 +33,7 @@ int normal_cell(const Eigen::Vector3d& n) {
 }  // namespace
 
 std::string check_intersection(const Planes& planes, const Eigen::Vector3d& interior,
-                               const HalfspaceIntersection& result) {
+                               const HalfspaceIntersection& result, CheckScope scope) {
   const std::size_t n_vertices = result.vertices.size();
   if (result.faces.size() < 4 || n_vertices < 4) return "fewer than four faces or vertices";
   if (result.face_plane.size() != result.faces.size()) return "a face without its plane";
@@ -124,18 +124,28 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
   if (euler != 2) return "V - E + F = " + std::to_string(euler) + ", not 2";
   if (!(result.volume_m3 > 0.0)) return "volume " + std::to_string(result.volume_m3) + " m^3, not positive";
 
-  // Every plane: its farthest vertex, found by steepest ascent on the edge graph (a closed, connected,
-  // locally convex polyhedral surface bounds a convex polytope, on whose edge graph a linear function has
-  // no local maximum but the global one). The planes are visited in the order of their normals' cells on
-  // the unit sphere, so that each climb starts at the previous plane's top, near its own.
-  thread_local std::vector<std::pair<int, int>> by_cell;  // (cell of the normal, plane)
+  // Every plane in scope: its farthest vertex, found by steepest ascent on the edge graph (a closed,
+  // connected, locally convex polyhedral surface bounds a convex polytope, on whose edge graph a linear
+  // function has no local maximum but the global one). A face's plane climbs from its own face; the others
+  // in the order of their normals' cells on the unit sphere, each from the previous one's top, near its own.
+  thread_local std::vector<int> face_of;  // per plane, its face or -1
+  face_of.assign(planes.size(), -1);
+  for (std::size_t f = 0; f < result.faces.size(); ++f)
+    face_of[static_cast<std::size_t>(result.face_plane[f])] = static_cast<int>(f);
+  thread_local std::vector<std::pair<int, int>> by_cell;  // (cell of the normal, plane); faces first (-1)
   by_cell.clear();
-  for (std::size_t i = 0; i < planes.size(); ++i)
-    by_cell.emplace_back(normal_cell(planes[i].n), static_cast<int>(i));
+  for (std::size_t i = 0; i < planes.size(); ++i) {
+    if (face_of[i] >= 0) {
+      by_cell.emplace_back(-1, static_cast<int>(i));
+    } else if (scope == CheckScope::kEveryPlane || planes[i].source.kind == PlaneSource::Kind::box) {
+      by_cell.emplace_back(normal_cell(planes[i].n), static_cast<int>(i));
+    }
+  }
   std::sort(by_cell.begin(), by_cell.end());
   int at = result.faces[0][0];  // a vertex on the surface
   for (const auto& cell_plane : by_cell) {
     const auto plane = static_cast<std::size_t>(cell_plane.second);
+    if (face_of[plane] >= 0) at = result.faces[static_cast<std::size_t>(face_of[plane])][0];
     double top = height(plane, at);
     for (int from = -1; from != at;) {
       from = at;

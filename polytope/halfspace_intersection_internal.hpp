@@ -10,7 +10,7 @@ namespace topomap::polytope {
 
 /// intersect_halfspaces with the caller's hull buffer (generate() counts the hulls qhull computed).
 bool intersect_halfspaces(const Planes& planes, const Eigen::Vector3d& interior, ConvexHull3& hull,
-                          HalfspaceIntersection& out);
+                          HalfspaceIntersection& out, CheckScope scope = CheckScope::kEveryPlane);
 
 /// The intersection in exact arithmetic (CGAL's halfspace_intersection_3 with an exact kernel), rounded to
 /// double at the end; `interior` must be strictly inside every plane (checked exactly). Faces are matched to

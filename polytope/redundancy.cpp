@@ -5,11 +5,12 @@
 namespace topomap::polytope {
 
 bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
-                      std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces) {
+                      std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces,
+                      CheckScope scope) {
   thread_local HalfspaceIntersection result;  // its buffers are reused from call to call
   kept.clear();
   vertices.clear();
-  if (!intersect_halfspaces(planes, centre, hull, result)) return false;
+  if (!intersect_halfspaces(planes, centre, hull, result, scope)) return false;
   kept.reserve(result.face_plane.size());
   for (int i : result.face_plane) kept.push_back(planes[static_cast<std::size_t>(i)]);
   vertices = result.vertices;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "polytope/convex_hull.hpp"
+#include "polytope/halfspace_intersection.hpp"
 #include "polytope/plane.hpp"
 
 namespace topomap::polytope {
@@ -15,8 +16,10 @@ namespace topomap::polytope {
 /// `kept`; `vertices` and, per kept[k], `faces[k]` (counter-clockwise seen from outside). A plane touching
 /// the polytope in an edge or a vertex only is redundant; of duplicates one is kept
 /// (halfspace_intersection.hpp). `hull` holds the dual hull (from_qhull() tells whether qhull computed it).
+/// `scope`: which dropped planes the intersection's check covers (halfspace_intersection.hpp).
 /// Returns false when the planes do not bound a 3D polytope around centre.
 bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
-                      std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces);
+                      std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces,
+                      CheckScope scope = CheckScope::kEveryPlane);
 
 }  // namespace topomap::polytope
