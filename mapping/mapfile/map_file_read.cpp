@@ -55,60 +55,59 @@ Eigen::Isometry3d Decoder::pose(ByteReader& r, const Where& where) const {
 }
 
 void Decoder::read_keyframes(TopoMap& map) {
-  ByteReader r = records(kKeyframes, 0, blocks_[kKeyframes].records);
   std::uint64_t next_point = 0;
-  map.keyframes.resize(blocks_[kKeyframes].records);
-  for (std::size_t k = 0; k < map.keyframes.size(); ++k) {
-    const Where where{"keyframe", k};
-    Keyframe& kf = map.keyframes[k];
-    const std::size_t start = r.offset();
-    kf.id = r.u32();
-    if (kf.id != k) fail(start, where, "id " + std::to_string(kf.id) + " differs from its position");
-    const std::uint32_t count = r.u32();
-    kf.frame_index = r.u64();
-    const std::uint64_t first = r.u64();
-    if (first != next_point || count > blocks_[kPoints].records - first) {
-      fail(start + 16, where,
-           "points [" + std::to_string(first) + ", +" + std::to_string(count) +
-               ") are not the next ones of the points block (expected first " + std::to_string(next_point) +
-               ", block has " + std::to_string(blocks_[kPoints].records) + ")");
-    }
-    next_point += count;
-    kf.time = real(r, where("time"));
-    kf.T_world_keyframe_odometry = pose(r, where("odometry pose"));
-    kf.T_world_keyframe = pose(r, where("optimised pose"));
-    ByteReader points = records(kPoints, first, count);
-    kf.points_local.resize(count);
-    for (Eigen::Vector3d& p : kf.points_local) p = vector3(points, where("point"));
-  }
+  for_each_record(kKeyframes, "keyframe", map.keyframes,
+                  [&](Keyframe& kf, ByteReader& r, const Where& where, std::size_t start) {
+                    kf.id = record_id(r, start, where);
+                    const std::uint32_t count = r.u32();
+                    kf.frame_index = r.u64();
+                    const std::uint64_t first = r.u64();
+                    if (first != next_point || count > blocks_[kPoints].records - first) {
+                      fail(start + 16, where,
+                           "points [" + std::to_string(first) + ", +" + std::to_string(count) +
+                               ") are not the next ones of the points block (expected first " +
+                               std::to_string(next_point) + ", block has " +
+                               std::to_string(blocks_[kPoints].records) + ")");
+                    }
+                    next_point += count;
+                    kf.time = real(r, where("time"));
+                    kf.T_world_keyframe_odometry = pose(r, where("odometry pose"));
+                    kf.T_world_keyframe = pose(r, where("optimised pose"));
+                    ByteReader points = records(kPoints, first, count);
+                    kf.points_local.resize(count);
+                    for (Eigen::Vector3d& p : kf.points_local) p = vector3(points, where("point"));
+                  });
   if (next_point != blocks_[kPoints].records) {
     fail(blocks_[kPoints].begin, "block points", "holds points no keyframe owns");
   }
 }
 
 void Decoder::read_edges(TopoMap& map) {
-  ByteReader r = records(kEdges, 0, blocks_[kEdges].records);
-  map.edges.resize(blocks_[kEdges].records);
-  for (std::size_t k = 0; k < map.edges.size(); ++k) {
-    const Where where{"edge", k};
-    OverlapEdge& e = map.edges[k];
-    const std::size_t start = r.offset();
-    e.i = r.u32();
-    e.j = r.u32();
-    if (e.i >= map.polytopes.size() || e.j >= map.polytopes.size() || e.i == e.j) {
-      fail(start, where,
-           "joins polytopes " + std::to_string(e.i) + " and " + std::to_string(e.j) + " (map has " +
-               std::to_string(map.polytopes.size()) + ")");
-    }
-    e.depth = real(r, where("depth"));
-    if (!(e.depth > 0.0)) fail(start + 8, where, "depth " + std::to_string(e.depth) + " is not positive");
-    e.point_world = vector3(r, where("point"));
-    const double tolerance = 1e-6 * (1.0 + e.point_world.norm());
-    if (!map.polytopes[e.i].contains(e.point_world, tolerance) ||
-        !map.polytopes[e.j].contains(e.point_world, tolerance)) {
-      fail(start + 16, where, "overlap point is not inside both polytopes");
-    }
-  }
+  for_each_record(kEdges, "edge", map.edges,
+                  [&](OverlapEdge& e, ByteReader& r, const Where& where, std::size_t start) {
+                    e.i = r.u32();
+                    e.j = r.u32();
+                    if (e.i >= map.polytopes.size() || e.j >= map.polytopes.size() || e.i == e.j) {
+                      fail(start, where,
+                           "joins polytopes " + std::to_string(e.i) + " and " + std::to_string(e.j) +
+                               " (map has " + std::to_string(map.polytopes.size()) + ")");
+                    }
+                    e.depth = real(r, where("depth"));
+                    if (!(e.depth > 0.0))
+                      fail(start + 8, where, "depth " + std::to_string(e.depth) + " is not positive");
+                    e.point_world = vector3(r, where("point"));
+                    const double tolerance = 1e-6 * (1.0 + e.point_world.norm());
+                    if (!map.polytopes[e.i].contains(e.point_world, tolerance) ||
+                        !map.polytopes[e.j].contains(e.point_world, tolerance)) {
+                      fail(start + 16, where, "overlap point is not inside both polytopes");
+                    }
+                  });
+}
+
+std::uint32_t Decoder::record_id(ByteReader& r, std::size_t start, const Where& where) const {
+  const std::uint32_t id = r.u32();
+  if (id != where.index) fail(start, where, "id " + std::to_string(id) + " differs from its position");
+  return id;
 }
 
 TopoMap Decoder::run() {

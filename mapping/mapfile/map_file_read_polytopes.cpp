@@ -42,54 +42,50 @@ void Decoder::read_polytopes(TopoMap& map) {
          "has " + std::to_string(blocks_[kHalfspaces].records) + " records for " +
              std::to_string(blocks_[kPlaneRefs].records) + " plane references: one halfspace per plane");
   }
-  ByteReader r = records(kPolytopes, 0, blocks_[kPolytopes].records);
-  map.polytopes.resize(blocks_[kPolytopes].records);
-  for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
-    const Where where{"polytope", k};
-    MapPolytope& p = map.polytopes[k];
-    const std::size_t start = r.offset();
-    p.id = r.u32();
-    if (p.id != k) fail(start, where, "id " + std::to_string(p.id) + " differs from its position");
-    p.anchor = r.u32();
-    if (p.anchor >= map.keyframes.size()) {
-      fail(start + 4, where,
-           "anchor keyframe " + std::to_string(p.anchor) + " out of range (" +
-               std::to_string(map.keyframes.size()) + " keyframes)");
-    }
-    p.margin = real(r, where("margin"));
-    if (p.margin < 0.0) fail(start + 8, where, "negative margin");
-    for (Eigen::Vector3d* v :
-         {&p.query_local, &p.box_min_local, &p.box_max_local, &p.interior_world, &p.aabb_min, &p.aabb_max}) {
-      *v = vector3(r, where("geometry"));
-    }
-    if ((p.box_min_local.array() > p.box_max_local.array()).any())
-      fail(start + 40, where, "box min exceeds box max");
-    if ((p.aabb_min.array() > p.aabb_max.array()).any())
-      fail(start + 112, where, "aabb min exceeds aabb max");
-    p.interior_depth = real(r, where("interior depth"));
-    p.volume_m3 = real(r, where("volume"));
-    if (!(p.interior_depth > 0.0) || !(p.volume_m3 > 0.0)) {
-      fail(start + 160, where,
-           "empty polytope (depth " + std::to_string(p.interior_depth) + " m, volume " +
-               std::to_string(p.volume_m3) + " m^3)");
-    }
-    std::array<std::uint64_t, 5> counts{};
-    for (std::size_t range = 0; range < 5; ++range) {
-      const std::size_t at = r.offset();
-      const Block block = kPolytopeRanges[range];
-      const std::uint64_t first = r.u64();
-      counts[range] = r.u64();
-      if (first != next_record_[block] || counts[range] > blocks_[block].records - first) {
-        fail(at, where,
-             std::string(kRangeNames[range]) + " [" + std::to_string(first) + ", +" +
-                 std::to_string(counts[range]) + ") are not the next records of block " + kBlockNames[block] +
-                 " (expected first " + std::to_string(next_record_[block]) + ", block has " +
-                 std::to_string(blocks_[block].records) + ")");
-      }
-    }
-    read_polytope_parts(map, p, counts, where);
-    check_polytope_geometry(p, start, where);
-  }
+  for_each_record(kPolytopes, "polytope", map.polytopes,
+                  [&](MapPolytope& p, ByteReader& r, const Where& where, std::size_t start) {
+                    p.id = record_id(r, start, where);
+                    p.anchor = r.u32();
+                    if (p.anchor >= map.keyframes.size()) {
+                      fail(start + 4, where,
+                           "anchor keyframe " + std::to_string(p.anchor) + " out of range (" +
+                               std::to_string(map.keyframes.size()) + " keyframes)");
+                    }
+                    p.margin = real(r, where("margin"));
+                    if (p.margin < 0.0) fail(start + 8, where, "negative margin");
+                    for (Eigen::Vector3d* v : {&p.query_local, &p.box_min_local, &p.box_max_local,
+                                               &p.interior_world, &p.aabb_min, &p.aabb_max}) {
+                      *v = vector3(r, where("geometry"));
+                    }
+                    if ((p.box_min_local.array() > p.box_max_local.array()).any())
+                      fail(start + 40, where, "box min exceeds box max");
+                    if ((p.aabb_min.array() > p.aabb_max.array()).any())
+                      fail(start + 112, where, "aabb min exceeds aabb max");
+                    p.interior_depth = real(r, where("interior depth"));
+                    p.volume_m3 = real(r, where("volume"));
+                    if (!(p.interior_depth > 0.0) || !(p.volume_m3 > 0.0)) {
+                      fail(start + 160, where,
+                           "empty polytope (depth " + std::to_string(p.interior_depth) + " m, volume " +
+                               std::to_string(p.volume_m3) + " m^3)");
+                    }
+                    std::array<std::uint64_t, 5> counts{};
+                    for (std::size_t range = 0; range < 5; ++range) {
+                      const std::size_t at = r.offset();
+                      const Block block = kPolytopeRanges[range];
+                      const std::uint64_t first = r.u64();
+                      counts[range] = r.u64();
+                      if (first != next_record_[block] || counts[range] > blocks_[block].records - first) {
+                        fail(at, where,
+                             std::string(kRangeNames[range]) + " [" + std::to_string(first) + ", +" +
+                                 std::to_string(counts[range]) + ") are not the next records of block " +
+                                 kBlockNames[block] + " (expected first " +
+                                 std::to_string(next_record_[block]) + ", block has " +
+                                 std::to_string(blocks_[block].records) + ")");
+                      }
+                    }
+                    read_polytope_parts(map, p, counts, where);
+                    check_polytope_geometry(p, start, where);
+                  });
   for (const Block block : kPolytopeRanges) {
     if (next_record_[block] != blocks_[block].records) {
       fail(blocks_[block].begin, std::string("block ") + kBlockNames[block],

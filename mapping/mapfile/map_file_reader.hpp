@@ -8,6 +8,7 @@
 #include <array>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "mapping/mapfile/map_file_bytes.hpp"
 #include "mapping/mapfile/map_file_layout.hpp"
@@ -74,6 +75,21 @@ class Decoder {
                            const Where& where);
   void check_polytope_geometry(const MapPolytope& p, std::size_t record_offset, const Where& where);
   void read_edges(TopoMap& map);
+
+  /// The prologue of the keyframe, polytope and edge loops: sizes `items` to block b's record count and
+  /// calls read(item, reader, where, start) for each record in order, with `where` naming `owner` k and
+  /// `start` the record's absolute byte offset.
+  template <typename T, typename Read>
+  void for_each_record(Block b, const char* owner, std::vector<T>& items, Read read) {
+    ByteReader r = records(b, 0, blocks_[b].records);
+    items.resize(blocks_[b].records);
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const std::size_t start = r.offset();
+      read(items[k], r, Where{owner, k}, start);
+    }
+  }
+  /// Reads a record's leading u32 id and fails unless it equals the record's position `where.index`.
+  std::uint32_t record_id(ByteReader& r, std::size_t start, const Where& where) const;
 
   /// A reader over records [first, first + count) of block b.
   ByteReader records(Block b, std::uint64_t first, std::uint64_t count) const;
