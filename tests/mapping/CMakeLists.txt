@@ -2,9 +2,13 @@
 file(GLOB TOPOMAP_MAPPING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The odometry tests ray-cast their scans with the simulator's lidar.
 set(TOPOMAP_SIMULATED_SCAN_TESTS test_icp_odometry)
+# The union volume is checked against CGAL's exact corefinement union.
+set(TOPOMAP_CGAL_TESTS test_union_volume)
 foreach(source ${TOPOMAP_MAPPING_TESTS})
   get_filename_component(name ${source} NAME_WE)
-  if(name IN_LIST TOPOMAP_SIMULATED_SCAN_TESTS)
+  if(name IN_LIST TOPOMAP_CGAL_TESTS)
+    topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support CGAL::CGAL)
+  elseif(name IN_LIST TOPOMAP_SIMULATED_SCAN_TESTS)
     topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support topomap_simulate)
   else()
     topomap_add_test(${name}_mapping SOURCES ${source} LIBS topomap_mapping topomap_test_support)

@@ -1,5 +1,10 @@
-// The union volume of a map's polytopes: exact on boxes whose union is known by hand, and within a stated
-// statistical tolerance of an independent Monte Carlo count on random overlapping polytopes.
+// The union volume of a map's polytopes: exact on boxes whose union is known by hand, within a stated
+// statistical tolerance of an independent Monte Carlo count on random overlapping polytopes, and equal (to
+// 1e-9 m^3 per cubic metre) to CGAL's union of the polytopes' meshes by exact corefinement.
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +111,52 @@ TEST(UnionVolume, AgreesWithAMonteCarloCountOnRandomOverlappingPolytopes) {
   const double estimate = fraction * box_volume;
   const double sigma = std::sqrt(fraction * (1.0 - fraction) / samples) * box_volume;
   EXPECT_NEAR(u.volume_m3, estimate, 5.0 * sigma) << "sigma " << sigma << " m^3";
+}
+
+using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
+
+/// The union volume by CGAL: each polytope's mesh (its floating-point vertices, taken exactly, faces fanned
+/// into triangles) joined to the union so far by exact corefinement, the volume summed exactly.
+double cgal_union_volume(const std::vector<MapPolytope>& map) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  ExactMesh so_far;
+  for (const MapPolytope& p : map) {
+    const HalfspaceMesh m = mesh_of_halfspaces(p.A_world, p.b_world);
+    EXPECT_TRUE(m.ok) << m.problem;
+    ExactMesh mesh;
+    std::vector<ExactMesh::Vertex_index> vertex;
+    for (const Eigen::Vector3d& v : m.vertices) vertex.push_back(mesh.add_vertex({v.x(), v.y(), v.z()}));
+    for (const std::vector<int>& f : m.faces)
+      for (std::size_t k = 1; k + 1 < f.size(); ++k)
+        mesh.add_face(vertex[static_cast<std::size_t>(f[0])], vertex[static_cast<std::size_t>(f[k])],
+                      vertex[static_cast<std::size_t>(f[k + 1])]);
+    if (so_far.is_empty()) {
+      so_far = mesh;
+      continue;
+    }
+    ExactMesh joined;
+    EXPECT_TRUE(PMP::corefine_and_compute_union(so_far, mesh, joined)) << "polytope " << p.id;
+    so_far = std::move(joined);
+  }
+  return CGAL::to_double(PMP::volume(so_far));
+}
+
+TEST(UnionVolume, EqualsCgalsExactCorefinementUnion) {
+  for (unsigned seed : {7u, 8u, 9u}) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> spread(0.0, 4.0);
+    std::vector<MapPolytope> map;
+    for (PolytopeId id = 0; id < 10; ++id)
+      map.push_back(random_polytope({spread(rng), spread(rng), spread(rng)}, rng, id));
+    map.push_back(box({0.5, 0.5, 0.5}, {2.5, 2.5, 2.5}, 10));  // faces coplanar with the next box's
+    map.push_back(box({2.5, 0.5, 0.5}, {3.5, 2.5, 2.5}, 11));
+    const UnionVolume u = union_volume(map);
+    ASSERT_GT(u.overlapping_pairs, 10u) << "seed " << seed;
+    // Both measure the same floating-point meshes: they differ by rounding, and by the pieces thinner than
+    // kUnionPieceDepth that union_volume leaves out.
+    EXPECT_NEAR(u.volume_m3, cgal_union_volume(map), 1e-9 * u.sum_m3) << "seed " << seed;
+  }
 }
 
 }  // namespace
