@@ -55,14 +55,19 @@ namespace {
 /// its distance from the query (1e-9 m near the query: far above rounding, far below any real gap).
 constexpr double kMinPush_m = 1e-9;
 
-/// Whether x (norm x_norm) is in facet g's closed cone from the query: on the inner side of each of its
-/// three side planes, or within 1e-9 of it relative to the lengths involved (rounding of the cross products).
+/// A point is in a facet's closed cone when on the inner side of each side plane, or within this of it
+/// relative to the lengths involved (dimensionless: the side normal is the cross product of two star
+/// vertices, so its dot with x is in m^3 and is compared with kConeSlack x |a| |b| |x|; rounding of the cross
+/// products is ~1e-16 of that).
+constexpr double kConeSlack = 1e-9;
+
+/// Whether x (norm x_norm) is in facet g's closed cone from the query (kConeSlack).
 bool in_cone(const ConvexHull3& hull, const std::vector<double>& star_norm, int g, const Eigen::Vector3d& x,
              double x_norm) {
   const auto& t = hull.triangles()[g];
   for (int k = 0; k < 3; ++k) {
     const double scale = star_norm[t[k]] * star_norm[t[(k + 1) % 3]] * x_norm;
-    if (hull.edge_normals()[g][k].dot(x) < -1e-9 * scale) return false;
+    if (hull.edge_normals()[g][k].dot(x) < -kConeSlack * scale) return false;
   }
   return true;
 }
@@ -167,7 +172,7 @@ Planes convexify(const std::vector<Eigen::Vector3d>& star_local, const std::vect
       if (star_refs[v].kind != PointRef::Kind::input || !(n.dot(x) > 0.0)) continue;
       bool inside = true;
       for (std::size_t r = 0; r < rim.size() && inside; ++r)
-        inside = rim[r].normal.dot(x) >= -1e-9 * rim[r].scale * star_norm[v];
+        inside = rim[r].normal.dot(x) >= -kConeSlack * rim[r].scale * star_norm[v];
       if (inside) in.cone_members.push_back(static_cast<int>(v));
     }
     in.cone_start.push_back(static_cast<int>(in.cone_members.size()));
