@@ -120,8 +120,10 @@ KittiSequence::KittiSequence(const std::string& directory, const SequenceOptions
   const std::string calib_path = (fs::path(directory) / "calib.txt").string();
   if (present(calib_path)) calib_ = read_kitti_calib(calib_path);
 
+  if (options.without_poses && !options.poses_path.empty())
+    throw std::invalid_argument("a sequence opened without poses cannot also be given a poses file");
   std::string poses_path = options.poses_path;
-  if (poses_path.empty() && present(fs::path(directory) / "poses.txt")) {
+  if (poses_path.empty() && !options.without_poses && present(fs::path(directory) / "poses.txt")) {
     poses_path = (fs::path(directory) / "poses.txt").string();
   }
   if (!poses_path.empty()) {

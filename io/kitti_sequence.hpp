@@ -26,6 +26,8 @@ struct SequenceOptions {
   std::string
       poses_path;  ///< empty: `DIR/poses.txt` when it exists; otherwise this file (KITTI format, cam0)
   bool poses_in_lidar_frame = false;  ///< the poses file is already T_world_lidar (no calib conversion)
+  /// Read no poses at all (poses_path must be empty): the frames carry none, so a builder estimates them.
+  bool without_poses = false;
 };
 
 /// A KITTI layout: `velodyne/NNNNNN.bin`, optional `poses.txt`, `calib.txt`, `times.txt`.

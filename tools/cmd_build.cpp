@@ -24,6 +24,7 @@ constexpr int kInterruptedExit = 130;  // 128 + SIGINT, as a shell reports a job
 
 struct BuildOptions {
   std::string sequence, out, poses, config;
+  bool estimate_poses = false;
   std::size_t first = 0, last = kUnset;
   bool quiet = false, dump_config = false;
 };
@@ -59,6 +60,7 @@ int run(const BuildOptions& opt) {
   const bool default_out = opt.out.empty();
   request.out = default_out ? mapping::default_output_folder(opt.sequence, std::time(nullptr)) : opt.out;
   request.poses = opt.poses;
+  request.estimate_poses = opt.estimate_poses;
   request.config_path = opt.config;
   request.first = opt.first;
   if (opt.last != kUnset) request.last = opt.last;
@@ -88,6 +90,10 @@ const bool registered = register_command(
                       "then the ground truth (default: the sequence's poses.txt when it has one, else "
                       "odometry by registration, see the key odometry)")
            ->check(CLI::ExistingFile);
+       sub.add_flag(
+           "--estimate-poses", opt->estimate_poses,
+           "estimate the poses by registration (the key odometry) even when the sequence has "
+           "poses.txt, which is then the ground truth they are evaluated against (not with --poses)");
        sub.add_option("--config", opt->config,
                       "YAML configuration (keys, units and ranges: docs/config.md; default: the built-in "
                       "values, which --dump-config prints)")

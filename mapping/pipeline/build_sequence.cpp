@@ -37,7 +37,11 @@ PosesSource poses_source(const SequenceBuild& request, const MappingConfig& conf
   PosesSource source;
   const fs::path sequence_poses = fs::path(request.sequence) / "poses.txt";
   std::error_code error;
-  if (!request.poses.empty()) {
+  if (request.estimate_poses) {
+    source.kind = PosesSource::Kind::registration;
+    source.method = config.odometry;
+    source.ground_truth = fs::exists(sequence_poses, error);
+  } else if (!request.poses.empty()) {
     source.kind = PosesSource::Kind::file;
     source.path = fs::absolute(request.poses).lexically_normal().string();
     source.ground_truth =
@@ -79,8 +83,10 @@ std::string PosesSource::describe() const {
              "trajectory error is computed (--poses FILE builds on other poses and evaluates them against "
              "it)";
     case Kind::registration:
-      return "poses: estimated by " + to_string(method) +
-             " odometry (the sequence has no poses.txt; --poses FILE gives poses)";
+      return "poses: estimated by " + to_string(method) + " odometry" +
+             (ground_truth ? " (--estimate-poses); the sequence's poses.txt is the ground truth they are "
+                             "evaluated against"
+                           : " (the sequence has no poses.txt; --poses FILE gives poses)");
   }
   return "";
 }
@@ -92,13 +98,20 @@ SequenceResult build_sequence(const SequenceBuild& request, const SequenceCallba
   const MappingConfig config = !request.config_path.empty() ? load_config(request.config_path)
                                : request.config             ? *request.config
                                                             : MappingConfig();
+  if (request.estimate_poses && !request.poses.empty())
+    throw std::invalid_argument(
+        "--estimate-poses and --poses exclude each other: the poses are either "
+        "estimated or read from " +
+        request.poses);
   io::SequenceOptions seq_options;
   seq_options.poses_path = request.poses;
+  seq_options.without_poses = request.estimate_poses;
   const io::KittiSequence sequence(request.sequence, seq_options);
   for (const auto& note : sequence.notes()) say("note: " + note + "\n");
-  // With `poses`, the sequence's own poses.txt (if any) is the ground truth.
+  // With `poses` or `estimate_poses`, the sequence's own poses.txt (if any) is the ground truth.
   std::optional<io::KittiSequence> truth;
-  if (!request.poses.empty() && fs::exists(fs::path(request.sequence) / "poses.txt"))
+  if ((!request.poses.empty() || request.estimate_poses) &&
+      fs::exists(fs::path(request.sequence) / "poses.txt"))
     truth.emplace(request.sequence);
   const PosesSource poses = poses_source(request, config, sequence);
   say(poses.describe() + "\n");

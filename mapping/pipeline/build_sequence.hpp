@@ -19,9 +19,12 @@ namespace topomap::mapping {
 
 /// What to build and where.
 struct SequenceBuild {
-  std::string sequence;     ///< KITTI-format folder (velodyne/, poses.txt, calib.txt, times.txt)
-  std::string out;          ///< output folder (created)
-  std::string poses;        ///< KITTI poses file to use as odometry; the folder's poses.txt is then the truth
+  std::string sequence;  ///< KITTI-format folder (velodyne/, poses.txt, calib.txt, times.txt)
+  std::string out;       ///< output folder (created)
+  std::string poses;     ///< KITTI poses file to use as odometry; the folder's poses.txt is then the truth
+  /// Estimate the poses by registration (MappingConfig::odometry) even when the folder has poses.txt, which
+  /// is then the ground truth they are evaluated against. Not with `poses`.
+  bool estimate_poses = false;
   std::string config_path;  ///< YAML configuration; empty: `config` (or the defaults)
   std::optional<MappingConfig> config;
   std::size_t first = 0;            ///< first frame, position in the sequence

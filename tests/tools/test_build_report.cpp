@@ -80,6 +80,26 @@ TEST_F(BuildReport, PosesSourceSaysWhichPosesWereUsedAndWhetherTheyAreTheGroundT
   EXPECT_NE(same.output.find("its ground truth; the evaluation compares it with itself"), std::string::npos)
       << same.output;
 
+  // --estimate-poses: the registration odometry although poses.txt is there, which it is evaluated against.
+  const Outcome forced = build({"--out", dir_.file("forced"), "--estimate-poses"});
+  ASSERT_TRUE(forced.exited(0)) << forced.describe();
+  EXPECT_NE(forced.output.find("poses: estimated by icp odometry (--estimate-poses); the sequence's "
+                               "poses.txt is the ground truth they are evaluated against"),
+            std::string::npos)
+      << forced.output;
+  const nlohmann::json forced_metrics = metrics_of(dir_.file("forced"));
+  source = forced_metrics["poses_source"];
+  EXPECT_EQ(source["kind"], "registration");
+  EXPECT_EQ(source["method"], "icp");
+  EXPECT_EQ(source["ground_truth"], true);
+  EXPECT_TRUE(forced_metrics.contains("odometry_frames_per_second")) << forced_metrics.dump();
+  EXPECT_TRUE(forced_metrics.contains("ate_keyframes_odometry_m")) << forced_metrics.dump();
+  // With --poses as well: refused before anything is read or written.
+  const Outcome both = build({"--out", dir_.file("both"), "--estimate-poses", "--poses", other});
+  EXPECT_FALSE(both.exited(0)) << both.describe();
+  EXPECT_NE(both.output.find("--estimate-poses"), std::string::npos) << both.output;
+  EXPECT_FALSE(fs::exists(dir_.file("both")));
+
   // No poses at all: the registration odometry, by its configured method.
   fs::remove(dir_.path() / "good" / "poses.txt");
   const Outcome estimated = build({"--out", dir_.file("estimated")});
