@@ -26,13 +26,19 @@ std::vector<Eigen::Vector3d> room_scan(double shift) {
   return points;
 }
 
-TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
-  Options options;  // mapping::MappingConfig's defaults
+/// The build's polytope options (mapping::MappingConfig's defaults).
+Options build_options() {
+  Options options;
   options.box.min = Eigen::Vector3d(-10.0, -10.0, -1.5);
   options.box.max = Eigen::Vector3d(10.0, 10.0, 1.5);
   options.margin = 0.0;
   options.mode = Mode::paper;
   options.radius_factor = 3.5;
+  return options;
+}
+
+TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
+  const Options options = build_options();
   for (double shift : {0.0, 0.2, 0.4}) {
     const std::size_t before = exact_fallback_count();
     const auto start = std::chrono::steady_clock::now();
@@ -48,12 +54,7 @@ TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
 // The map's mesh of the same polytopes (mapping/geometry: A x <= b about its deepest point, no plane sources)
 // takes the floating-point path too.
 TEST(HalfspaceCylinder, TheMeshOfEachPolytopeTakesTheFloatingPointPath) {
-  Options options;
-  options.box.min = Eigen::Vector3d(-10.0, -10.0, -1.5);
-  options.box.max = Eigen::Vector3d(10.0, 10.0, 1.5);
-  options.margin = 0.0;
-  options.mode = Mode::paper;
-  options.radius_factor = 3.5;
+  const Options options = build_options();
   for (double shift : {0.0, 0.2, 0.4}) {
     const Polytope p = generate(room_scan(shift), Eigen::Vector3d::Zero(), options);
     DeepestPointLp lp;
