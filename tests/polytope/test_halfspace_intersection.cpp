@@ -59,6 +59,18 @@ Plane plane(const Eigen::Vector3d& n, double offset) {
   return p;
 }
 
+/// The faces x = +-1, then y = +-1, ... of the first `axes` coordinate axes (a unit cube for 3).
+Planes unit_planes(int axes) {
+  Planes planes;
+  for (int axis = 0; axis < axes; ++axis)
+    for (double s : {-1.0, 1.0}) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[axis] = s;
+      planes.push_back(plane(n, 1.0));
+    }
+  return planes;
+}
+
 /// A slab `thickness` metres thin around z = centre.z, two metres wide, plus `tilted` planes nearly parallel
 /// to its top (normals within `tilt` radians of +z) that each cut a sliver off it. World coordinates.
 Planes thin_slab(const Eigen::Vector3d& centre, double thickness, int tilted, double tilt,
@@ -113,13 +125,7 @@ TEST(HalfspaceIntersection, BoxHasEightVerticesSixOrderedFacesAndItsVolume) {
 }
 
 TEST(HalfspaceIntersection, UnboundedAndEmptyAreRefusedWithAReason) {
-  Planes planes;
-  for (int axis = 0; axis < 2; ++axis)
-    for (double s : {-1.0, 1.0}) {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      n[axis] = s;
-      planes.push_back(plane(n, 1.0));
-    }
+  Planes planes = unit_planes(2);
   HalfspaceIntersection out;
   EXPECT_FALSE(intersect_halfspaces(planes, Eigen::Vector3d::Zero(), out));  // a prism open along z
   EXPECT_NE(out.problem, "");
@@ -130,13 +136,7 @@ TEST(HalfspaceIntersection, UnboundedAndEmptyAreRefusedWithAReason) {
 }
 
 TEST(HalfspaceIntersection, CheckFindsAVertexOutsideAndABrokenSurface) {
-  Planes planes;
-  for (int axis = 0; axis < 3; ++axis)
-    for (double s : {-1.0, 1.0}) {
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      n[axis] = s;
-      planes.push_back(plane(n, 1.0));
-    }
+  Planes planes = unit_planes(3);
   HalfspaceIntersection out;
   ASSERT_TRUE(intersect_halfspaces(planes, Eigen::Vector3d::Zero(), out));
   HalfspaceIntersection moved = out;
