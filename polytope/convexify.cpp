@@ -11,42 +11,38 @@
 
 namespace topomap::polytope {
 
-double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                            const Eigen::Vector3d& n, double offset) {
-  auto tetra = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
-                  const Eigen::Vector3d& s) { return std::abs((q - p).dot((r - p).cross(s - p))) / 6.0; };
-  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
-  const double whole = std::abs(a.dot(b.cross(c))) / 6.0;
-  const Eigen::Vector3d* v[3] = {&a, &b, &c};
-  double d[3];  // signed distances beyond the plane; the apex is at -offset
+double clipped_tetra_fraction(double h0, double h1, double h2, double offset) {
+  // With s_k = h_k - offset (> 0 beyond the plane) and the apex at -offset. In each case the formula is a
+  // sum of products of non-negative terms over such products: no cancellation, whatever the shape.
+  const double s[3] = {h0 - offset, h1 - offset, h2 - offset};
   int beyond[3], inside[3], n_beyond = 0, n_inside = 0;
   for (int k = 0; k < 3; ++k) {
-    d[k] = n.dot(*v[k]) - offset;
-    if (d[k] > 0.0)
+    if (s[k] > 0.0)
       beyond[n_beyond++] = k;
     else
       inside[n_inside++] = k;
   }
-  // Where the plane crosses the edge from p (distance dp <= 0) to q (distance dq > 0).
-  auto cross = [](const Eigen::Vector3d& p, double dp, const Eigen::Vector3d& q,
-                  double dq) -> Eigen::Vector3d { return p + (-dp / (dq - dp)) * (q - p); };
-  if (n_beyond == 0) return whole;
-  if (n_beyond == 3) {  // the corner at the apex is kept
-    double kept = whole;
-    for (int k = 0; k < 3; ++k) kept *= offset / (d[k] + offset);
-    return kept;
+  if (n_beyond == 0) return 1.0;
+  if (n_beyond == 3)  // the corner at the apex is kept, scaled along each edge
+    return (offset / h0) * (offset / h1) * (offset / h2);
+  if (n_beyond == 1) {  // the corner at the vertex beyond is cut off, scaled along its three edges
+    const double x = s[beyond[0]];
+    const double cut = (x / (x + offset)) * (x / (x - s[inside[0]])) * (x / (x - s[inside[1]]));
+    return std::max(0.0, 1.0 - cut);
   }
-  if (n_beyond == 1) {  // the corner at the vertex beyond is cut off
-    const int x = beyond[0];
-    double cut = whole * d[x] / (d[x] + offset);
-    for (int k = 0; k < 2; ++k) cut *= d[x] / (d[x] - d[inside[k]]);
-    return std::max(0.0, whole - cut);
-  }
-  // Two beyond (x, y), the apex and z kept: a prism with triangles (o, o->x, o->y) and (z, z->x, z->y).
-  const int x = beyond[0], y = beyond[1], z = inside[0];
-  const Eigen::Vector3d ox = cross(o, -offset, *v[x], d[x]), oy = cross(o, -offset, *v[y], d[y]);
-  const Eigen::Vector3d zx = cross(*v[z], d[z], *v[x], d[x]), zy = cross(*v[z], d[z], *v[y], d[y]);
-  return tetra(o, ox, oy, *v[z]) + tetra(ox, oy, *v[z], zy) + tetra(ox, *v[z], zx, zy);
+  // Two beyond (x, y), the apex and z kept. The volume fraction of a tetrahedron where a linear function is
+  // below a level is sum_i (level - f_i)_+^3 / prod_{j != i} (f_j - f_i) over its vertices; for two values
+  // below (a1 = offset at the apex, a2 = -s_z) and two above (b1 = s_x, b2 = s_y) it factors to this.
+  const double a1 = offset, a2 = -s[inside[0]], b1 = s[beyond[0]], b2 = s[beyond[1]];
+  const double kept =
+      a1 * a1 * a2 * a2 + a1 * a2 * (a1 + a2) * (b1 + b2) + (a1 * a1 + a1 * a2 + a2 * a2) * b1 * b2;
+  return kept / ((a1 + b1) * (a1 + b2) * (a2 + b1) * (a2 + b2));
+}
+
+double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                            const Eigen::Vector3d& n, double offset) {
+  const double whole = std::abs(a.dot(b.cross(c))) / 6.0;
+  return whole * clipped_tetra_fraction(n.dot(a), n.dot(b), n.dot(c), offset);
 }
 
 namespace {

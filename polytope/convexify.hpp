@@ -10,6 +10,10 @@
 
 namespace topomap::polytope {
 
+/// Fraction of the tetrahedron (query, v0, v1, v2) on the query's side of {x : n.x <= offset} (offset > 0, so
+/// the query is kept), from the heights h_k = n.v_k of its vertices (metres): dimensionless, in [0, 1].
+double clipped_tetra_fraction(double h0, double h1, double h2, double offset);
+
 /// Volume of the tetrahedron (query, a, b, c) on the query's side of {x : n.x <= offset} (query frame,
 /// offset > 0, so the query is kept), cubic metres.
 double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,

@@ -56,11 +56,55 @@ Cone cone_of(const OrientInput& in, int facet, double offset) {
   return c;
 }
 
-/// Volume the plane {x : n.x <= offset} takes off a cone, m^3.
-double cut(const Cone& c, const Eigen::Vector3d& n, double offset) {
-  if (n.dot(c.v[0]) <= offset && n.dot(c.v[1]) <= offset && n.dot(c.v[2]) <= offset) return 0.0;
-  return c.volume - clipped_tetra_volume(c.v[0], c.v[1], c.v[2], n, offset);
+/// Volume the plane {x : n.x <= offset} takes off a cone whose vertices are at heights h_k = n.v_k, m^3.
+double cut(const Cone& c, double h0, double h1, double h2, double offset) {
+  if (h0 <= offset && h1 <= offset && h2 <= offset) return 0.0;
+  return c.volume * (1.0 - clipped_tetra_fraction(h0, h1, h2, offset));
 }
+
+double cut(const Cone& c, const Eigen::Vector3d& n, double offset) {
+  return cut(c, n.dot(c.v[0]), n.dot(c.v[1]), n.dot(c.v[2]), offset);
+}
+
+/// The cones of every facet in structure-of-arrays form, sorted by reach (farthest first): the heights of
+/// all cones' vertices above a plane are computed in contiguous (vectorised) loops, and only the cones
+/// reaching beyond it are clipped.
+struct ConeArrays {
+  std::vector<Cone> sorted;
+  std::vector<double> v[3][3];  ///< v[k][axis][i]: vertex k of cone i, query frame, metres
+  std::vector<double> reach;
+  std::vector<double> h[3];  ///< scratch: the heights n.v_k of the plane being evaluated, metres
+
+  void assign() {
+    std::sort(sorted.begin(), sorted.end(), [](const Cone& x, const Cone& y) { return x.reach > y.reach; });
+    const std::size_t count = sorted.size();
+    for (int k = 0; k < 3; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        v[k][a].resize(count);
+        for (std::size_t i = 0; i < count; ++i) v[k][a][i] = sorted[i].v[k][a];
+      }
+      h[k].resize(count);
+    }
+    reach.resize(count);
+    for (std::size_t i = 0; i < count; ++i) reach[i] = sorted[i].reach;
+  }
+
+  /// Total volume the plane {x : n.x <= offset} takes off the cones, m^3.
+  double total_cut(const Eigen::Vector3d& n, double offset) {
+    // Only cones reaching beyond the plane's distance can be cut: a prefix of the sorted cones.
+    const auto end = std::partition_point(reach.begin(), reach.end(), [&](double r) { return r > offset; });
+    const std::size_t count = static_cast<std::size_t>(end - reach.begin());
+    const double nx = n.x(), ny = n.y(), nz = n.z();
+    for (int k = 0; k < 3; ++k) {
+      const double *x = v[k][0].data(), *y = v[k][1].data(), *z = v[k][2].data();
+      double* height = h[k].data();
+      for (std::size_t i = 0; i < count; ++i) height[i] = nx * x[i] + ny * y[i] + nz * z[i];
+    }
+    double total = 0.0;
+    for (std::size_t i = 0; i < count; ++i) total += cut(sorted[i], h[0][i], h[1][i], h[2][i], offset);
+    return total;
+  }
+};
 
 /// Components of a unit normal closer than this count as equal when choosing the search's sideways axis.
 constexpr double kAxisTie = 1e-6;
@@ -84,11 +128,11 @@ void orient_faces(const OrientInput& in, const std::vector<PointRef>& star_refs,
   // distance from the query) cuts only cones that reach beyond d. Cut at the face's plane, not at the facet's
   // own push: the union of a face's cones cut at one plane is the same solid however the face is
   // triangulated.
-  thread_local std::vector<Cone> cones;
-  cones.resize(n_facets);
+  thread_local ConeArrays cones;
+  cones.sorted.resize(n_facets);
   for (std::size_t i = 0; i < n_facets; ++i)
-    cones[i] = cone_of(in, static_cast<int>(i), in.face_offset[faces.face_of[i]]);
-  std::sort(cones.begin(), cones.end(), [](const Cone& x, const Cone& y) { return x.reach > y.reach; });
+    cones.sorted[i] = cone_of(in, static_cast<int>(i), in.face_offset[faces.face_of[i]]);
+  cones.assign();
   std::vector<Cone> own, own_cut;
   for (std::size_t ci = 0; ci < chosen.size(); ++ci) {
     const int face = chosen[ci];
@@ -107,11 +151,7 @@ void orient_faces(const OrientInput& in, const std::vector<PointRef>& star_refs,
       own_cut.push_back(cone_of(in, faces.facets[k], in.face_offset[face]));
     }
     auto kept = [&](const Eigen::Vector3d& n, double offset) {
-      double volume = 0.0;
-      for (const Cone& c : cones) {
-        if (c.reach <= offset) break;
-        volume -= cut(c, n, offset);
-      }
+      double volume = -cones.total_cut(n, offset);
       for (std::size_t g = 0; g < own.size(); ++g)  // own_cut is among `cones`: count the uncut ones instead
         volume += own[g].volume - cut(own[g], n, offset) - (own_cut[g].volume - cut(own_cut[g], n, offset));
       return volume;
