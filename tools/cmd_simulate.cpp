@@ -49,6 +49,12 @@ int run(const SimulationOptions& options) {
   const auto s = topomap::simulate::simulate_sequence(options, callbacks);
   std::printf("simulate: trajectory %s, frames %zu..%zu, %.0f m driven\n", s.trajectory_source.c_str(),
               options.first, options.first + s.frames - 1, s.path_length);
+  if (s.height_conflicts > 0)
+    std::printf(
+        "simulate: heights reconciled: %zu pose pairs of the trajectory in height conflict, %zu left; "
+        "largest "
+        "correction %.2f m\n",
+        s.height_conflicts, s.height_conflicts_left, s.largest_height_correction_m);
   std::printf(
       "simulate: world %zu objects, %zu triangles, ground in %zu passes; %zu surface samples at %.2f m\n",
       s.objects, s.triangles, s.ground_passes, s.surface_points, options.surface_spacing);

@@ -6,3 +6,4 @@ topomap_add_test(test_simulator SOURCES test_simulator.cpp LIBS topomap_simulate
 topomap_add_test(test_lidar SOURCES test_lidar.cpp LIBS topomap_simulate)
 topomap_add_test(test_surface_samples SOURCES test_surface_samples.cpp LIBS topomap_simulate topomap_io)
 topomap_add_test(test_ground_passes SOURCES test_ground_passes.cpp LIBS topomap_simulate topomap_io)
+topomap_add_test(test_height_reconcile SOURCES test_height_reconcile.cpp LIBS topomap_simulate topomap_io)

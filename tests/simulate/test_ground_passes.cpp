@@ -9,6 +9,7 @@
 #include <string>
 
 #include "tools/simulate/ground_passes.hpp"
+#include "tools/simulate/height_reconcile.hpp"
 #include "tools/simulate/lidar.hpp"
 #include "tools/simulate/simulator.hpp"
 #include "tools/simulate/trajectory.hpp"
@@ -120,13 +121,17 @@ TEST(GroundPasses, AScanOfTheLowerPassSeesItsOwnGroundNotTheUpperOne) {
   EXPECT_THROW(world_mesh(world, world.grounds.size()), std::out_of_range);
 }
 
-/// The check on KITTI's own ground truth: every frame within 0.3 m of the mounting height.
+/// The check on KITTI's own ground truth, as `topomap simulate` uses it (heights reconciled,
+/// height_reconcile.hpp): every frame within 0.3 m of the mounting height.
 void expect_mount_height_on_every_frame(const std::string& sequence) {
   const std::string path = std::string(TOPOMAP_SHARED_DIR) + "/data/kitti/poses/" + sequence + ".txt";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (../shared absent)";
   const io::Poses all = io::read_kitti_poses(path);
-  const io::Poses poses = kitti_trajectory(path, kitti00_calibration().T_cam0_velo, 0, all.size());
   SimulationOptions options;  // the world `topomap simulate` lays out (VLP-16: ground radius 110 m)
+  const io::Poses poses =
+      reconcile_heights(kitti_trajectory(path, kitti00_calibration().T_cam0_velo, 0, all.size()),
+                        ground_pass_options(options.world))
+          .T_world_lidar;
   const World world = simulated_world(poses, options);
   const std::vector<double> heights = heights_above_ground(world, poses);
   std::size_t off = 0;

@@ -8,6 +8,7 @@ add_library(topomap_simulate STATIC
   calibration.cpp
   ground.cpp
   ground_passes.cpp
+  height_reconcile.cpp
   lidar.cpp
   odometry_drift.cpp
   path_samples.cpp

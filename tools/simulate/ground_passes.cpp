@@ -4,55 +4,43 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <unordered_map>
 
 namespace topomap::simulate {
 
+bool heights_conflict(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double along,
+                      const Eigen::Vector2d& slope_a, const GroundPassOptions& o) {
+  const Eigen::Vector2d offset = (b - a).head<2>();
+  const double xy = offset.norm();
+  if (xy >= o.conflict_radius) return false;
+  if (along > o.conflict_separation) return std::abs(b.z() - a.z() - slope_a.dot(offset)) > o.conflict_height;
+  return std::abs(a.z() - b.z()) > o.conflict_height + o.max_grade * xy;
+}
+
 namespace {
 
-/// The track's points on a hash grid of `cell`-metre squares (x-y), for neighbour queries.
-class TrackGrid {
- public:
-  TrackGrid(const GroundTrack& track, double cell) : cell_(cell) {
-    for (std::size_t i = 0; i < track.points.size(); ++i) cells_[key(cell_of(track.points[i]))].push_back(i);
-  }
-  /// Calls f(j) for every point j in the 3 x 3 cells around p (a superset of those within `cell`).
-  template <typename F>
-  void for_each_near(const Eigen::Vector3d& p, F&& f) const {
-    const Eigen::Vector2i c = cell_of(p);
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const auto it = cells_.find(key(c + Eigen::Vector2i(dx, dy)));
-        if (it == cells_.end()) continue;
-        for (const std::size_t j : it->second) f(j);
-      }
-  }
-
- private:
-  Eigen::Vector2i cell_of(const Eigen::Vector3d& p) const {
-    return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_))};
-  }
-  static std::uint64_t key(const Eigen::Vector2i& c) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x())) << 32) |
-           static_cast<std::uint32_t>(c.y());
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
-};
-
-/// Ground points a and b, `along` metres apart along the path, cannot share one heightfield.
-bool heights_conflict(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double along,
-                      const GroundPassOptions& o) {
-  const double xy = (a.head<2>() - b.head<2>()).norm();
-  if (xy >= o.conflict_radius) return false;
-  const double grade_rise = along > o.conflict_separation ? 0.0 : o.max_grade * xy;
-  return std::abs(a.z() - b.z()) > o.conflict_height + grade_rise;
-}
+/// Half the stretch of path over which a point's road grade is measured, metres.
+constexpr double kGradeHalfWindow_m = 5.0;
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> road_slopes(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<double>& along, double max_grade) {
+  std::vector<Eigen::Vector2d> slope(points.size(), Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto lo = std::lower_bound(along.begin(), along.end(), along[i] - kGradeHalfWindow_m);
+    const auto hi = std::upper_bound(along.begin(), along.end(), along[i] + kGradeHalfWindow_m) - 1;
+    const Eigen::Vector3d d = points[static_cast<std::size_t>(hi - along.begin())] -
+                              points[static_cast<std::size_t>(lo - along.begin())];
+    const double run = d.head<2>().norm();
+    if (run < kGradeHalfWindow_m) continue;
+    slope[i] = std::clamp(d.z() / run, -max_grade, max_grade) * d.head<2>() / run;
+  }
+  return slope;
+}
+
 GroundTrack ground_track(const io::Poses& T_world_lidar, const std::vector<double>& along_of_pose,
-                         const std::vector<PathSample>& path, double sensor_height, std::size_t stride) {
+                         const std::vector<PathSample>& path, double sensor_height, std::size_t stride,
+                         double max_grade) {
   GroundTrack track;
   if (T_world_lidar.empty()) return track;
   const auto add = [&track](const Eigen::Vector3d& point, double along) {
@@ -78,6 +66,7 @@ GroundTrack ground_track(const io::Poses& T_world_lidar, const std::vector<doubl
   for (const PathSample& s : path)
     if (s.along > along_of_pose.back() && step++ % stride == 0)
       add(s.position - sensor_height * s.up, s.along);
+  track.slope = road_slopes(track.points, track.along, max_grade);
   return track;
 }
 
@@ -85,13 +74,13 @@ std::vector<std::size_t> pass_starts(const GroundTrack& track, const GroundPassO
   std::vector<std::size_t> starts;
   if (track.points.empty()) return starts;
   starts.push_back(0);
-  const TrackGrid grid(track, options.conflict_radius);
+  const XyGrid grid(track.points, options.conflict_radius);
   for (std::size_t k = 1; k < track.points.size(); ++k) {
     bool conflict = false;
     grid.for_each_near(track.points[k], [&](std::size_t j) {
       if (j < starts.back() || j >= k) return;  // earlier points of the current pass only
-      conflict = conflict ||
-                 heights_conflict(track.points[j], track.points[k], track.along[k] - track.along[j], options);
+      conflict = conflict || heights_conflict(track.points[j], track.points[k],
+                                              track.along[k] - track.along[j], track.slope[j], options);
     });
     if (conflict) starts.push_back(k);
   }
@@ -109,7 +98,7 @@ GroundPasses ground_passes(const GroundTrack& track, const std::vector<double>& 
     std::fill(pass_of_point.begin() + static_cast<std::ptrdiff_t>(starts[p]),
               pass_of_point.begin() + static_cast<std::ptrdiff_t>(end), static_cast<std::uint32_t>(p));
   }
-  const TrackGrid grid(track, options.conflict_radius);
+  const XyGrid grid(track.points, options.conflict_radius);
   GroundPasses out;
   for (std::size_t p = 0; p < starts.size(); ++p) {
     std::vector<Eigen::Vector3d> own, heights;
@@ -121,9 +110,10 @@ GroundPasses ground_passes(const GroundTrack& track, const std::vector<double>& 
       }
       bool conflict = false;
       grid.for_each_near(track.points[i], [&](std::size_t j) {
-        conflict = conflict || (pass_of_point[j] == p &&
-                                heights_conflict(track.points[i], track.points[j],
-                                                 std::abs(track.along[i] - track.along[j]), options));
+        if (conflict || pass_of_point[j] != p) return;
+        const std::size_t first = std::min(i, j), second = std::max(i, j);  // the track is in path order
+        conflict = heights_conflict(track.points[first], track.points[second],
+                                    track.along[second] - track.along[first], track.slope[first], options);
       });
       if (!conflict) heights.push_back(track.points[i]);
     }

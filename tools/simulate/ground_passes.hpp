@@ -14,6 +14,7 @@
 #include "io/kitti_files.hpp"
 #include "tools/simulate/ground.hpp"
 #include "tools/simulate/path_samples.hpp"
+#include "tools/simulate/xy_grid.hpp"
 
 namespace topomap::simulate {
 
@@ -36,6 +37,20 @@ struct GroundPassOptions {
   double max_grade = 0.12;
 };
 
+/// Whether ground points a and b (world frame; a driven first, `along` metres before b) cannot lie on
+/// one heightfield: within conflict_radius of each other in x-y, b is farther than conflict_height from
+/// a's road continued to b (a revisit: a's road slope times their x-y offset) or, on the same stretch of
+/// road (along <= conflict_separation), the two differ by more than conflict_height plus the rise of
+/// max_grade over their x-y distance. `slope_a`: a's road slope (road_slopes).
+bool heights_conflict(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double along,
+                      const Eigen::Vector2d& slope_a, const GroundPassOptions& options);
+
+/// Per point of a path (`along`: increasing distances along it, metres), the road's rise per metre of x-y
+/// displacement: its grade over +-5 m of path (at most max_grade steep) times its x-y heading. Zero where
+/// the path moves less than 5 m in x-y within that stretch (standing).
+std::vector<Eigen::Vector2d> road_slopes(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<double>& along, double max_grade);
+
 /// Ground points under the sensor (its position minus sensor_height straight down; the extensions': along
 /// the sensor's z axis, as the path samples have it) with their distances
 /// along the path: one per pose (a pose within 2 m in x-y and 0.05 m in height of the last one kept is
@@ -44,9 +59,11 @@ struct GroundPassOptions {
 struct GroundTrack {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> along;
+  std::vector<Eigen::Vector2d> slope;  ///< road_slopes of the points
 };
 GroundTrack ground_track(const io::Poses& T_world_lidar, const std::vector<double>& along_of_pose,
-                         const std::vector<PathSample>& path, double sensor_height, std::size_t stride);
+                         const std::vector<PathSample>& path, double sensor_height, std::size_t stride,
+                         double max_grade);
 
 /// Index (into track.points) of the first point of every pass: 0, then each point that conflicts with an
 /// earlier point of the pass it would continue.

@@ -10,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "io/kitti_files.hpp"
 #include "tools/simulate/bvh.hpp"
+#include "tools/simulate/height_reconcile.hpp"
 #include "tools/simulate/lidar.hpp"
 #include "tools/simulate/scan_writer.hpp"
 #include "tools/simulate/surface_samples.hpp"
@@ -119,7 +120,14 @@ SimulationSummary simulate_sequence(const SimulationOptions& options, const Simu
   const LidarModel lidar = LidarModel::by_name(options.lidar);
   const io::Calibration calib = kitti00_calibration();
   SimulationSummary summary;
-  const io::Poses truth = load_trajectory(options, calib, callbacks, summary.trajectory_source);
+  // One world under the whole path: KITTI's heights reconciled where it comes back at another height.
+  const HeightReconciliation heights =
+      reconcile_heights(load_trajectory(options, calib, callbacks, summary.trajectory_source),
+                        ground_pass_options(options.world));
+  const io::Poses& truth = heights.T_world_lidar;
+  summary.height_conflicts = heights.conflicts;
+  summary.height_conflicts_left = heights.conflicts_left;
+  summary.largest_height_correction_m = heights.largest_correction_m;
   summary.frames = truth.size();
   summary.path_length = distance_along(truth).back();
 

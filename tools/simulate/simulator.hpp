@@ -47,6 +47,10 @@ struct SimulationSummary {
   std::size_t points = 0;         ///< over all scans
   std::size_t triangles = 0;      ///< in the world meshes (the obstacles once, the ground of every pass)
   std::size_t ground_passes = 0;  ///< passes with a ground of their own (ground_passes.hpp)
+  /// Pose pairs of the input trajectory in height conflict, those left after the reconciliation, and its
+  /// largest height correction in metres (height_reconcile.hpp).
+  std::size_t height_conflicts = 0, height_conflicts_left = 0;
+  double largest_height_correction_m = 0.0;
   std::size_t objects = 0;
   std::size_t surface_points = 0;
   double path_length = 0.0;  ///< metres driven

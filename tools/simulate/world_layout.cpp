@@ -154,17 +154,23 @@ void walk_side(const std::vector<PathSample>& path, double side, Rng rng, Spacin
 
 }  // namespace
 
-World layout_world(const io::Poses& T_world_lidar, const WorldOptions& options, std::uint64_t seed) {
-  const std::vector<PathSample> path = sample_path(T_world_lidar, kStep, options.extension);
+GroundPassOptions ground_pass_options(const WorldOptions& options) {
   GroundPassOptions ground_options;
   ground_options.sensor_height = options.sensor_height;
   ground_options.radius = options.ground_radius;
   ground_options.cell = options.ground_cell;
   ground_options.smoothing = options.ground_smoothing;
+  return ground_options;
+}
+
+World layout_world(const io::Poses& T_world_lidar, const WorldOptions& options, std::uint64_t seed) {
+  const std::vector<PathSample> path = sample_path(T_world_lidar, kStep, options.extension);
+  const GroundPassOptions ground_options = ground_pass_options(options);
   // The extensions every 2 m of path, as the ground is 2 m cells.
   const std::vector<double> along = distance_along(T_world_lidar);
-  GroundPasses passes = ground_passes(ground_track(T_world_lidar, along, path, options.sensor_height, 2),
-                                      along, ground_options);
+  GroundPasses passes = ground_passes(
+      ground_track(T_world_lidar, along, path, options.sensor_height, 2, ground_options.max_grade), along,
+      ground_options);
   World world;
   world.grounds = std::move(passes.grounds);
   world.ground_begin_along = std::move(passes.begin_along);

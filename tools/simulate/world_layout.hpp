@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "io/kitti_files.hpp"
+#include "tools/simulate/ground_passes.hpp"
 #include "tools/simulate/world.hpp"
 
 namespace topomap::simulate {
@@ -21,6 +22,10 @@ struct WorldOptions {
   double verge_clearance = 3.0;     ///< no pole, tree or car closer to the path
   double object_gap = 0.5;          ///< minimum gap between two objects' footprints
 };
+
+/// The ground passes' options (sensor height, ground radius, cell, smoothing) of a world laid out with
+/// `options`; the conflict rule at its defaults.
+GroundPassOptions ground_pass_options(const WorldOptions& options);
 
 /// The world for the trajectory T_world_lidar (poses in the world frame). The same poses, options and seed
 /// always give the same world.
