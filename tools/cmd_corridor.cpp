@@ -23,6 +23,7 @@
 #include "polytope/corridor.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"
+#include "tools/stage_json.hpp"
 
 namespace {
 
@@ -171,6 +172,10 @@ int run(const Options& o) {
                              {{"index", t.index_ms},
                               {"crop", t.crop_ms},
                               {"generate", t.generate_ms},
+                              {"generate_stages", topomap::tools::polytope_stage_ms(t.stages)},
+                              {"reduce", t.reduce_ms},
+                              {"shrink", t.shrink_ms},
+                              {"overlap", t.overlap_ms},
                               {"check", t.check_ms},
                               {"total", t.total_ms}}}};
   if (o.json) {

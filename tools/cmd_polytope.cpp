@@ -22,6 +22,7 @@
 #include "polytope/polytope.hpp"
 #include "tools/command_registry.hpp"
 #include "tools/option_checks.hpp"
+#include "tools/stage_json.hpp"
 
 namespace {
 
@@ -131,15 +132,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"polytope", geometry(p)},
           {"repeat", o.repeat},
           {"median_ms", median_ms},
-          {"stage_ms",
-           {{"crop", t.crop_ms},
-            {"flip", t.flip_ms},
-            {"hull", t.hull_ms},
-            {"convexify", t.convexify_ms},
-            {"reduce_verify_repair", t.reduce_verify_repair_ms},
-            {"enlarge", t.enlarge_ms},
-            {"finish", t.finish_ms},
-            {"total", t.total_ms}}}};
+          {"stage_ms", topomap::tools::polytope_stage_ms(t)}};
 }
 
 /// Refuses a cloud that observed too little around the query: its polytope would be the box, unmeasured.

@@ -74,6 +74,15 @@ TEST_F(CorridorCommand, JsonHasTheIssuesKeysAndOutReadsBack) {
   EXPECT_EQ(r["points_inside"].get<int>(), 0);
   EXPECT_GT(r["volume_m3"].get<double>(), 0.0);
   EXPECT_NE(topomap::testing::read_all(ply).find("element face"), std::string::npos);
+  // Where the time went: the corridor's own stages, and polytope::generate's under the names that
+  // `topomap polytope --json` gives them.
+  const nlohmann::json& stages = r["stage_ms"];
+  for (const char* key :
+       {"index", "crop", "generate", "generate_stages", "reduce", "shrink", "overlap", "check", "total"})
+    EXPECT_TRUE(stages.contains(key)) << key;
+  for (const char* key :
+       {"crop", "flip", "hull", "convexify", "reduce_verify_repair", "enlarge", "finish", "total"})
+    EXPECT_GE(stages["generate_stages"].value(key, -1.0), 0.0) << key;
 
   const nlohmann::json doc = nlohmann::json::parse(topomap::testing::read_all(out));
   EXPECT_EQ(doc["schema"], "topomap-corridor");
