@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/simulate/yaw_pose.hpp"
 #include "tools/simulate/ground_passes.hpp"
 #include "tools/simulate/height_reconcile.hpp"
 #include "tools/simulate/lidar.hpp"
@@ -24,23 +25,18 @@ constexpr double kMountTolerance = 0.3;  // metres: the issue's bound on the hei
 /// way out and from 50 m after the turn `drop` metres lower (ground truth drifting in height), 1 m/frame.
 io::Poses out_and_back(double drop, double turn_radius = 3.0) {
   io::Poses poses;
-  const auto at = [](double x, double y, double z, double yaw) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    T.translation() = Eigen::Vector3d(x, y, z);
-    return T;
-  };
-  for (int i = 0; i <= 200; ++i) poses.push_back(at(i, 0.0, 0.0, 0.0));
+  for (int i = 0; i <= 200; ++i) poses.push_back(yaw_pose(i, 0.0, 0.0, 0.0));
   constexpr double kPi = 3.14159265358979323846;
   const int turn_steps = static_cast<int>(std::ceil(kPi * turn_radius));
   for (int k = 1; k < turn_steps; ++k) {
     const double a = kPi * k / turn_steps;  // half a circle, the height going down linearly
-    poses.push_back(
-        at(200.0 + turn_radius * std::sin(a), turn_radius * (1.0 - std::cos(a)), -drop * k / turn_steps, a));
+    poses.push_back(yaw_pose(200.0 + turn_radius * std::sin(a), turn_radius * (1.0 - std::cos(a)),
+                             -drop * k / turn_steps, a));
   }
   // The descent goes on along the first 50 m back (5 % for a 2.5 m drop), a slope on either pass.
   for (int i = 200; i >= 0; --i)
-    poses.push_back(at(i, 2.0 * turn_radius, -drop * (0.2 + 0.8 * std::min(1.0, (200 - i) / 50.0)), kPi));
+    poses.push_back(
+        yaw_pose(i, 2.0 * turn_radius, -drop * (0.2 + 0.8 * std::min(1.0, (200 - i) / 50.0)), kPi));
   return poses;
 }
 

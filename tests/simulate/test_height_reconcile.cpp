@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string>
 
+#include "tests/simulate/yaw_pose.hpp"
 #include "tools/simulate/height_reconcile.hpp"
 #include "tools/simulate/simulator.hpp"
 #include "tools/simulate/trajectory.hpp"
@@ -20,19 +21,13 @@ namespace {
 /// the turn (ground truth drifting in height), 1 m a frame.
 io::Poses out_and_back(double drop) {
   io::Poses poses;
-  const auto at = [](double x, double y, double z, double yaw) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    T.translation() = Eigen::Vector3d(x, y, z);
-    return T;
-  };
   constexpr double kPi = 3.14159265358979323846;
-  for (int i = 0; i <= 200; ++i) poses.push_back(at(i, 0.0, 0.0, 0.0));
+  for (int i = 0; i <= 200; ++i) poses.push_back(yaw_pose(i, 0.0, 0.0, 0.0));
   for (int k = 1; k < 10; ++k)
-    poses.push_back(at(200.0 + 3.0 * std::sin(kPi * k / 10), 3.0 * (1.0 - std::cos(kPi * k / 10)),
-                       -drop * 0.1 * k / 10, kPi * k / 10));
+    poses.push_back(yaw_pose(200.0 + 3.0 * std::sin(kPi * k / 10), 3.0 * (1.0 - std::cos(kPi * k / 10)),
+                             -drop * 0.1 * k / 10, kPi * k / 10));
   for (int i = 200; i >= 0; --i)
-    poses.push_back(at(i, 6.0, -drop * (0.1 + 0.9 * std::min(1.0, (200 - i) / 50.0)), kPi));
+    poses.push_back(yaw_pose(i, 6.0, -drop * (0.1 + 0.9 * std::min(1.0, (200 - i) / 50.0)), kPi));
   return poses;
 }
 
