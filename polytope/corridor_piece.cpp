@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "polytope/box.hpp"
 #include "polytope/corridor_reduce.hpp"
 #include "polytope/deepest_point.hpp"
-#include "polytope/face_geometry.hpp"
 #include "polytope/redundancy.hpp"
 
 namespace topomap::polytope::detail {
@@ -70,17 +70,15 @@ bool shrink_polytope(Polytope& p, double margin, const Eigen::Vector3d& seed, Co
   DeepestPointLp lp;
   const DeepestPoint deepest = lp.solve(planes);
   if (!deepest.solved || !(deepest.depth > 0.0)) return false;
-  Planes kept;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::vector<int>> faces;
-  if (!remove_redundant(planes, deepest.point, hull, kept, vertices, faces)) return false;
-  const auto m = static_cast<Eigen::Index>(kept.size());
+  ReducedPolytope reduced;
+  if (!remove_redundant(planes, deepest.point, hull, reduced)) return false;
+  const auto m = static_cast<Eigen::Index>(reduced.kept.size());
   p.A.resize(m, 3);
   p.b.resize(m);
   p.plane_sources.clear();
   p.query_depth = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i < m; ++i) {
-    const Plane& q = kept[static_cast<std::size_t>(i)];
+    const Plane& q = reduced.kept[static_cast<std::size_t>(i)];
     p.A.row(i) = q.n.transpose();
     p.b[i] = q.offset + q.n.dot(seed);
     p.plane_sources.push_back(q.source);
@@ -88,11 +86,11 @@ bool shrink_polytope(Polytope& p, double margin, const Eigen::Vector3d& seed, Co
   }
   if (!(p.query_depth > 0.0)) return false;
   p.vertices.clear();
-  for (const Eigen::Vector3d& v : vertices) p.vertices.push_back(v + seed);
-  p.faces = faces;
+  for (const Eigen::Vector3d& v : reduced.vertices) p.vertices.push_back(v + seed);
+  p.faces = std::move(reduced.faces);  // ordered by the halfspace intersection
+  p.volume_m3 = reduced.volume_m3;
   p.interior_point = deepest.point + seed;
   p.interior_depth = deepest.depth;
-  order_faces_and_volume(p, p.interior_point);
   return true;
 }
 

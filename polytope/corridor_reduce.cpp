@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "polytope/deepest_point.hpp"
-#include "polytope/face_geometry.hpp"
 #include "polytope/plane.hpp"
 #include "polytope/redundancy.hpp"
 
@@ -116,18 +116,16 @@ bool rebuild(const Work& w, ConvexHull3& hull, Polytope& out) {
     planes.push_back(q);
     index.push_back(k);
   }
-  Planes kept;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::vector<int>> faces;
-  if (!remove_redundant(planes, Eigen::Vector3d::Zero(), hull, kept, vertices, faces)) return false;
-  const auto m = static_cast<Eigen::Index>(kept.size());
+  ReducedPolytope reduced;
+  if (!remove_redundant(planes, Eigen::Vector3d::Zero(), hull, reduced)) return false;
+  const auto m = static_cast<Eigen::Index>(reduced.kept.size());
   out.A.resize(m, 3);
   out.b.resize(m);
   out.plane_sources.clear();
   for (Eigen::Index r = 0; r < m; ++r) {
     // The kept planes are copies: find each one's row, so that b is the world value the points were
     // tested against, not one rounded through the query frame.
-    const Plane& q = kept[static_cast<std::size_t>(r)];
+    const Plane& q = reduced.kept[static_cast<std::size_t>(r)];
     int k = -1;
     for (std::size_t t = 0; t < planes.size() && k < 0; ++t)
       if (planes[t].n == q.n && planes[t].offset == q.offset) k = index[t];
@@ -137,9 +135,9 @@ bool rebuild(const Work& w, ConvexHull3& hull, Polytope& out) {
     out.plane_sources.push_back(w.source[k]);
   }
   out.vertices.clear();
-  for (const Eigen::Vector3d& v : vertices) out.vertices.push_back(v + centre);
-  out.faces = faces;
-  order_faces_and_volume(out, centre);
+  for (const Eigen::Vector3d& v : reduced.vertices) out.vertices.push_back(v + centre);
+  out.faces = std::move(reduced.faces);  // ordered by the halfspace intersection
+  out.volume_m3 = reduced.volume_m3;
   return true;
 }
 

@@ -8,7 +8,6 @@
 #include "polytope/box.hpp"
 #include "polytope/chebyshev.hpp"
 #include "polytope/convexify.hpp"
-#include "polytope/face_geometry.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/redundancy.hpp"
@@ -56,7 +55,6 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 }  // namespace
 
 Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& options, Polytope& out) {
-  Planes kept;
   for (int pass = 0; pass < 16; ++pass) {
     ++out.counts.redundancy_passes;
     double min_depth = std::numeric_limits<double>::infinity();
@@ -64,21 +62,21 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
     if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
     // Every point is verified against the kept planes below: the check need not hold dropped point planes.
-    const bool bounded = remove_redundant(planes, centre, aux_hull_, kept, vertices_local_, faces_local_,
-                                          CheckScope::kKeptAndBoxPlanes);
+    const bool bounded = remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes);
     out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
     if (!bounded) throw std::logic_error("polytope: redundancy removal found no bounded polytope");
     Planes box_faces;
     for (const Plane& q : planes)
       if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);
+    Planes& kept = reduced_.kept;
     for (Plane& p : kept) {
       if (p.source.kind == PlaneSource::Kind::box) continue;
       for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
         if ((q.n - p.n).norm() < kSameAsBoxFace && std::abs(q.offset - p.offset) < kSameAsBoxFace) p = q;
     }
     double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
-    for (const Eigen::Vector3d& v : vertices_local_) bounding_radius = std::max(bounding_radius, v.norm());
-    find_violators(kept, &faces_local_, local_, n_real_, options.verify_tolerance, violators_,
+    for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
+    find_violators(kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
                    bounding_radius + kBoundingRadiusSlack_m);
     if (violators_.empty()) return kept;
     out.counts.repaired_violations += violators_.size();
@@ -103,12 +101,12 @@ void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& quer
     out.query_depth = std::min(out.query_depth, planes[i].offset);
   }
   out.vertices.clear();
-  for (const auto& v : vertices_local_) out.vertices.push_back(v + query);
+  for (const auto& v : reduced_.vertices) out.vertices.push_back(v + query);
   const ChebyshevBall ball = chebyshev_ball(planes);
   out.interior_point = ball.centre + query;
   out.interior_depth = ball.radius;
-  out.faces = faces_local_;  // ordered by the halfspace intersection
-  volume_of_ordered_faces(out, query);
+  out.faces = reduced_.faces;  // ordered by the halfspace intersection
+  out.volume_m3 = reduced_.volume_m3;
 }
 
 Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,

@@ -4,39 +4,15 @@
 
 #include "polytope/box.hpp"
 #include "polytope/enlarge.hpp"
-#include "polytope/face_geometry.hpp"
 #include "polytope/pipeline.hpp"
 #include "polytope/verify_repair.hpp"
 
 namespace topomap::polytope {
 
-namespace {
-
-/// Volume of the polytope of `planes` with `vertices` and `faces` (query frame); orders `faces`.
-double volume_and_faces(const Planes& planes, const std::vector<Eigen::Vector3d>& vertices,
-                        std::vector<std::vector<int>>& faces) {
-  Polytope p;
-  p.A.resize(static_cast<Eigen::Index>(planes.size()), 3);
-  p.b.resize(static_cast<Eigen::Index>(planes.size()));
-  for (std::size_t i = 0; i < planes.size(); ++i) {
-    p.A.row(static_cast<Eigen::Index>(i)) = planes[i].n.transpose();
-    p.b[static_cast<Eigen::Index>(i)] = planes[i].offset;
-  }
-  p.vertices = vertices;
-  p.faces = faces;
-  order_faces_and_volume(p, Eigen::Vector3d::Zero());
-  faces = std::move(p.faces);
-  return p.volume_m3;
-}
-
-}  // namespace
-
 Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options,
                                   Polytope& out) {
-  std::vector<std::vector<int>> faces = faces_local_, best_faces = faces_local_;
-  Planes best = paper, current = paper;
-  std::vector<Eigen::Vector3d> best_vertices = vertices_local_;
-  double best_volume = volume_and_faces(paper, vertices_local_, faces);
+  ReducedPolytope best = reduced_;  // the paper result
+  Planes current = paper;
   // Obstacles: the star vertices that are input points (the point-free star polytope's boundary); points
   // found inside a candidate join them, so the final polytope is checked against every point.
   std::vector<int> obstacles;
@@ -48,7 +24,7 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
   // many obstacles it stops and keeps the best verified polytope so far (the paper result at least).
   const std::size_t obstacle_budget = std::max<std::size_t>(8 * obstacles.size(), 100000);
   for (int iteration = 0; iteration < options.large_iterations; ++iteration) {
-    const Ellipsoid ellipsoid = inertia_ellipsoid(current, vertices_local_, faces);
+    const Ellipsoid ellipsoid = inertia_ellipsoid(current, reduced_.vertices, reduced_.faces);
     Planes planes;
     bool over_budget = false;
     for (int round = 0; round < 32; ++round) {
@@ -65,16 +41,13 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
     }
     if (over_budget) break;  // planes has points inside: not a candidate
     current = reduce_verify_repair(planes, options, out);
-    faces = faces_local_;
-    const double volume = volume_and_faces(current, vertices_local_, faces);
-    const bool progress = volume > 1.005 * best_volume;  // a round that gains under 0.5% ends the search
-    if (volume > best_volume)
-      best_volume = volume, best = current, best_vertices = vertices_local_, best_faces = faces_local_;
+    // A round that gains under 0.5 % ends the search.
+    const bool progress = reduced_.volume_m3 > 1.005 * best.volume_m3;
+    if (reduced_.volume_m3 > best.volume_m3) best = reduced_;
     if (!progress) break;
   }
-  vertices_local_ = best_vertices;
-  faces_local_ = best_faces;
-  return best;
+  reduced_ = best;
+  return best.kept;
 }
 
 }  // namespace topomap::polytope

@@ -41,26 +41,30 @@ void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_r
 
 void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
                              const Options& options, Polytope& out) {
-  local_.clear();
-  refs_.clear();
-  local_.reserve(points.size() + 64);
-  refs_.reserve(points.size() + 64);
+  // Sized for every point and trimmed after: the loop writes by index, without push_back's checks.
+  local_.resize(points.size());
+  refs_.resize(points.size());
   const Box& box = options.box;
   const double clearance = std::max(options.margin, options.min_clearance);
   double nearest_squared = std::numeric_limits<double>::infinity();
-  std::size_t nearest_index = 0;
+  std::size_t nearest_index = 0, kept = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
     // One test for both: a NaN fails every comparison, an infinity is outside any finite box.
-    if (!((p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all())) {
+    if (!(p.x() >= box.min.x() && p.x() <= box.max.x() && p.y() >= box.min.y() && p.y() <= box.max.y() &&
+          p.z() >= box.min.z() && p.z() <= box.max.z())) {
       ++(p.allFinite() ? out.counts.outside_box : out.counts.dropped_nonfinite);
       continue;
     }
-    local_.push_back(p - query);
-    refs_.push_back({PointRef::Kind::input, static_cast<std::uint32_t>(i)});
-    const double d2 = local_.back().squaredNorm();
+    const Eigen::Vector3d x = p - query;
+    local_[kept] = x;
+    refs_[kept] = {PointRef::Kind::input, static_cast<std::uint32_t>(i)};
+    ++kept;
+    const double d2 = x.squaredNorm();
     if (d2 < nearest_squared) nearest_squared = d2, nearest_index = i;
   }
+  local_.resize(kept);
+  refs_.resize(kept);
   const double nearest = std::sqrt(nearest_squared);
   if (nearest <= clearance) {
     std::ostringstream msg;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <utility>
 
 #include "polytope/face_geometry.hpp"
 #include "polytope/halfspace_intersection_internal.hpp"
@@ -113,21 +114,22 @@ void face_around(const ConvexHull3& hull, int i, int first_triangle, const std::
 /// centre|_1) of its kept twin at any x, however far the frame's origin is (check_intersection allows that).
 void without_duplicates(const Planes& planes, const Eigen::Vector3d& centre, double tolerance,
                         std::vector<int>& unique) {
-  thread_local std::vector<int> order;
-  order.resize(planes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return planes[a].n.x() != planes[b].n.x() ? planes[a].n.x() < planes[b].n.x() : a < b;
-  });
+  // Sorted by the normal's x (then index): duplicates are neighbours within `tolerance` in x.
+  thread_local std::vector<std::pair<double, int>> by_x;
+  by_x.resize(planes.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = {planes[i].n.x(), static_cast<int>(i)};
+  std::sort(by_x.begin(), by_x.end());
   thread_local std::vector<char> dropped;
   dropped.assign(planes.size(), 0);
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    const Plane& p = planes[order[i]];
-    if (dropped[order[i]]) continue;
-    for (std::size_t j = i + 1; j < order.size() && planes[order[j]].n.x() - p.n.x() <= tolerance; ++j) {
-      const Plane& q = planes[order[j]];
+  for (std::size_t i = 0; i < by_x.size(); ++i) {
+    const int pi = by_x[i].second;
+    const Plane& p = planes[static_cast<std::size_t>(pi)];
+    if (dropped[pi]) continue;
+    for (std::size_t j = i + 1; j < by_x.size() && by_x[j].first - by_x[i].first <= tolerance; ++j) {
+      const int qi = by_x[j].second;
+      const Plane& q = planes[static_cast<std::size_t>(qi)];
       const double p_depth = p.offset - p.n.dot(centre), q_depth = q.offset - q.n.dot(centre);
-      if (dropped[order[j]] || (q.n - p.n).lpNorm<Eigen::Infinity>() > tolerance ||
+      if (dropped[qi] || (q.n - p.n).lpNorm<Eigen::Infinity>() > tolerance ||
           std::abs(q_depth - p_depth) > tolerance)
         continue;
       // Prefer the tighter plane; on a tie the box face, which needs no points to rebuild, else the first.
@@ -135,7 +137,7 @@ void without_duplicates(const Planes& planes, const Eigen::Vector3d& centre, dou
                  p_box = p.source.kind == PlaneSource::Kind::box;
       const bool keep_q =
           q_depth < p_depth - kOffsetTie_m || (q_depth <= p_depth + kOffsetTie_m && q_box && !p_box);
-      dropped[keep_q ? order[i] : order[j]] = 1;
+      dropped[keep_q ? pi : qi] = 1;
       if (keep_q) break;
     }
   }

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <map>
 
-#include "polytope/face_geometry.hpp"
 #include "polytope/halfspace_intersection_internal.hpp"
 
 namespace topomap::polytope {

@@ -9,6 +9,7 @@
 #include "polytope/convex_hull.hpp"
 #include "polytope/plane.hpp"
 #include "polytope/polytope.hpp"
+#include "polytope/redundancy.hpp"
 
 namespace topomap::polytope {
 
@@ -35,10 +36,10 @@ class PolytopeGenerator {
   void star_polytope(const Options& options, Polytope& out);
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
-  /// Large mode: from the paper result (and vertices_local_), separating planes around inscribed
+  /// Large mode: from the paper result (and reduced_), separating planes around inscribed
   /// ellipsoids; keeps the largest verified polytope (never smaller than the paper result).
   Planes enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options, Polytope& out);
-  /// Fills A, b, vertices, faces, volume and depths in the input frame.
+  /// Fills A, b, vertices, faces, volume and depths in the input frame from `planes` and reduced_.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 
   std::vector<Eigen::Vector3d> local_;     ///< cropped points then box points, query frame
@@ -51,8 +52,7 @@ class PolytopeGenerator {
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;
   std::vector<Eigen::Vector3d> star_local_;
-  std::vector<Eigen::Vector3d> vertices_local_;  ///< of the last redundancy removal
-  std::vector<std::vector<int>> faces_local_;    ///< per kept plane, its vertices (unordered)
+  ReducedPolytope reduced_;  ///< the last redundancy removal's (or the best enlargement's), query frame
   std::vector<int> violators_;
   ConvexHull3 hull_;
   ConvexHull3 aux_hull_;

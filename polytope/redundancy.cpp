@@ -4,20 +4,21 @@
 
 namespace topomap::polytope {
 
-bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull, Planes& kept,
-                      std::vector<Eigen::Vector3d>& vertices, std::vector<std::vector<int>>& faces,
-                      CheckScope scope) {
+bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull,
+                      ReducedPolytope& out, CheckScope scope) {
   thread_local HalfspaceIntersection result;  // its buffers are reused from call to call
-  kept.clear();
-  vertices.clear();
+  out.kept.clear();
+  out.vertices.clear();
+  out.volume_m3 = 0.0;
   if (!intersect_halfspaces(planes, centre, hull, result, scope)) return false;
-  kept.reserve(result.face_plane.size());
-  for (int i : result.face_plane) kept.push_back(planes[static_cast<std::size_t>(i)]);
-  vertices = result.vertices;
-  faces.resize(result.faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    faces[f].assign(result.faces[f].begin(), result.faces[f].end());
-  return kept.size() >= 4;
+  out.kept.reserve(result.face_plane.size());
+  for (int i : result.face_plane) out.kept.push_back(planes[static_cast<std::size_t>(i)]);
+  out.vertices = result.vertices;
+  out.faces.resize(result.faces.size());
+  for (std::size_t f = 0; f < out.faces.size(); ++f)
+    out.faces[f].assign(result.faces[f].begin(), result.faces[f].end());
+  out.volume_m3 = result.volume_m3;
+  return out.kept.size() >= 4;
 }
 
 }  // namespace topomap::polytope

@@ -103,16 +103,14 @@ TEST(CgalCrossCheck, RedundancyRemovalKeepsExactlyTheFacetsOfTheIntersection) {
       planes.push_back(p);
     }
     std::shuffle(planes.begin(), planes.end(), rng);
-    Planes kept;
-    std::vector<Eigen::Vector3d> vertices;
-    std::vector<std::vector<int>> faces;
-    ASSERT_TRUE(remove_redundant(planes, Eigen::Vector3d::Zero(), hull, kept, vertices, faces))
-        << "trial " << trial;
-    ASSERT_EQ(faces.size(), kept.size());
+    ReducedPolytope reduced;
+    ASSERT_TRUE(remove_redundant(planes, Eigen::Vector3d::Zero(), hull, reduced)) << "trial " << trial;
+    ASSERT_EQ(reduced.faces.size(), reduced.kept.size());
     const ExactResult exact = exact_intersection(planes, Eigen::Vector3d::Zero());
-    EXPECT_EQ(kept.size(), exact.facets) << "trial " << trial;
-    EXPECT_EQ(kept.size(), facets) << "trial " << trial;
+    EXPECT_EQ(reduced.kept.size(), exact.facets) << "trial " << trial;
+    EXPECT_EQ(reduced.kept.size(), facets) << "trial " << trial;
     EXPECT_NEAR(exact.volume, poly.volume(), 1e-9 * exact.volume) << "trial " << trial;
+    EXPECT_NEAR(exact.volume, reduced.volume_m3, 1e-9 * exact.volume) << "trial " << trial;
   }
   EXPECT_EQ(exact_fallback_count(), 0u) << "the exact fallback ran on a generated polytope";
 }

@@ -10,7 +10,6 @@
 #include "io/cloud_file.hpp"
 #include "polytope/corridor.hpp"
 #include "polytope/corridor_reduce.hpp"
-#include "polytope/face_geometry.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace {
