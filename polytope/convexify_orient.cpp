@@ -108,6 +108,10 @@ struct ConeArrays {
 
 /// Components of a unit normal closer than this count as equal when choosing the search's sideways axis.
 constexpr double kAxisTie = 1e-6;
+/// A tilted plane is kept only when the volume grows by more than this fraction of it plus this many m^3:
+/// a gain of rounding size would let the search move on for ever.
+constexpr double kMinRelativeGain = 1e-9;
+constexpr double kMinGain_m3 = 1e-12;
 
 /// The coordinate axis along which unit normal n has its smallest component (see orient_faces).
 int sideways_axis(const Eigen::Vector3d& n) {
@@ -186,7 +190,7 @@ void orient_faces(const OrientInput& in, const std::vector<PointRef>& star_refs,
           const double offset = offset_of(n, binding);
           if (!(offset > min_offset)) continue;
           const double volume = kept(n, offset);
-          if (volume > best + 1e-9 * std::abs(best) + 1e-12)  // strictly more (m^3): the search ends
+          if (volume > best + kMinRelativeGain * std::abs(best) + kMinGain_m3)  // strictly more
             best = volume, best_n = n, best_offset = offset, best_binding = binding, moved = true;
         }
       }

@@ -9,6 +9,8 @@ namespace topomap::polytope::detail {
 namespace {
 /// Upper bound on the number of cells: 4 Mi cells of 4 bytes each (16 MB of offsets) at most.
 constexpr double kMaxCells = 4.0 * 1024 * 1024;
+/// A flat or single-point cloud's extent is taken as at least this along each axis (metres).
+constexpr double kMinExtent_m = 1e-9;
 }  // namespace
 
 void CloudGrid::build(const std::vector<Eigen::Vector3d>& points, double cell_m) {
@@ -27,7 +29,7 @@ void CloudGrid::build(const std::vector<Eigen::Vector3d>& points, double cell_m)
     cells_ = Eigen::Array3i::Ones();
     return;
   }
-  const Eigen::Array3d size = (extent_.max - extent_.min).array().max(1e-9);
+  const Eigen::Array3d size = (extent_.max - extent_.min).array().max(kMinExtent_m);
   cell_ = std::max(cell_m, std::cbrt(size.prod() / kMaxCells));
   // Each axis also bounded by kMaxCells^(1/2) so a thin, long cloud cannot overflow the product.
   for (int a = 0; a < 3; ++a) {

@@ -8,7 +8,10 @@
 namespace topomap::polytope {
 
 namespace {
-constexpr double kTolerance = 1e-12;                   ///< on multipliers and on unit-length directions
+constexpr double kTolerance = 1e-12;  ///< on multipliers and on unit-length directions
+/// A projected objective shorter than this (dimensionless, the objective is a unit vector) has no
+/// direction of its own: the move follows the null space's longest axis instead.
+constexpr double kNullProjection = 1e-9;
 const Eigen::Vector4d kObjective(0.0, 0.0, 0.0, 1.0);  ///< maximise s
 
 bool in_basis(const int* basis, int m, int k) {
@@ -76,7 +79,7 @@ bool DeepestPointLp::crash(Eigen::Vector4d& z, int basis[4]) {
     for (int r = 0; r < m; ++r) G.row(r) = rows_[static_cast<std::size_t>(basis[r])].transpose();
     const Eigen::Matrix4d P = Eigen::Matrix4d::Identity() - G.transpose() * (G * G.transpose()).inverse() * G;
     Eigen::Vector4d d = P * kObjective;
-    if (d.norm() < 1e-9) {
+    if (d.norm() < kNullProjection) {
       Eigen::Index axis = 0;
       P.topLeftCorner<4, 3>().colwise().norm().maxCoeff(&axis);
       d = P.col(axis);

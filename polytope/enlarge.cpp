@@ -7,6 +7,16 @@
 
 namespace topomap::polytope {
 
+namespace {
+/// The inscribed ellipsoid is shrunk to at most this fraction of its support distance (dimensionless), and
+/// never below kMinEllipsoidScale of its inertia size: a point on a plane would give no tangent plane.
+constexpr double kInscribedFraction = 0.999;
+constexpr double kMinEllipsoidScale = 1e-6;
+/// A tangent plane closer to the query than the margin plus this (metres) is replaced by the point's ray
+/// plane, which keeps the query inside by the point's own distance.
+constexpr double kTangentSlack_m = 1e-9;
+}  // namespace
+
 Ellipsoid inertia_ellipsoid(const Planes& planes, const std::vector<Eigen::Vector3d>& vertices,
                             const std::vector<std::vector<int>>& faces) {
   // Moments of the solid from tetrahedra (apex: first vertex) over the fan-triangulated faces.
@@ -36,7 +46,7 @@ Ellipsoid inertia_ellipsoid(const Planes& planes, const std::vector<Eigen::Vecto
   double scale = 1.0;  // the support of the ellipsoid along a_i is a_i.c + |L^T a_i|
   for (const Plane& p : planes)
     scale = std::min(scale, (p.offset - p.n.dot(e.centre)) / (e.L.transpose() * p.n).norm());
-  e.L *= 0.999 * std::max(scale, 1e-6);
+  e.L *= kInscribedFraction * std::max(scale, kMinEllipsoidScale);
   return e;
 }
 
@@ -59,7 +69,7 @@ Planes separating_planes(const Ellipsoid& ellipsoid, const std::vector<Eigen::Ve
     plane.n = (L_inv.transpose() * (L_inv * (o - ellipsoid.centre))).normalized();
     plane.offset = plane.n.dot(o);
     plane.source.kind = PlaneSource::Kind::fixed;
-    if (plane.offset < margin + 1e-9) {
+    if (plane.offset < margin + kTangentSlack_m) {
       plane.n = o.normalized();
       plane.offset = o.norm();
       plane.source.kind = PlaneSource::Kind::ray;
