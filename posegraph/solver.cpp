@@ -4,6 +4,7 @@
 #include <ceres/solver.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -119,7 +120,10 @@ SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
     ConsistencyOptions consistency;
     consistency.threshold = options.reject_inconsistent;
     consistency.window = static_cast<std::size_t>(options.consistency_window);
+    const auto start = std::chrono::steady_clock::now();
     const ConsistencyResult result = consistent_loops(graph, consistency);
+    summary.consistency_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.inconsistent_edges = result.rejected;
     summary.consistency_pairs_tested = result.pairs_tested;
     summary.consistency_greedy_components = result.greedy_components;

@@ -57,6 +57,7 @@ struct SolveSummary {
   std::vector<std::size_t> rejected_edges;
   std::vector<std::size_t> inconsistent_edges;    ///< the consistency gate's rejections, increasing
   std::size_t consistency_pairs_tested = 0;       ///< loop pairs the consistency gate compared
+  double consistency_seconds = 0.0;               ///< the consistency gate's wall-clock time, seconds
   std::size_t consistency_greedy_components = 0;  ///< components it covered greedily (0: exact)
   /// The consistency gate's fitted factors on the information's translation and rotation variances.
   double consistency_translation_scale = 0.0;

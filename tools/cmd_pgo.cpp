@@ -93,6 +93,33 @@ std::size_t count_at_or_after(const std::vector<std::size_t>& indices, std::size
       std::count_if(indices.begin(), indices.end(), [first](std::size_t k) { return k >= first; }));
 }
 
+/// The chi2 of the loop edges the solve kept, at the result: how a threshold for --reject-chi2 or
+/// --reject-calibrated compares with what the graph's true loops reach. Edges from `first_false` on are
+/// the false loops added by --false-loops; "max_false" is the largest chi2 among those kept (null if none).
+nlohmann::json loop_chi2_json(const pg::PoseGraph& graph, const std::vector<std::size_t>& rejected,
+                              std::size_t first_false) {
+  std::vector<double> kept;
+  double max_true = 0.0;
+  nlohmann::json max_false = nullptr;
+  for (std::size_t k = 0; k < graph.edges().size(); ++k) {
+    const pg::Edge& edge = graph.edges()[k];
+    if (edge.kind != pg::EdgeKind::kLoop || std::binary_search(rejected.begin(), rejected.end(), k)) continue;
+    const double chi2 = pg::edge_chi2(graph, edge);
+    kept.push_back(chi2);
+    if (k < first_false)
+      max_true = std::max(max_true, chi2);
+    else
+      max_false = max_false.is_null() ? chi2 : std::max(max_false.get<double>(), chi2);
+  }
+  nlohmann::json median = nullptr;
+  if (!kept.empty()) {
+    const auto middle = kept.begin() + static_cast<std::ptrdiff_t>(kept.size() / 2);
+    std::nth_element(kept.begin(), middle, kept.end());
+    median = *middle;
+  }
+  return {{"kept", kept.size()}, {"median", median}, {"max_true", max_true}, {"max_false", max_false}};
+}
+
 nlohmann::json distance_json(const pg::PoseDistance& d) {
   return {{"nodes", d.nodes},
           {"rms_translation_m", d.rms_translation},
@@ -181,12 +208,14 @@ int run(const Options& options) {
       {"rejected_inconsistent", summary.inconsistent_edges.size()},
       {"rejected_inconsistent_false", count_at_or_after(summary.inconsistent_edges, true_edges)},
       {"consistency_pairs_tested", summary.consistency_pairs_tested},
+      {"consistency_seconds", summary.consistency_seconds},
       {"consistency_greedy_components", summary.consistency_greedy_components},
       {"consistency_translation_scale", summary.consistency_translation_scale},
       {"consistency_rotation_scale", summary.consistency_rotation_scale},
       {"chi2_final_kept", summary.chi2_final_kept},
       {"gate_rounds", summary.gate_rounds},
       {"residual_level", summary.residual_level},
+      {"loop_chi2", loop_chi2_json(graph, summary.rejected_edges, true_edges)},
       {"seconds", summary.seconds},
       {"converged", summary.converged},
       {"usable", summary.usable && summary.converged},

@@ -108,6 +108,26 @@ TEST_F(PgoCommand, ConvergedSolveIsUsableAndWritten) {
   EXPECT_EQ(slurp(out_).rfind("VERTEX_SE2 0 ", 0), 0u);
 }
 
+TEST_F(PgoCommand, LoopChi2ReportsTheKeptLoopsTrueAndFalseApart) {
+  // Without a gate every loop is kept and the false ones added are among them.
+  Outcome run = pgo(dir_, graph_ + " --false-loops 0.2 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  nlohmann::json r = nlohmann::json::parse(run.out);
+  ASSERT_GT(r["false_loops_added"].get<int>(), 0);
+  EXPECT_EQ(r["loop_chi2"]["kept"].get<int>(), r["loop_edges"].get<int>());
+  ASSERT_TRUE(r["loop_chi2"]["max_false"].is_number());
+  EXPECT_GE(r["loop_chi2"]["max_false"].get<double>(), r["loop_chi2"]["median"].get<double>());
+  // With the gate at chi2 1 the false loops go, and every loop kept passes the gate at the result.
+  run = pgo(dir_, graph_ + " --false-loops 0.2 --reject-chi2 1 --json");
+  ASSERT_EQ(run.status, 0) << run.err;
+  r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["rejected_false_loops"].get<int>(), r["false_loops_added"].get<int>());
+  EXPECT_EQ(r["loop_chi2"]["kept"].get<int>(), r["loop_edges"].get<int>() - r["rejected_loops"].get<int>());
+  EXPECT_TRUE(r["loop_chi2"]["max_false"].is_null());
+  EXPECT_LE(r["loop_chi2"]["max_true"].get<double>(), 1.0);
+  EXPECT_LE(r["loop_chi2"]["median"].get<double>(), r["loop_chi2"]["max_true"].get<double>());
+}
+
 TEST_F(PgoCommand, IterationCapIsNotConvergedExitFourAndWritesNothing) {
   const Outcome run = pgo(dir_, graph_ + " --iterations 1 --out " + out_ + " --json");
   EXPECT_EQ(run.status, 4) << run.err;
