@@ -51,6 +51,13 @@ if(TOPOMAP_BUILD_BENCHMARKS)
   endforeach()
 endif()
 
+# The union volume of a map file, the product's decomposition against CGAL's corefinement (--cgal).
+if(TOPOMAP_BUILD_BENCHMARKS)
+  add_executable(bench_union_volume bench/bench_union_volume.cpp)
+  target_include_directories(bench_union_volume PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(bench_union_volume PRIVATE topomap_warnings topomap_mapping topomap_cgal_union)
+endif()
+
 # Odometry speed, icp against gicp (docs/benchmarks.md, "Lidar odometry"): a plain program, no framework.
 if(TOPOMAP_BUILD_BENCHMARKS)
   add_executable(bench_odometry bench/bench_odometry.cpp)

@@ -1,10 +1,6 @@
 // The union volume of a map's polytopes: exact on boxes whose union is known by hand, within a stated
 // statistical tolerance of an independent Monte Carlo count on random overlapping polytopes, and equal (to
 // 1e-9 m^3 per cubic metre) to CGAL's union of the polytopes' meshes by exact corefinement.
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +8,7 @@
 
 #include "mapping/geometry/map_geometry_mesh.hpp"
 #include "mapping/geometry/union_volume.hpp"
+#include "tests/support/cgal_union.hpp"
 
 namespace topomap::mapping {
 namespace {
@@ -113,35 +110,6 @@ TEST(UnionVolume, AgreesWithAMonteCarloCountOnRandomOverlappingPolytopes) {
   EXPECT_NEAR(u.volume_m3, estimate, 5.0 * sigma) << "sigma " << sigma << " m^3";
 }
 
-using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using ExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
-
-/// The union volume by CGAL: each polytope's mesh (its floating-point vertices, taken exactly, faces fanned
-/// into triangles) joined to the union so far by exact corefinement, the volume summed exactly.
-double cgal_union_volume(const std::vector<MapPolytope>& map) {
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  ExactMesh so_far;
-  for (const MapPolytope& p : map) {
-    const HalfspaceMesh m = mesh_of_halfspaces(p.A_world, p.b_world);
-    EXPECT_TRUE(m.ok) << m.problem;
-    ExactMesh mesh;
-    std::vector<ExactMesh::Vertex_index> vertex;
-    for (const Eigen::Vector3d& v : m.vertices) vertex.push_back(mesh.add_vertex({v.x(), v.y(), v.z()}));
-    for (const std::vector<int>& f : m.faces)
-      for (std::size_t k = 1; k + 1 < f.size(); ++k)
-        mesh.add_face(vertex[static_cast<std::size_t>(f[0])], vertex[static_cast<std::size_t>(f[k])],
-                      vertex[static_cast<std::size_t>(f[k + 1])]);
-    if (so_far.is_empty()) {
-      so_far = mesh;
-      continue;
-    }
-    ExactMesh joined;
-    EXPECT_TRUE(PMP::corefine_and_compute_union(so_far, mesh, joined)) << "polytope " << p.id;
-    so_far = std::move(joined);
-  }
-  return CGAL::to_double(PMP::volume(so_far));
-}
-
 TEST(UnionVolume, EqualsCgalsExactCorefinementUnion) {
   for (unsigned seed : {7u, 8u, 9u}) {
     std::mt19937 rng(seed);
@@ -155,7 +123,7 @@ TEST(UnionVolume, EqualsCgalsExactCorefinementUnion) {
     ASSERT_GT(u.overlapping_pairs, 10u) << "seed " << seed;
     // Both measure the same floating-point meshes: they differ by rounding, and by the pieces thinner than
     // kUnionPieceDepth that union_volume leaves out.
-    EXPECT_NEAR(u.volume_m3, cgal_union_volume(map), 1e-9 * u.sum_m3) << "seed " << seed;
+    EXPECT_NEAR(u.volume_m3, testing::cgal_union_volume_m3(map), 1e-9 * u.sum_m3) << "seed " << seed;
   }
 }
 
