@@ -106,10 +106,10 @@ nlohmann::json geometry(const poly::Polytope& p) {
 }
 
 nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vector<Eigen::Vector3d>& points,
-                      std::size_t near_dropped, std::size_t read_nonfinite, double median_ms) {
+                      std::size_t near_dropped, std::size_t read_nonfinite, double median_ms,
+                      const nlohmann::json& stage_ms) {
   const Eigen::Vector3d q(o.query[0], o.query[1], o.query[2]);
   const double query_slack = (p.b - p.A * q).minCoeff();
-  const auto& t = p.timings;
   return {{"cloud", o.cloud},
           {"mode", o.mode},
           {"points", points.size()},
@@ -132,7 +132,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"polytope", geometry(p)},
           {"repeat", o.repeat},
           {"median_ms", median_ms},
-          {"stage_ms", topomap::tools::polytope_stage_ms(t)}};
+          {"stage_ms", stage_ms}};
 }
 
 /// Refuses a cloud that observed too little around the query: its polytope would be the box, unmeasured.
@@ -169,15 +169,17 @@ int run(const Options& o) {
   }
   require_observed(o, points, query, cloud.dropped_nonfinite);
   std::vector<double> ms;
+  std::vector<poly::Timings> stages;
   poly::Polytope result;
   for (int r = 0; r < o.repeat; ++r) {
     const auto start = std::chrono::steady_clock::now();
     result = poly::generate(points, query, options);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    stages.push_back(result.timings);
   }
   std::sort(ms.begin(), ms.end());
-  const nlohmann::json r =
-      report(o, result, points, near_dropped, cloud.dropped_nonfinite, ms[ms.size() / 2]);
+  const nlohmann::json r = report(o, result, points, near_dropped, cloud.dropped_nonfinite, ms[ms.size() / 2],
+                                  topomap::tools::median_stage_ms(stages));
   if (!o.ply.empty()) write_ply(o.ply, result);
   if (o.json) {
     std::cout << r.dump() << "\n";

@@ -3,7 +3,10 @@
 /// polytope::generate's stage timings as the `stage_ms` object of `topomap polytope --json` (and, summed
 /// over a corridor's polytopes, `topomap corridor --json`'s `generate_stages`): one set of names for both.
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "polytope/polytope.hpp"
 
@@ -19,6 +22,20 @@ inline nlohmann::json polytope_stage_ms(const polytope::Timings& t) {
           {"enlarge", t.enlarge_ms},
           {"finish", t.finish_ms},
           {"total", t.total_ms}};
+}
+
+/// Per stage, the median over `runs` (one Timings per generate() call) of polytope_stage_ms: each stage's
+/// own median, so the stages need not add up to the median total.
+inline nlohmann::json median_stage_ms(const std::vector<polytope::Timings>& runs) {
+  nlohmann::json medians = polytope_stage_ms(runs.empty() ? polytope::Timings{} : runs.front());
+  for (auto& [stage, value] : medians.items()) {
+    std::vector<double> ms;
+    for (const polytope::Timings& t : runs) ms.push_back(polytope_stage_ms(t)[stage].get<double>());
+    if (ms.empty()) continue;
+    std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2), ms.end());
+    value = ms[ms.size() / 2];
+  }
+  return medians;
 }
 
 }  // namespace topomap::tools
