@@ -1,5 +1,7 @@
 #include "polytope/observation.hpp"
 
+#include "polytope/azimuth_sectors.hpp"
+
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -13,18 +15,17 @@ Observation observe(const std::vector<Eigen::Vector3d>& points_input, const Eige
   int covered = 0;
   Observation out;
   const double near_squared = near_range_m * near_range_m;
-  constexpr double kTwoPi = 6.283185307179586;
+  // Sector k: azimuths [-pi + k 10 deg, -pi + (k + 1) 10 deg).
+  static const AzimuthSectors sectors(kAzimuthSectors, -3.14159265358979323846);
   for (const Eigen::Vector3d& p : points_input) {
     if (!p.allFinite()) continue;
     const Eigen::Vector3d d = p - query;
     if (d.squaredNorm() <= near_squared) continue;
     ++out.points;
-    // Once every sector holds a point the rest only count: a scan in sweep order covers them all within
-    // its first turn, so atan2 runs on a few thousand points, not on every one.
+    // Once every sector holds a point the rest only count (a scan in sweep order covers them all within
+    // its first turn).
     if (covered == kAzimuthSectors || (d.x() == 0.0 && d.y() == 0.0)) continue;  // above/below: no azimuth
-    const double turns = (std::atan2(d.y(), d.x()) + kTwoPi / 2) / kTwoPi;       // in [0, 1]
-    const int sector = std::min(kAzimuthSectors - 1, static_cast<int>(turns * kAzimuthSectors));
-    bool& sector_seen = seen[static_cast<std::size_t>(sector)];
+    bool& sector_seen = seen[static_cast<std::size_t>(sectors.sector(d.x(), d.y()))];
     covered += sector_seen ? 0 : 1;
     sector_seen = true;
   }

@@ -7,4 +7,4 @@ add_library(topomap_mapping_place STATIC
   loop_closure.cpp)
 topomap_module(mapping_place HEADER_DIR mapping/place)
 target_link_libraries(topomap_mapping_place PUBLIC topomap_mapping_model topomap_mapping_config Eigen3::Eigen
-                                            PRIVATE topomap_warnings topomap_mapping_odometry)
+                                            PRIVATE topomap_warnings topomap_mapping_odometry topomap_polytope)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "polytope/azimuth_sectors.hpp"
+
 namespace topomap::mapping {
 
 namespace {
@@ -21,17 +23,16 @@ ScanContext make_scan_context(const std::vector<Eigen::Vector3d>& points_local,
   const auto n_sectors = static_cast<std::size_t>(sc.sectors);
   sc.bins.assign(n_rings * n_sectors, 0.0f);
   const double ring_width = options.max_range / sc.rings;
-  const double sector_width = kTwoPi / sc.sectors;
+  const polytope::AzimuthSectors sectors(sc.sectors, 0.0);  // sector k: azimuths [k, k + 1) x 2 pi / n
+  const double max_range_squared = options.max_range * options.max_range;
   for (const Eigen::Vector3d& p : points_local) {
     if (!p.allFinite()) continue;
-    const double range = std::hypot(p.x(), p.y());
-    if (range >= options.max_range) continue;
+    const double range_squared = p.x() * p.x() + p.y() * p.y();  // lidar ranges: no overflow to guard
+    if (range_squared >= max_range_squared) continue;
     const double height = p.z() + options.sensor_height;
     if (height < options.ground_clearance) continue;
-    double azimuth = std::atan2(p.y(), p.x());
-    if (azimuth < 0.0) azimuth += kTwoPi;
-    const auto ring = std::min(n_rings - 1, static_cast<std::size_t>(range / ring_width));
-    const auto sector = std::min(n_sectors - 1, static_cast<std::size_t>(azimuth / sector_width));
+    const auto ring = std::min(n_rings - 1, static_cast<std::size_t>(std::sqrt(range_squared) / ring_width));
+    const auto sector = static_cast<std::size_t>(sectors.sector(p.x(), p.y()));
     float& bin = sc.bins[sector * n_rings + ring];
     bin = std::max(bin, static_cast<float>(height));
   }

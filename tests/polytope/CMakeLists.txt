@@ -12,6 +12,7 @@ topomap_add_test(test_plane_sources SOURCES test_plane_sources.cpp random_clouds
 topomap_add_test(test_polytope_command SOURCES test_polytope_command.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(test_polytope_command topomap)  # it runs the program
 topomap_add_test(test_observation SOURCES test_observation.cpp LIBS topomap_polytope topomap_io)
+topomap_add_test(test_azimuth_sectors SOURCES test_azimuth_sectors.cpp LIBS topomap_polytope)
 topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_polytope)
 topomap_add_test(test_corridor SOURCES test_corridor.cpp LIBS topomap_polytope)
 # The seeding test, and the seeding on the shared corridor benchmark maps (skipped when ../shared is absent).
