@@ -20,5 +20,9 @@ target_include_directories(topomap_mapping_odometry SYSTEM PRIVATE ${PCL_INCLUDE
 target_compile_definitions(topomap_mapping_odometry PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(topomap_mapping_odometry PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
                                                        ${PCL_KDTREE_LIBRARIES})
+# GICP's k-d tree (single_query_kdtree.hpp) uses FLANN's header-only index directly; those headers call LZ4
+# (FLANN's serialisation), which libflann-dev brings.
+find_library(TOPOMAP_LZ4_LIBRARY lz4 REQUIRED)
+target_link_libraries(topomap_mapping_odometry PRIVATE ${TOPOMAP_LZ4_LIBRARY})
 # GCC 12 reports -Warray-bounds false positives inside Eigen's SSE code as PCL instantiates it.
 set_source_files_properties(registration.cpp PROPERTIES COMPILE_OPTIONS "-Wno-array-bounds")

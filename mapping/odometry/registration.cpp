@@ -6,6 +6,7 @@
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/icp.h>
 
+#include "mapping/odometry/single_query_kdtree.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
 
 namespace topomap::mapping {
@@ -38,6 +39,9 @@ RegistrationResult register_clouds(const std::vector<Eigen::Vector3d>& source,
     reg = std::make_unique<pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();
   } else {
     reg = std::make_unique<pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ>>();
+    // GICP's many single-point searches without an OpenMP region each (single_query_kdtree.hpp).
+    reg->setSearchMethodTarget(std::make_shared<detail::SingleQueryKdTree<pcl::PointXYZ>>());
+    reg->setSearchMethodSource(std::make_shared<detail::SingleQueryKdTree<pcl::PointXYZ>>());
   }
   reg->setInputSource(src);
   reg->setInputTarget(tgt);

@@ -126,12 +126,13 @@ except KeyboardInterrupt:
 def test_ctrl_c_during_the_frames_stops_the_build(tmp_path):
     """SIGINT while the C++ loop runs (GIL released, no callback): KeyboardInterrupt within a frame."""
     sequence = tmp_path / "sequence"
-    done = subprocess.run([os.environ["TOPOMAP_CLI"], "simulate", "--out", str(sequence), "--frames", "40"],
+    done = subprocess.run([os.environ["TOPOMAP_CLI"], "simulate", "--out", str(sequence), "--frames", "150"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     (sequence / "poses.txt").unlink()  # registration odometry
-    # GICP odometry (about 0.1 to 1 s a frame) keeps the loop running well past the signal; the default ICP
-    # would finish the 40 frames in about a second, before the signal arrives.
+    # GICP odometry (about 0.05 s a frame, 7 s for 120 frames on the 2-core machine, more under the
+    # sanitizers) keeps the loop running well past the signal; the default ICP would finish the frames in
+    # about a second, before the signal arrives.
     config = tmp_path / "gicp.yaml"
     config.write_text("odometry: gicp\n")
     child = subprocess.Popen([sys.executable, "-c", CHILD, str(sequence), str(tmp_path / "out"), str(config)],
