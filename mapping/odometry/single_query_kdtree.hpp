@@ -32,7 +32,7 @@ class SingleQueryKdTree : public pcl::search::KdTree<PointT> {
   using typename Base::PointCloudConstPtr;
   using IndicesConstPtr = pcl::IndicesConstPtr;
 
-  /// Indexes the finite points of `cloud` (all of them when `indices` is empty, else those listed).
+  /// Indexes the finite points of `cloud` (those `indices` lists when it is given, else all of them).
   void setInputCloud(const PointCloudConstPtr& cloud,
                      const IndicesConstPtr& indices = IndicesConstPtr()) override {
     this->input_ = cloud;
@@ -45,7 +45,7 @@ class SingleQueryKdTree : public pcl::search::KdTree<PointT> {
       xyz_.insert(xyz_.end(), {p.x, p.y, p.z});
       ids_.push_back(i);
     };
-    if (indices && !indices->empty()) {
+    if (indices) {  // as pcl::KdTreeFLANN: given indices, even none, are the points searched
       for (const pcl::index_t i : *indices) add(i);
     } else {
       for (std::size_t i = 0; i < cloud->size(); ++i) add(static_cast<pcl::index_t>(i));
