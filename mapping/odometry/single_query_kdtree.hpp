@@ -11,6 +11,7 @@
 /// pcl::KdTreeFLANN does) and answers a single query with its findNeighbors directly: the same exact search
 /// with the same result set, so the same neighbours in the same order, without the parallel region.
 
+#include <pcl/common/point_tests.h>
 #include <pcl/point_cloud.h>
 #include <pcl/search/kdtree.h>
 
@@ -64,11 +65,12 @@ class SingleQueryKdTree : public pcl::search::KdTree<PointT> {
     k_indices.resize(n);
     k_sqr_distances.resize(n);
     if (n == 0) return 0;
-    flann::KNNSimpleResultSet<float> result(n);
-    const float query[3] = {point.x, point.y, point.z};
-    index_->findNeighbors(result, query, search_params_);
-    nearest_.resize(n);
-    result.copy(nearest_.data(), k_sqr_distances.data(), n, this->sorted_results_);
+    // FLANN's knnSearch keeps up to kHeapThreshold neighbours in a sorted array, more in a heap; the two
+    // order equally distant neighbours differently, so the same choice is made here.
+    if (n > kHeapThreshold)
+      search<flann::KNNResultSet2<float>>(point, n, k_sqr_distances);
+    else
+      search<flann::KNNSimpleResultSet<float>>(point, n, k_sqr_distances);
     for (std::size_t j = 0; j < n; ++j) k_indices[j] = ids_[nearest_[j]];
     return static_cast<int>(n);
   }
@@ -81,9 +83,20 @@ class SingleQueryKdTree : public pcl::search::KdTree<PointT> {
 
  private:
   using Index = flann::KDTreeSingleIndex<flann::L2_Simple<float>>;
-  static constexpr int kLeafSize = 15;  ///< as pcl::KdTreeFLANN builds its index
-  std::vector<float> xyz_;              ///< the indexed points, x y z each
-  std::vector<pcl::index_t> ids_;       ///< their indices into the input cloud
+  static constexpr int kLeafSize = 15;                ///< as pcl::KdTreeFLANN builds its index
+  static constexpr std::size_t kHeapThreshold = 250;  ///< FLANN's KNN_HEAP_THRESHOLD
+
+  /// The n nearest to `point` into nearest_ (index positions) and `distances`, with FLANN's ResultSet.
+  template <typename ResultSet>
+  void search(const PointT& point, std::size_t n, std::vector<float>& distances) const {
+    ResultSet result(n);
+    const float query[3] = {point.x, point.y, point.z};
+    index_->findNeighbors(result, query, search_params_);
+    nearest_.resize(n);
+    result.copy(nearest_.data(), distances.data(), n, this->sorted_results_);
+  }
+  std::vector<float> xyz_;         ///< the indexed points, x y z each
+  std::vector<pcl::index_t> ids_;  ///< their indices into the input cloud
   std::unique_ptr<Index> index_;
   /// Unlimited checks and no approximation: exact search, as pcl::KdTreeFLANN's default (eps 0).
   flann::SearchParams search_params_{-1, 0.0f};
