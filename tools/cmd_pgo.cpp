@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "posegraph/chi2_statistics.hpp"
 #include "posegraph/compare.hpp"
 #include "posegraph/components.hpp"
 #include "posegraph/edge_error.hpp"
@@ -111,12 +112,9 @@ nlohmann::json loop_chi2_json(const pg::PoseGraph& graph, const std::vector<std:
     else
       max_false = max_false.is_null() ? chi2 : std::max(max_false.get<double>(), chi2);
   }
-  nlohmann::json median = nullptr;
-  if (!kept.empty()) {
-    const auto middle = kept.begin() + static_cast<std::ptrdiff_t>(kept.size() / 2);
-    std::nth_element(kept.begin(), middle, kept.end());
-    median = *middle;
-  }
+  // The same upper median as the loop gates' statistics; null rather than 0 when no loop was kept.
+  const nlohmann::json median =
+      kept.empty() ? nlohmann::json(nullptr) : nlohmann::json(pg::detail::median(kept));
   return {{"kept", kept.size()}, {"median", median}, {"max_true", max_true}, {"max_false", max_false}};
 }
 

@@ -27,10 +27,12 @@ inline nlohmann::json polytope_stage_ms(const polytope::Timings& t) {
 /// Per stage, the median over `runs` (one Timings per generate() call) of polytope_stage_ms: each stage's
 /// own median, so the stages need not add up to the median total.
 inline nlohmann::json median_stage_ms(const std::vector<polytope::Timings>& runs) {
-  nlohmann::json medians = polytope_stage_ms(runs.empty() ? polytope::Timings{} : runs.front());
+  std::vector<nlohmann::json> per_run;
+  for (const polytope::Timings& t : runs) per_run.push_back(polytope_stage_ms(t));
+  nlohmann::json medians = polytope_stage_ms(polytope::Timings{});
   for (auto& [stage, value] : medians.items()) {
     std::vector<double> ms;
-    for (const polytope::Timings& t : runs) ms.push_back(polytope_stage_ms(t)[stage].get<double>());
+    for (const nlohmann::json& run : per_run) ms.push_back(run[stage].get<double>());
     if (ms.empty()) continue;
     std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2), ms.end());
     value = ms[ms.size() / 2];
