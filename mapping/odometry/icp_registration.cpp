@@ -42,7 +42,9 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen
                           const VoxelHashMap& map, const IcpOptions& options) {
   const double max_d2 = options.max_correspondence * options.max_correspondence;
   const double k2 = options.kernel_scale * options.kernel_scale;
-  return tbb::parallel_reduce(
+  // Deterministic: the same chunks summed in the same order whatever the threads do, so that a run
+  // gives the same poses (and a map byte for byte) every time.
+  return tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, moved.size(), 256), LinearSystem(),
       [&](const tbb::blocked_range<std::size_t>& range, LinearSystem local) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {

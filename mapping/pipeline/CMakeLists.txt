@@ -4,6 +4,7 @@
 add_library(topomap_mapping_pipeline STATIC
   frame_source.cpp
   polytope_factory.cpp
+  odometry_scale.cpp
   keyframe_manager.cpp
   map_builder.cpp
   build_sequence.cpp

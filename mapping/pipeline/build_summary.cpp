@@ -82,6 +82,12 @@ std::string build_summary(const nlohmann::json& m, const std::string& out) {
                           " frames/s (polytopes " + rounded(number(m, "polytope_seconds")) +
                           " s, registration " + rounded(number(m, "registration_seconds")) + " s, solve " +
                           rounded(number(m, "solve_seconds")) + " s)");
+  if (count(m, "odometry_scale_links") > 0)
+    text += row("odometry", "scale " + rounded(number(m, "odometry_scale"), 5) + " from " +
+                                std::to_string(count(m, "odometry_scale_links_used")) + " of " +
+                                std::to_string(count(m, "odometry_scale_links")) +
+                                " keyframe-to-keyframe registrations (the given odometry's translations, "
+                                "times this, are metric)");
   text += row("free space", rounded(number(m, "union_volume_m3")) + " m^3 covered (overlaps once; " +
                                 rounded(number(m, "total_volume_m3")) + " m^3 summed over polytopes)");
   if (m.contains("ate_keyframes_optimized_m")) {

@@ -20,7 +20,7 @@ const Eigen::Isometry3d& truth_at(const io::Poses& truth, std::size_t frame) {
 }  // namespace
 
 io::Poses frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames, const io::Poses& T_odom,
-                      PoseSet which) {
+                      PoseSet which, double odometry_scale) {
   if (frames.size() != T_odom.size())
     throw std::invalid_argument("frame_poses: " + std::to_string(frames.size()) + " frames but " +
                                 std::to_string(T_odom.size()) + " odometry poses");
@@ -28,13 +28,18 @@ io::Poses frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames
   io::Poses out;
   out.reserve(frames.size());
   std::size_t k = 0;
-  Eigen::Isometry3d T_world_odom = Eigen::Isometry3d::Identity();  // the correction of the last keyframe
+  const Keyframe* last = nullptr;  // the last keyframe at or before the frame
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) {
-      T_world_odom = map.keyframes[k].T_world_keyframe * map.keyframes[k].T_world_keyframe_odometry.inverse();
-      ++k;
+    while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) last = &map.keyframes[k++];
+    if (!last) {
+      out.push_back(T_odom[i]);
+    } else if (odometry_scale == 1.0) {
+      out.push_back(last->T_world_keyframe * last->T_world_keyframe_odometry.inverse() * T_odom[i]);
+    } else {
+      Eigen::Isometry3d motion = last->T_world_keyframe_odometry.inverse() * T_odom[i];
+      motion.translation() *= odometry_scale;
+      out.push_back(last->T_world_keyframe * motion);
     }
-    out.push_back(T_world_odom * T_odom[i]);
   }
   return out;
 }

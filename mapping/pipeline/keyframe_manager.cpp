@@ -9,6 +9,7 @@
 #include "mapping/geometry/connectivity.hpp"
 #include "mapping/geometry/reproject.hpp"
 #include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/pipeline/odometry_scale.hpp"
 #include "mapping/pipeline/polytope_factory.hpp"
 #include "mapping/place/loop_closure.hpp"
 #include "mapping/place/ring_key_index.hpp"
@@ -90,15 +91,35 @@ bool KeyframeManager::needs_keyframe(const Eigen::Vector3d& position_world,
 
 void KeyframeManager::add_frame(std::size_t frame_index, double time,
                                 const std::vector<Eigen::Vector3d>& scan_local,
-                                const Eigen::Isometry3d& T_odom_lidar) {
+                                const Eigen::Isometry3d& T_odom_lidar, bool odometry_from_lidar) {
+  if (!scale_decided_) {
+    // The lidar's own odometry measures metric motion from the same clouds: nothing to calibrate.
+    scale_decided_ = true;
+    if (config_.odometry_scale_calibration && !odometry_from_lidar) {
+      ScaleLinkOptions options;
+      options.max_bias = config_.odometry_scale_max_bias;
+      scale_ = std::make_unique<ScaleCalibration>(options);
+    }
+  }
   ++stats_.frames;
-  const Eigen::Isometry3d T_world_lidar = T_world_odom_ * T_odom_lidar;
+  const Eigen::Isometry3d T_world_lidar = world_pose(T_odom_lidar);
   const Eigen::Vector3d position = T_world_lidar.translation();
   const Eigen::Vector3d velocity =
       stats_.frames > 1 ? Eigen::Vector3d(position - last_position_) : Eigen::Vector3d::Zero();
   last_position_ = position;
   if (needs_keyframe(position, velocity))
     make_keyframe(frame_index, time, scan_local, T_odom_lidar, T_world_lidar);
+}
+
+Eigen::Isometry3d KeyframeManager::world_pose(const Eigen::Isometry3d& T_odom_lidar) const {
+  if (scale_ && scale_->scale() != 1.0 && !map_.keyframes.empty()) {
+    // Dead reckoning from the last keyframe's pose with the odometry's motion made metric; with a scale
+    // of 1 this is T_world_odom_ * T_odom_lidar (T_world_odom_ is set from the last keyframe).
+    const Keyframe& last = map_.keyframes.back();
+    return last.T_world_keyframe *
+           scale_translation(last.T_world_keyframe_odometry.inverse() * T_odom_lidar, scale_->scale());
+  }
+  return T_world_odom_ * T_odom_lidar;
 }
 
 void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
@@ -150,9 +171,14 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
   graph_->add_node(added.id, added.T_world_keyframe);
   if (added.id > 0) {
     const Keyframe& prev = map_.keyframes[added.id - 1];
+    const Eigen::Isometry3d T_prev_added =
+        prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry;
     graph_->add_odometry_edge(
-        prev.id, added.id, prev.T_world_keyframe_odometry.inverse() * added.T_world_keyframe_odometry,
+        prev.id, added.id, T_prev_added,
         information(config_.odometry_sigma_translation, config_.odometry_sigma_rotation));
+    calibrate_scale(added, &T_prev_added);
+  } else {
+    calibrate_scale(added, nullptr);
   }
   current_polytope_ = polytope.id;
   has_current_polytope_ = true;
@@ -163,6 +189,16 @@ void KeyframeManager::make_keyframe(std::size_t frame_index, double time,
     stats_.descriptor_seconds += seconds_since(describe_start);
   }
   if (config_.loop_closure && close_loops(added.id)) solve_and_deform();
+}
+
+void KeyframeManager::calibrate_scale(const Keyframe& added, const Eigen::Isometry3d* T_prev_added) {
+  if (!scale_) return;
+  const auto start = Clock::now();
+  scale_->add_keyframe(added.points_local, T_prev_added);
+  stats_.scale_seconds += seconds_since(start);
+  stats_.scale_links = scale_->links_measured();
+  stats_.scale_links_used = scale_->links_used();
+  stats_.odometry_scale = scale_->scale();
 }
 
 bool KeyframeManager::close_loops(KeyframeId current) {
@@ -210,15 +246,18 @@ bool KeyframeManager::close_loops(KeyframeId current) {
 }
 
 namespace {
-/// The graph with every loop's robust loss widened `factor` times: nearly least squares.
-posegraph::PoseGraph with_widened_losses(const posegraph::PoseGraph& graph, double factor) {
-  posegraph::PoseGraph wide(graph.dimension());
-  for (const auto& node : graph.nodes()) wide.add_node(node.id, node.T_world_node, node.fixed);
+/// The graph with every loop's robust loss widened `factor` times (nearly least squares) and every
+/// odometry edge's translation multiplied by `odometry_scale`.
+posegraph::PoseGraph adjusted_copy(const posegraph::PoseGraph& graph, double factor, double odometry_scale) {
+  posegraph::PoseGraph copy(graph.dimension());
+  for (const auto& node : graph.nodes()) copy.add_node(node.id, node.T_world_node, node.fixed);
   for (posegraph::Edge edge : graph.edges()) {
     edge.loss.scale *= factor;
-    wide.add_edge(edge);
+    if (edge.kind == posegraph::EdgeKind::kOdometry)
+      edge.T_from_to = scale_translation(edge.T_from_to, odometry_scale);
+    copy.add_edge(edge);
   }
-  return wide;
+  return copy;
 }
 }  // namespace
 
@@ -231,19 +270,27 @@ void KeyframeManager::solve_and_deform() {
   // outlier. So first solve with the losses widened (the loops pull the graph in), then with the
   // configured ones from there (a loop that disagrees with the others is then down-weighted, and left
   // out when its chi2 stays above loop_reject_chi2).
+  // The given odometry's edges are solved at its calibrated scale; graph_ keeps them as measured.
+  const double odometry_scale = scale_ ? scale_->scale() : 1.0;
+  std::optional<posegraph::PoseGraph> scaled;
+  if (odometry_scale != 1.0) scaled = adjusted_copy(*graph_, 1.0, odometry_scale);
+  posegraph::PoseGraph& graph = scaled ? *scaled : *graph_;
   constexpr double kWidening = 100.0;
-  posegraph::PoseGraph wide = with_widened_losses(*graph_, kWidening);
+  posegraph::PoseGraph wide = adjusted_copy(graph, kWidening, 1.0);
   const posegraph::SolveSummary first = posegraph::solve(wide, options);
   if (first.usable) {
-    for (const auto& node : wide.nodes()) graph_->set_pose(node.id, node.T_world_node);
+    for (const auto& node : wide.nodes()) graph.set_pose(node.id, node.T_world_node);
   }
   options.reject_loop_chi2 = config_.loop_reject_chi2;
-  const posegraph::SolveSummary summary = posegraph::solve(*graph_, options);
+  const posegraph::SolveSummary summary = posegraph::solve(graph, options);
   ++stats_.solves;
   stats_.loops_rejected_by_solve = summary.rejected_edges.size();
   if (!summary.usable) {
     ++stats_.skipped["pose-graph solve unusable: " + summary.message];
     return;
+  }
+  if (scaled) {
+    for (const auto& node : scaled->nodes()) graph_->set_pose(node.id, node.T_world_node);
   }
   io::Poses poses;
   for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));

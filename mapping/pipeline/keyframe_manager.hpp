@@ -18,7 +18,8 @@ class PoseGraph;
 
 namespace topomap::mapping {
 class PlaceDatabase;
-}
+class ScaleCalibration;
+}  // namespace topomap::mapping
 
 namespace topomap::mapping {
 
@@ -33,10 +34,15 @@ struct MappingStats {
   std::size_t loops_from_descriptor = 0;  ///< accepted loops whose candidate came from a descriptor match
   std::size_t loops_descriptor_only = 0;  ///< of those, candidates outside the position search radius
   std::size_t candidates_seeded = 0, candidates_exhaustive = 0;  ///< verifications by how they started
-  std::size_t polytope_failures = 0;           ///< keyframes dropped because generation failed
-  std::size_t keyframes_unobserved = 0;        ///< keyframes dropped because the scan observed too little
-  std::size_t deformation_points_inside = 0;   ///< see ReprojectStats, before repair
-  std::size_t polytopes_repaired = 0;          ///< regenerated after a deformation left points inside
+  std::size_t polytope_failures = 0;          ///< keyframes dropped because generation failed
+  std::size_t keyframes_unobserved = 0;       ///< keyframes dropped because the scan observed too little
+  std::size_t deformation_points_inside = 0;  ///< see ReprojectStats, before repair
+  std::size_t polytopes_repaired = 0;         ///< regenerated after a deformation left points inside
+  /// Given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): the factor applied to its
+  /// translations at the end, keyframe links registered and used, their time.
+  double odometry_scale = 1.0;
+  std::size_t scale_links = 0, scale_links_used = 0;
+  double scale_seconds = 0.0;
   std::map<std::string, std::size_t> skipped;  ///< reason -> count
 };
 
@@ -55,8 +61,10 @@ class KeyframeManager {
   /// `frame_index` and `time` (s) as in the sequence. A frame that needs a keyframe but whose scan
   /// observed too little (why_unobserved) makes none: counted in keyframes_unobserved, the next frame
   /// tries again. So no polytope claims space its scan never measured.
+  /// `odometry_from_lidar`: the pose comes from the lidar odometry (metric already), not from a given
+  /// odometry, whose scale the manager calibrates (odometry_scale_calibration).
   void add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
-                 const Eigen::Isometry3d& T_odom_lidar);
+                 const Eigen::Isometry3d& T_odom_lidar, bool odometry_from_lidar = false);
 
   /// Solves any pending loop edges and brings the connectivity up to date.
   void finish();
@@ -70,6 +78,9 @@ class KeyframeManager {
   bool needs_keyframe(const Eigen::Vector3d& position_world, const Eigen::Vector3d& velocity) const;
   void make_keyframe(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                      const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar);
+  /// The pose in the world of a frame at odometry pose `T_odom_lidar`, at the calibrated scale.
+  Eigen::Isometry3d world_pose(const Eigen::Isometry3d& T_odom_lidar) const;
+  void calibrate_scale(const Keyframe& added, const Eigen::Isometry3d* T_prev_added);
   bool close_loops(KeyframeId current);
   void solve_and_deform();
 
@@ -77,7 +88,9 @@ class KeyframeManager {
   std::function<void(const std::string&)> log_;
   TopoMap map_;
   std::unique_ptr<posegraph::PoseGraph> graph_;
-  std::unique_ptr<PlaceDatabase> places_;  ///< keyframe descriptors; null when loop_descriptor is off
+  std::unique_ptr<PlaceDatabase> places_;    ///< keyframe descriptors; null when loop_descriptor is off
+  std::unique_ptr<ScaleCalibration> scale_;  ///< null when off, or for the lidar's own odometry
+  bool scale_decided_ = false;               ///< whether the first frame said where the odometry comes from
   std::vector<std::pair<KeyframeId, KeyframeId>> loops_;
   MappingStats stats_;
   /// T_world_odom: maps odometry poses into the corrected world (identity until the first solve).

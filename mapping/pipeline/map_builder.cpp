@@ -62,7 +62,7 @@ MapBuilder::Outcome MapBuilder::process(std::size_t index, const std::string& la
     skip(run_.out_of_memory, label + ": too large to hold in memory (" + e.what() + ")");
     return Outcome::skipped;
   }
-  manager_.add_frame(index, frame.time, frame.cloud.points, T);
+  manager_.add_frame(index, frame.time, frame.cloud.points, T, !frame.T_world_lidar);
   run_.frames.push_back(index);
   run_.times.push_back(frame.time);
   run_.T_odom.push_back(T);
@@ -130,6 +130,7 @@ bool MapBuilder::add_frame(io::Frame frame) {
 
 void MapBuilder::finish() {
   manager_.finish();
+  run_.odometry_scale = manager_.stats().odometry_scale;
 }
 
 void MapBuilder::request_stop() {

@@ -45,7 +45,10 @@ struct FrameRun {
   std::string first_skip;             ///< the first skipped frame and why, for an error message
   std::string first_event;            ///< the first notable event of the manager (a polytope failure...)
   bool interrupted = false;           ///< a stop request ended the run with frames left
-  double seconds = 0.0;               ///< wall time spent in run() and add_frame(), seconds
+  /// The given odometry's calibrated scale (KeyframeManager, odometry_scale_calibration; 1 when off or
+  /// for the lidar odometry): frames between keyframes are re-anchored with their motion scaled by it.
+  double odometry_scale = 1.0;
+  double seconds = 0.0;  ///< wall time spent in run() and add_frame(), seconds
   /// CPU time of the process over the same spans, seconds: on a shared machine the wall time mostly
   /// measures the other users; this is the comparable figure (all of the process's threads).
   double cpu_seconds = 0.0;

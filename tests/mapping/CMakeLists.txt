@@ -1,7 +1,7 @@
 # One test program per component: every test_*.cpp here.
 file(GLOB TOPOMAP_MAPPING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# The odometry tests ray-cast their scans with the simulator's lidar.
-set(TOPOMAP_SIMULATED_SCAN_TESTS test_icp_odometry)
+# The odometry and odometry-scale tests ray-cast their scans with the simulator's lidar.
+set(TOPOMAP_SIMULATED_SCAN_TESTS test_icp_odometry test_odometry_scale)
 # GICP's k-d tree is checked against PCL's own (PCL and FLANN headers: the odometry group's include dirs).
 set(TOPOMAP_PCL_TESTS test_single_query_kdtree)
 find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree)

@@ -1,0 +1,149 @@
+// The given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): a link between two
+// simulated keyframe scans measures the scale of an odometry that is long by a known fraction; a corridor
+// (no surface facing the motion) and a short step are not used; the estimate over a drive is the weighted
+// median of its links; the keyframe manager solves its graph at that scale, and leaves the lidar's own
+// odometry alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "mapping/odometry/voxel_filter.hpp"
+#include "mapping/pipeline/keyframe_manager.hpp"
+#include "mapping/pipeline/odometry_scale.hpp"
+#include "tests/mapping/odometry_scenes.hpp"
+
+namespace topomap::mapping {
+namespace {
+
+// A VLP-16 keyframe step of 8-10 m in the simulated street is registered to within 2 cm along the motion:
+// the ratio within 0.3 % of the truth.
+constexpr double kRatioTolerance = 0.003;
+
+/// The pose of street_drive()[k] relative to the drive's start (the scenes' frame).
+Eigen::Isometry3d drive_pose(std::size_t k) {
+  return test::street_drive()[0].inverse() * test::street_drive()[k];
+}
+
+/// A keyframe's cloud as the keyframe manager keeps it (0.3 m voxels), of the street scan at drive pose k.
+std::vector<Eigen::Vector3d> keyframe_cloud(const simulate::Bvh& scene, std::size_t k) {
+  return voxel_downsample(test::scan_of(scene, drive_pose(k), "vlp16", k + 1), 0.3);
+}
+
+TEST(OdometryScale, IsTheWeightedMedianOfTheUsedLinksOnceThereAreEnough) {
+  OdometryScale scale(3);
+  const auto link = [](double ratio, double weight, bool used = true) {
+    ScaleLink l;
+    l.used = used;
+    l.ratio = ratio;
+    l.weight = weight;
+    return l;
+  };
+  scale.add(link(0.99, 100.0));
+  scale.add(link(1.20, 1000.0, false));  // not used: no effect
+  scale.add(link(1.01, 30.0));
+  EXPECT_EQ(scale.scale(), 1.0);  // two links: too few
+  scale.add(link(1.03, 40.0));
+  EXPECT_EQ(scale.links_used(), 3u);
+  // Weights 100 (0.99), 30 (1.01), 40 (1.03): half of 170 is reached at 0.99.
+  EXPECT_EQ(scale.scale(), 0.99);
+  scale.add(link(1.02, 200.0));
+  EXPECT_EQ(scale.scale(), 1.02);  // 100 + 30 < 185 <= 100 + 30 + 200 (sorted: 0.99, 1.01, 1.02, 1.03)
+}
+
+TEST(OdometryScale, ALinkMeasuresTheScaleOfAStreetStep) {
+  const simulate::Bvh street = test::street_scene();
+  const std::size_t a = 20, b = 30;
+  const Eigen::Isometry3d T_true = drive_pose(a).inverse() * drive_pose(b);
+  ASSERT_GT(T_true.translation().norm(), 5.0);
+  const VoxelHashMap map = scale_link_map(keyframe_cloud(street, a), ScaleLinkOptions());
+  for (const double bias : {1.02, 0.97}) {
+    SCOPED_TRACE("odometry " + std::to_string(bias) + " of the true length");
+    const ScaleLink link = measure_scale_link(map, keyframe_cloud(street, b), scale_translation(T_true, bias),
+                                              ScaleLinkOptions());
+    ASSERT_TRUE(link.used) << link.why;
+    EXPECT_NEAR(link.ratio, 1.0 / bias, kRatioTolerance);
+    EXPECT_GT(link.weight, ScaleLinkOptions().min_along_normals);
+  }
+}
+
+TEST(OdometryScale, ACorridorOrAShortStepSaysNothingOfTheScale) {
+  const simulate::Bvh corridor = test::corridor_scene();
+  const auto cloud = [&](double x) {
+    return voxel_downsample(test::scan_of(corridor, test::pose(x, 0, 0), "vlp16", 1, false), 0.3);
+  };
+  const VoxelHashMap map = scale_link_map(cloud(0.0), ScaleLinkOptions());
+  const ScaleLink along = measure_scale_link(map, cloud(8.0), test::pose(8.16, 0, 0), ScaleLinkOptions());
+  EXPECT_FALSE(along.used);
+  EXPECT_NE(along.why.find("surfaces facing the motion"), std::string::npos) << along.why;
+
+  const ScaleLink short_step = measure_scale_link(map, cloud(1.0), test::pose(1.0, 0, 0), ScaleLinkOptions());
+  EXPECT_FALSE(short_step.used);
+  EXPECT_NE(short_step.why.find("shorter than"), std::string::npos) << short_step.why;
+}
+
+TEST(OdometryScale, TheCalibrationOverADriveFindsTheBiasAndFollowsItsSchedule) {
+  const simulate::Bvh street = test::street_scene();
+  constexpr double kBias = 1.015;  // the odometry is 1.5 % long
+  ScaleLinkOptions options;
+  options.dense_links = 4;
+  options.link_every = 2;
+  ScaleCalibration calibration(options, 3);
+  std::size_t used = 0;
+  constexpr std::size_t kStep = 9, kKeyframes = 12;
+  for (std::size_t i = 0; i < kKeyframes; ++i) {
+    const std::size_t k = i * kStep;
+    const Eigen::Isometry3d T_odometry =
+        scale_translation(drive_pose(k - (i > 0 ? kStep : 0)).inverse() * drive_pose(k), kBias);
+    const ScaleLink link = calibration.add_keyframe(keyframe_cloud(street, k), i > 0 ? &T_odometry : nullptr);
+    if (link.used) ++used;
+  }
+  EXPECT_EQ(calibration.links_used(), used);
+  ASSERT_GE(used, 4u);
+  // The links into keyframes 1-4 are measured while fewer than 4 were used; after that only the links out
+  // of every second keyframe (5, 7, 9): with every link used, those into keyframes 1, 2, 3, 4, 6, 8, 10.
+  ASSERT_EQ(calibration.links_used(), calibration.links_measured());
+  EXPECT_EQ(calibration.links_measured(), 7u);
+  EXPECT_NEAR(calibration.scale(), 1.0 / kBias, kRatioTolerance);
+}
+
+TEST(OdometryScale, TheKeyframeManagerCalibratesAGivenOdometryButNotTheLidars) {
+  const simulate::Bvh street = test::street_scene();
+  constexpr double kBias = 0.98;  // the odometry is 2 % short
+  for (const bool from_lidar : {false, true}) {
+    SCOPED_TRACE(from_lidar ? "lidar odometry" : "given odometry");
+    MappingConfig config;
+    config.loop_closure = false;
+    KeyframeManager manager(config);
+    Eigen::Isometry3d T_odom = Eigen::Isometry3d::Identity();
+    for (std::size_t k = 0; k < test::street_drive().size(); k += 2) {
+      if (k > 0) T_odom = T_odom * scale_translation(drive_pose(k - 2).inverse() * drive_pose(k), kBias);
+      manager.add_frame(k, 0.1 * static_cast<double>(k), test::scan_of(street, drive_pose(k), "vlp16", k + 1),
+                        T_odom, from_lidar);
+    }
+    const MappingStats& stats = manager.stats();
+    if (from_lidar) {
+      EXPECT_EQ(stats.scale_links, 0u);
+      EXPECT_EQ(stats.odometry_scale, 1.0);
+      continue;
+    }
+    ASSERT_GE(stats.scale_links_used, 10u) << stats.scale_links << " links measured";
+    EXPECT_NEAR(stats.odometry_scale, 1.0 / kBias, kRatioTolerance);
+    // The keyframes made after the calibration dead-reckon at the calibrated scale: the distance from
+    // a keyframe two thirds along (10 links were used by then) to the last is the true one to 0.5 %,
+    // where the odometry's is 2 % short.
+    const auto& keyframes = manager.map().keyframes;
+    const Keyframe& middle = keyframes[2 * keyframes.size() / 3];
+    const Keyframe& last = keyframes.back();
+    const double true_length =
+        (drive_pose(last.frame_index).translation() - drive_pose(middle.frame_index).translation()).norm();
+    ASSERT_GT(true_length, 20.0);
+    const double length =
+        (last.T_world_keyframe.translation() - middle.T_world_keyframe.translation()).norm();
+    EXPECT_NEAR(length / true_length, 1.0, 0.005);
+  }
+}
+
+}  // namespace
+}  // namespace topomap::mapping
