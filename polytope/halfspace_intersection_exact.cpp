@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "polytope/halfspace_intersection_internal.hpp"
 
@@ -71,21 +73,35 @@ bool exact_halfspace_intersection(const Planes& planes, const Eigen::Vector3d& i
   CGAL::Polyhedron_3<Exact> polyhedron;
   CGAL::halfspace_intersection_3(exact_planes.begin(), exact_planes.end(), polyhedron,
                                  boost::make_optional(origin));
-  // A vertex where more than three planes meet is one primal vertex per dual facet: merge equal points.
-  std::map<Exact::Point_3, int> index;  // exact points order lexicographically
-  std::vector<Exact::Point_3> exact_vertices;
-  Exact::FT volume = 0;
+  // CGAL's facets, as loops of exact points. A vertex where more than three planes meet is one primal
+  // vertex per dual facet: equal points are merged below.
+  std::vector<std::vector<Exact::Point_3>> loops;
   for (auto f = polyhedron.facets_begin(); f != polyhedron.facets_end(); ++f) {
-    std::vector<int> face;
+    std::vector<Exact::Point_3> loop;
     auto h = f->facet_begin();
     do {
-      const auto [it, inserted] =
-          index.emplace(h->vertex()->point(), static_cast<int>(exact_vertices.size()));
-      if (inserted) exact_vertices.push_back(it->first);
-      if (face.empty() || (face.back() != it->second && face.front() != it->second))
-        face.push_back(it->second);
+      const Exact::Point_3& p = h->vertex()->point();
+      if (loop.empty() || (loop.back() != p && loop.front() != p)) loop.push_back(p);
     } while (++h != f->facet_begin());
-    if (face.size() < 3) continue;  // a plane touching in an edge only
+    if (loop.size() >= 3) loops.push_back(std::move(loop));  // fewer: a plane touching in an edge only
+  }
+  // The output does not depend on CGAL's order of facets and vertices (which follows memory addresses, so
+  // it changes from run to run): vertices in the lexicographic order of their exact points, each face
+  // starting at its lowest vertex, faces in the order of their planes.
+  std::map<Exact::Point_3, int> index;  // exact points order lexicographically
+  for (const auto& loop : loops)
+    for (const Exact::Point_3& p : loop) index.emplace(p, 0);
+  std::vector<Exact::Point_3> exact_vertices;
+  for (auto& [point, i] : index) {
+    i = static_cast<int>(exact_vertices.size());
+    exact_vertices.push_back(point);
+  }
+  std::vector<std::pair<int, std::vector<int>>> faces;  // (plane, loop)
+  Exact::FT volume = 0;
+  for (const auto& loop : loops) {
+    std::vector<int> face;
+    for (const Exact::Point_3& p : loop) face.push_back(index.at(p));
+    std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
     // The plane of the face: the first input plane that has every face vertex on it, exactly.
     int plane = -1;
     for (std::size_t i = 0; i < exact_planes.size() && plane < 0; ++i) {
@@ -101,12 +117,19 @@ bool exact_halfspace_intersection(const Planes& planes, const Eigen::Vector3d& i
       volume += CGAL::volume(origin, exact_vertices[static_cast<std::size_t>(face[0])],
                              exact_vertices[static_cast<std::size_t>(face[k])],
                              exact_vertices[static_cast<std::size_t>(face[k + 1])]);
+    faces.emplace_back(plane, std::move(face));
+  }
+  std::sort(faces.begin(), faces.end());
+  for (auto& [plane, face] : faces) {
     out.faces.push_back(std::move(face));
     out.face_plane.push_back(plane);
   }
-  out.volume_m3 = std::abs(CGAL::to_double(volume));
+  // The doubles nearest the exact values: a lazy number's own approximation depends on how it was
+  // evaluated, so it is not the same from run to run.
+  out.volume_m3 = std::abs(CGAL::to_double(CGAL::exact(volume)));
   for (const Exact::Point_3& p : exact_vertices)
-    out.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    out.vertices.emplace_back(CGAL::to_double(CGAL::exact(p.x())), CGAL::to_double(CGAL::exact(p.y())),
+                              CGAL::to_double(CGAL::exact(p.z())));
   // Counter-clockwise seen from outside, as the floating-point result (whatever CGAL's convention); the
   // area vector about the interior point, where coordinates are small.
   for (std::size_t f = 0; f < out.faces.size(); ++f) {

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "polytope/halfspace_intersection.hpp"
+#include "polytope/halfspace_intersection_internal.hpp"
 
 namespace topomap::polytope {
 namespace {
@@ -198,6 +199,30 @@ TEST(HalfspaceIntersection, ThinSlabsFarFromTheOriginAgreeWithCgalAndDriveTheExa
   EXPECT_GT(exact_cases, 0) << "no case of " << cases << " needed the exact fallback";
   EXPECT_LT(exact_cases, cases) << "floating point should do most of them";
   std::cout << exact_cases << " of " << cases << " cases took the exact fallback\n";
+}
+
+// CGAL orders its facets and vertices by memory address, which changes from run to run (a map built twice
+// differed by the order of one polytope's vertices). The fallback's output is in a canonical order
+// instead: faces by plane, each from its lowest vertex; the same bits whatever the heap looked like.
+TEST(HalfspaceIntersection, TheExactFallbackIsCanonicalWhateverTheHeap) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 4; ++trial) {
+    const Eigen::Vector3d centre(1e5, -5e4, 2.5e4);
+    const Planes planes = thin_slab(centre, 1e-7, 8 + 4 * trial, 1e-6, rng);
+    const Eigen::Vector3d inside = centre - Eigen::Vector3d(0.0, 0.0, 0.25e-7);
+    HalfspaceIntersection first, second;
+    ASSERT_TRUE(exact_halfspace_intersection(planes, inside, first)) << first.problem;
+    std::vector<std::vector<double>> clutter;  // moves later allocations elsewhere
+    for (int k = 0; k < 200; ++k) clutter.emplace_back(static_cast<std::size_t>(1 + (k * 37) % 97));
+    ASSERT_TRUE(exact_halfspace_intersection(planes, inside, second)) << second.problem;
+    EXPECT_TRUE(std::is_sorted(first.face_plane.begin(), first.face_plane.end()));
+    for (const auto& face : first.faces) EXPECT_EQ(face.front(), *std::min_element(face.begin(), face.end()));
+    EXPECT_EQ(first.faces, second.faces);
+    EXPECT_EQ(first.face_plane, second.face_plane);
+    ASSERT_EQ(first.vertices.size(), second.vertices.size());
+    for (std::size_t v = 0; v < first.vertices.size(); ++v) EXPECT_EQ(first.vertices[v], second.vertices[v]);
+    EXPECT_EQ(first.volume_m3, second.volume_m3);
+  }
 }
 
 }  // namespace
