@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <vector>
 
 #include "mapping/geometry/connectivity.hpp"
 #include "mapping/geometry/reproject.hpp"
@@ -104,10 +105,29 @@ void BM_UpdateConnectivity(benchmark::State& state) {
   state.counters["edges"] = static_cast<double>(edges);
 }
 
+/// After a loop that moves the second half of the keyframes: only the polytopes that moved more than
+/// 0.01 m (the default connectivity_update_threshold) have their pairs tested, as after a solve.
+void BM_UpdateConnectivityMovedHalf(benchmark::State& state) {
+  mp::TopoMap map = synthetic(static_cast<int>(state.range(0)));
+  const mp::ReprojectStats moved = mp::reproject(map, corrected(map, map.keyframes.size() / 2));
+  std::vector<bool> changed(map.polytopes.size());
+  for (std::size_t k = 0; k < changed.size(); ++k) changed[k] = moved.displacement_m[k] > 0.01;
+  const mp::TopoMap before = map;
+  std::size_t pairs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    map.edges = before.edges;
+    state.ResumeTiming();
+    pairs = mp::update_connectivity_of(map, 0.01, changed).box_pairs;
+  }
+  state.counters["pairs_tested"] = static_cast<double>(pairs);
+}
+
 }  // namespace
 
 BENCHMARK(BM_ReprojectAll)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReprojectAfterLoopMovingHalf)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReprojectAllRebuilt)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UpdateConnectivity)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateConnectivityMovedHalf)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -118,6 +118,9 @@ struct MappingConfig {
   int solver_max_iterations = 50;
   int solver_threads = 1;
   double connectivity_min_depth = 0.05;  ///< overlap depth for an edge between polytopes, m
+  /// After a solve, only polytopes that moved more than this since their pairs were last tested (summed
+  /// over solves), new and regenerated ones have their pairs tested again; the end of the run tests all.
+  double connectivity_update_threshold = 0.01;  ///< m
 
   /// Throws std::invalid_argument naming the first invalid key and its valid range ("configuration:
   /// exit_margin must be a finite number in [0, 100] m; found inf"). Every key has a closed range

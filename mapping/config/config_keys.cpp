@@ -138,6 +138,10 @@ const std::vector<Entry>& entries() {
       {kGraph, "solver_threads", integer(&M::solver_threads, 1, 256, "threads"), "threads of the solver", ""},
       {kGraph, "connectivity_min_depth", real(&M::connectivity_min_depth, 0.0, 10.0, "m"),
        "overlap depth for an edge between polytopes", ""},
+      {kGraph, "connectivity_update_threshold", real(&M::connectivity_update_threshold, 0.0, 10.0, "m"),
+       "after a solve, only polytopes moved more than this (or new) have their overlaps tested again; the "
+       "end of the run tests all",
+       ""},
   };
   return table;
 }

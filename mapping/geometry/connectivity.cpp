@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace topomap::mapping {
 
@@ -17,8 +19,20 @@ bool boxes_may_overlap(const MapPolytope& p, const MapPolytope& q, double min_de
 }
 
 ConnectivityStats update_connectivity(TopoMap& map, double min_depth) {
+  return update_connectivity_of(map, min_depth, std::vector<bool>(map.polytopes.size(), true));
+}
+
+ConnectivityStats update_connectivity_of(TopoMap& map, double min_depth, const std::vector<bool>& changed) {
   if (!(min_depth >= 0.0)) throw std::invalid_argument("update_connectivity: min_depth must be >= 0");
   const std::vector<MapPolytope>& polytopes = map.polytopes;
+  if (changed.size() != polytopes.size())
+    throw std::invalid_argument("update_connectivity_of: " + std::to_string(changed.size()) + " flags for " +
+                                std::to_string(polytopes.size()) + " polytopes");
+  // The edges between unchanged polytopes stay as they are; every other pair is found by the sweep.
+  std::vector<OverlapEdge> edges;
+  for (const OverlapEdge& edge : map.edges)
+    if (edge.i < changed.size() && edge.j < changed.size() && !changed[edge.i] && !changed[edge.j])
+      edges.push_back(edge);
   std::vector<std::size_t> by_min_x(polytopes.size());
   std::iota(by_min_x.begin(), by_min_x.end(), std::size_t{0});
   std::sort(by_min_x.begin(), by_min_x.end(), [&](std::size_t a, std::size_t b) {
@@ -29,7 +43,6 @@ ConnectivityStats update_connectivity(TopoMap& map, double min_depth) {
 
   ConnectivityStats stats;
   polytope::DeepestPointLp lp;
-  std::vector<OverlapEdge> edges;
   std::vector<std::size_t> active;  // boxes whose x range may still reach the sweep position
   for (const std::size_t next : by_min_x) {
     const MapPolytope& q = polytopes[next];
@@ -40,7 +53,7 @@ ConnectivityStats update_connectivity(TopoMap& map, double min_depth) {
                  active.end());
     for (const std::size_t a : active) {
       const MapPolytope& p = polytopes[a];
-      if (!boxes_may_overlap(p, q, min_depth)) continue;
+      if ((!changed[a] && !changed[next]) || !boxes_may_overlap(p, q, min_depth)) continue;
       ++stats.box_pairs;
       const polytope::DeepestPoint deepest = overlap(p, q, lp);
       if (!deepest.solved) {

@@ -27,4 +27,11 @@ struct ConnectivityStats {
 /// depth > min_depth (metres, >= 0). Candidate pairs come from a sort-and-sweep over the boxes along x.
 ConnectivityStats update_connectivity(TopoMap& map, double min_depth);
 
+/// The same after some polytopes changed: only the pairs with at least one polytope marked in `changed`
+/// (indexed as map.polytopes: moved, added or regenerated since its pairs were last computed) are tested
+/// again; every other pair keeps what map.edges says of it (its edge, or none). With every polytope marked
+/// this is update_connectivity; with the unmarked ones unchanged since the last update, the result is
+/// the same as update_connectivity's. Throws std::invalid_argument when the sizes differ.
+ConnectivityStats update_connectivity_of(TopoMap& map, double min_depth, const std::vector<bool>& changed);
+
 }  // namespace topomap::mapping

@@ -1,5 +1,6 @@
 #include "mapping/geometry/reproject.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "mapping/geometry/map_geometry.hpp"
@@ -68,8 +69,14 @@ ReprojectStats reproject(TopoMap& map, const io::Poses& T_world_keyframe) {
     map.keyframes[k].T_world_keyframe = T_world_keyframe[k];
   }
   ReprojectStats stats;
+  stats.displacement_m.reserve(map.polytopes.size());
   for (auto& polytope : map.polytopes) {
     ++stats.polytopes;
+    double displacement = move_difference(move.at(polytope.anchor), Eigen::Isometry3d::Identity(), polytope);
+    for (const KeyframeId id : polytope.source_keyframes)
+      displacement =
+          std::max(displacement, move_difference(move.at(id), Eigen::Isometry3d::Identity(), polytope));
+    stats.displacement_m.push_back(displacement);
     Eigen::Isometry3d D;
     if (!polytope.vertices_world.empty() && common_move(polytope, move, D)) {
       // Every point it draws on moved by D: the rebuilt polytope is this one moved by D, and stays free.

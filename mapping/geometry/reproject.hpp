@@ -19,6 +19,10 @@ struct ReprojectStats {
   /// anchor keyframe only: such a polytope moves rigidly with its keyframe and stays free.
   std::size_t polytopes_violated = 0, points_inside = 0;
   std::vector<PolytopeId> violated;  ///< to repair (polytope_factory.hpp: regenerate_polytope)
+  /// Per polytope (indexed as map.polytopes): a bound on how far any point of its bounding box moved, m
+  /// (the largest over the keyframes it draws on of |R - I|_F |x|max + |t|, D = (R, t) the keyframe's
+  /// world-frame move). 0 exactly when none of its keyframes moved.
+  std::vector<double> displacement_m;
 };
 
 /// Sets keyframe k's pose to T_world_keyframe[k] and brings every polytope's derived geometry

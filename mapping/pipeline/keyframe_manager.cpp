@@ -296,7 +296,16 @@ void KeyframeManager::solve_and_deform() {
   for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));
   const ReprojectStats deform = reproject(map_, poses);
   stats_.deformation_points_inside += deform.points_inside;
+  // Polytopes to test for overlaps again: new ones, regenerated ones, and those that moved more than the
+  // threshold since their last test.
+  std::vector<bool> changed(map_.polytopes.size(), true);
+  unchecked_move_m_.resize(map_.polytopes.size(), 0.0);
+  for (std::size_t i = 0; i < connected_polytopes_; ++i) {
+    unchecked_move_m_[i] += deform.displacement_m[i];
+    changed[i] = unchecked_move_m_[i] > config_.connectivity_update_threshold;
+  }
   for (PolytopeId id : deform.violated) {
+    changed[id] = true;
     PolytopeFailure failure;
     if (regenerate_polytope(map_, id, config_, failure)) {
       ++stats_.polytopes_repaired;
@@ -307,7 +316,13 @@ void KeyframeManager::solve_and_deform() {
   }
   const Keyframe& last = map_.keyframes.back();
   T_world_odom_ = last.T_world_keyframe * last.T_world_keyframe_odometry.inverse();
-  update_connectivity(map_, config_.connectivity_min_depth);
+  // A pair of polytopes that each moved at most the threshold since their pair was tested keeps its
+  // edge (its depth stale by at most twice the threshold); finish() tests every pair.
+  stats_.connectivity_pairs_tested +=
+      update_connectivity_of(map_, config_.connectivity_min_depth, changed).box_pairs;
+  for (std::size_t i = 0; i < changed.size(); ++i)
+    if (changed[i]) unchecked_move_m_[i] = 0.0;
+  connected_polytopes_ = map_.polytopes.size();
   stats_.solve_seconds += seconds_since(start);
 }
 

@@ -38,6 +38,8 @@ struct MappingStats {
   std::size_t keyframes_unobserved = 0;       ///< keyframes dropped because the scan observed too little
   std::size_t deformation_points_inside = 0;  ///< see ReprojectStats, before repair
   std::size_t polytopes_repaired = 0;         ///< regenerated after a deformation left points inside
+  /// Overlap LPs solved by the connectivity updates after solves (pairs of unmoved polytopes are kept).
+  std::size_t connectivity_pairs_tested = 0;
   /// Given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): the factor applied to its
   /// translations at the end, keyframe links registered and used, their time.
   double odometry_scale = 1.0;
@@ -91,6 +93,9 @@ class KeyframeManager {
   std::unique_ptr<PlaceDatabase> places_;    ///< keyframe descriptors; null when loop_descriptor is off
   std::unique_ptr<ScaleCalibration> scale_;  ///< null when off, or for the lidar's own odometry
   bool scale_decided_ = false;               ///< whether the first frame said where the odometry comes from
+  /// Per polytope: how far it moved since its overlaps were last tested (a bound, m).
+  std::vector<double> unchecked_move_m_;
+  std::size_t connected_polytopes_ = 0;  ///< polytopes when the connectivity was last updated
   std::vector<std::pair<KeyframeId, KeyframeId>> loops_;
   MappingStats stats_;
   /// T_world_odom: maps odometry poses into the corrected world (identity until the first solve).

@@ -51,6 +51,40 @@ TEST(UpdateConnectivity, SweepFindsTheSameEdgesAsAllPairs) {
   EXPECT_GT(expected.size(), 3u);
 }
 
+TEST(UpdateConnectivity, AnUpdateOfTheChangedPolytopesEqualsAFullOneAndTestsOnlyTheirPairs) {
+  SyntheticMapOptions options;
+  options.columns = 8;
+  options.rows = 3;
+  TopoMap map = make_synthetic_map(options);
+  update_connectivity(map, 0.05);
+  // Move the polytopes of the second half: some of their overlaps with the first half end, others begin.
+  std::vector<bool> changed(map.polytopes.size(), false);
+  for (std::size_t k = map.polytopes.size() / 2; k < map.polytopes.size(); ++k) {
+    MapPolytope& p = map.polytopes[k];
+    const Eigen::Vector3d shift(1.5, -2.5, 0.0);
+    p.b_world += p.A_world * shift;
+    p.aabb_min += shift;
+    p.aabb_max += shift;
+    changed[k] = true;
+  }
+  TopoMap reference = map;
+  const ConnectivityStats full = update_connectivity(reference, 0.05);
+  const ConnectivityStats partial = update_connectivity_of(map, 0.05, changed);
+  ASSERT_EQ(map.edges.size(), reference.edges.size());
+  for (std::size_t e = 0; e < map.edges.size(); ++e) {
+    EXPECT_EQ(map.edges[e].i, reference.edges[e].i);
+    EXPECT_EQ(map.edges[e].j, reference.edges[e].j);
+    EXPECT_NEAR(map.edges[e].depth, reference.edges[e].depth, 1e-12);
+  }
+  EXPECT_LT(partial.box_pairs, full.box_pairs);
+
+  // A pair of unchanged polytopes keeps what the map said of it, whatever it was: no LP looks at it.
+  map.edges.front().depth = 123.0;
+  update_connectivity_of(map, 0.05, std::vector<bool>(map.polytopes.size(), false));
+  EXPECT_EQ(map.edges.front().depth, 123.0);
+  EXPECT_THROW(update_connectivity_of(map, 0.05, std::vector<bool>(2, true)), std::invalid_argument);
+}
+
 TEST(UpdateConnectivity, RejectsNegativeDepth) {
   TopoMap map;
   EXPECT_THROW(update_connectivity(map, -1.0), std::invalid_argument);

@@ -90,6 +90,33 @@ TEST(Reproject, KeyframesMovedTogetherKeepTheirSharedPolytopeRigid) {
     expect_same_geometry(map.polytopes[k], reference.polytopes[k]);
 }
 
+TEST(Reproject, TheDisplacementBoundsHowFarEachPolytopeMovedAndIsZeroWhenItDidNot) {
+  std::mt19937 rng(5);
+  TopoMap map = testing::small_map();
+  io::Poses poses;
+  for (const Keyframe& kf : map.keyframes) poses.push_back(kf.T_world_keyframe);
+  const KeyframeId moved = map.polytopes[0].anchor;
+  poses[moved] = random_motion(rng) * poses[moved];
+  const TopoMap before = map;
+  const ReprojectStats stats = reproject(map, poses);
+  ASSERT_EQ(stats.displacement_m.size(), map.polytopes.size());
+  for (std::size_t k = 0; k < map.polytopes.size(); ++k) {
+    if (map.polytopes[k].anchor != moved) {
+      EXPECT_EQ(stats.displacement_m[k], 0.0) << "polytope " << k;
+      continue;
+    }
+    // No vertex moved farther than the bound, and the bound is not loose by more than sqrt(2) times the
+    // box's reach: some vertex moved at least a third of it.
+    double farthest = 0.0;
+    for (std::size_t v = 0; v < map.polytopes[k].vertices_world.size(); ++v)
+      farthest = std::max(
+          farthest, (map.polytopes[k].vertices_world[v] - before.polytopes[k].vertices_world[v]).norm());
+    EXPECT_GT(farthest, 0.0);
+    EXPECT_LE(farthest, stats.displacement_m[k] + 1e-12);
+    EXPECT_GT(farthest, stats.displacement_m[k] / 3.0);
+  }
+}
+
 TEST(Reproject, AWrongNumberOfPosesIsRefused) {
   TopoMap map = testing::small_map();
   io::Poses poses(map.keyframes.size() + 1, Eigen::Isometry3d::Identity());
