@@ -272,6 +272,7 @@ void KeyframeManager::solve_and_deform() {
   // out when its chi2 stays above loop_reject_chi2).
   // The given odometry's edges are solved at its calibrated scale; graph_ keeps them as measured.
   const double odometry_scale = scale_ ? scale_->scale() : 1.0;
+  solved_scale_ = odometry_scale;
   std::optional<posegraph::PoseGraph> scaled;
   if (odometry_scale != 1.0) scaled = adjusted_copy(*graph_, 1.0, odometry_scale);
   posegraph::PoseGraph& graph = scaled ? *scaled : *graph_;
@@ -327,6 +328,9 @@ void KeyframeManager::solve_and_deform() {
 }
 
 void KeyframeManager::finish() {
+  // The keyframes placed while the scale estimate was settling, and those since the last solve, take
+  // the final scale: one more solve when it changed since the last (with or without loops).
+  if (scale_ && scale_->scale() != solved_scale_ && map_.keyframes.size() > 1) solve_and_deform();
   update_connectivity(map_, config_.connectivity_min_depth);
 }
 

@@ -68,7 +68,8 @@ class KeyframeManager {
   void add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                  const Eigen::Isometry3d& T_odom_lidar, bool odometry_from_lidar = false);
 
-  /// Solves any pending loop edges and brings the connectivity up to date.
+  /// Brings the map to the final odometry scale (one more solve when the calibrated scale changed since
+  /// the last solve) and the connectivity up to date.
   void finish();
 
   const TopoMap& map() const { return map_; }
@@ -92,6 +93,7 @@ class KeyframeManager {
   std::unique_ptr<posegraph::PoseGraph> graph_;
   std::unique_ptr<PlaceDatabase> places_;    ///< keyframe descriptors; null when loop_descriptor is off
   std::unique_ptr<ScaleCalibration> scale_;  ///< null when off, or for the lidar's own odometry
+  double solved_scale_ = 1.0;                ///< the odometry scale of the last solve (1 before any)
   bool scale_decided_ = false;               ///< whether the first frame said where the odometry comes from
   /// Per polytope: how far it moved since its overlaps were last tested (a bound, m).
   std::vector<double> unchecked_move_m_;

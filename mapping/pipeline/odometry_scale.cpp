@@ -85,21 +85,35 @@ void OdometryScale::add(const ScaleLink& link) {
   update();
 }
 
+namespace {
+/// Weighted median of (value, weight) pairs: the smallest value at which the weights at or below it
+/// reach half the total.
+double weighted_median(std::vector<std::pair<double, double>> values) {
+  std::sort(values.begin(), values.end());
+  double total = 0.0;
+  for (const auto& [value, weight] : values) total += weight;
+  double below = 0.0;
+  for (const auto& [value, weight] : values) {
+    below += weight;
+    if (below >= 0.5 * total) return value;
+  }
+  return values.empty() ? 0.0 : values.back().first;
+}
+}  // namespace
+
 void OdometryScale::update() {
   if (ratios_.size() < min_links_) return;
-  // Weighted median: the smallest ratio at which the weights at or below it reach half the total.
-  std::vector<std::pair<double, double>> sorted = ratios_;
-  std::sort(sorted.begin(), sorted.end());
-  double total = 0.0;
-  for (const auto& [ratio, weight] : sorted) total += weight;
-  double below = 0.0;
-  for (const auto& [ratio, weight] : sorted) {
-    below += weight;
-    if (below >= 0.5 * total) {
-      scale_ = ratio;
-      return;
-    }
-  }
+  const double median = weighted_median(ratios_);
+  // Its standard error, from the links' own spread (1.4826 MAD: the standard deviation of normal noise;
+  // a median's error is 1.2533 times a mean's). A metric odometry keeps scale 1 unless the links show
+  // otherwise beyond noise: the median of links around 1 wanders by a few 1e-4, which over a kilometre
+  // would bend a right trajectory by decimetres.
+  std::vector<std::pair<double, double>> deviations;
+  deviations.reserve(ratios_.size());
+  for (const auto& [ratio, weight] : ratios_) deviations.emplace_back(std::abs(ratio - median), weight);
+  const double sigma = 1.4826 * weighted_median(deviations);
+  standard_error_ = 1.2533 * sigma / std::sqrt(static_cast<double>(ratios_.size()));
+  scale_ = std::abs(median - 1.0) > kSignificance * standard_error_ ? median : 1.0;
 }
 
 }  // namespace topomap::mapping

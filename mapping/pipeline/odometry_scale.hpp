@@ -51,14 +51,20 @@ VoxelHashMap scale_link_map(const std::vector<Eigen::Vector3d>& points_previous,
 ScaleLink measure_scale_link(const VoxelHashMap& map_previous, const std::vector<Eigen::Vector3d>& points_new,
                              const Eigen::Isometry3d& T_previous_new, const ScaleLinkOptions& options);
 
-/// The weighted median of the used links' ratios: the factor that makes the odometry metric.
+/// The weighted median of the used links' ratios, the factor that makes the odometry metric, once it
+/// differs from 1 by more than kSignificance of its standard errors; 1 until then.
 class OdometryScale {
  public:
+  /// The median is taken as differing from 1 beyond noise from this many standard errors on.
+  static constexpr double kSignificance = 3.0;
+
   /// Until `min_links` links were used the scale is 1 (too few to tell a bias from noise).
   explicit OdometryScale(std::size_t min_links = 10) : min_links_(min_links) {}
 
   void add(const ScaleLink& link);
   double scale() const { return scale_; }
+  /// Of the weighted median, from the links' spread (0 before min_links links).
+  double standard_error() const { return standard_error_; }
   std::size_t links_used() const { return ratios_.size(); }
 
  private:
@@ -67,6 +73,7 @@ class OdometryScale {
   std::size_t min_links_;
   std::vector<std::pair<double, double>> ratios_;  ///< (ratio, weight)
   double scale_ = 1.0;
+  double standard_error_ = 0.0;
 };
 
 /// What a keyframe manager runs: one link per new keyframe, onto the previous keyframe's cloud.

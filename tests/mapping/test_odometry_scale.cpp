@@ -1,8 +1,8 @@
 // The given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): a link between two
 // simulated keyframe scans measures the scale of an odometry that is long by a known fraction; a corridor
 // (no surface facing the motion) and a short step are not used; the estimate over a drive is the weighted
-// median of its links; the keyframe manager solves its graph at that scale, and leaves the lidar's own
-// odometry alone.
+// median of its links, kept at 1 unless it differs beyond the links' noise; the keyframe manager solves
+// its graph at that scale, and leaves a metric odometry and the lidar's own alone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,25 +31,42 @@ std::vector<Eigen::Vector3d> keyframe_cloud(const simulate::Bvh& scene, std::siz
   return voxel_downsample(test::scan_of(scene, drive_pose(k), "vlp16", k + 1), 0.3);
 }
 
+ScaleLink link_of(double ratio, double weight, bool used = true) {
+  ScaleLink l;
+  l.used = used;
+  l.ratio = ratio;
+  l.weight = weight;
+  return l;
+}
+
 TEST(OdometryScale, IsTheWeightedMedianOfTheUsedLinksOnceThereAreEnough) {
   OdometryScale scale(3);
-  const auto link = [](double ratio, double weight, bool used = true) {
-    ScaleLink l;
-    l.used = used;
-    l.ratio = ratio;
-    l.weight = weight;
-    return l;
-  };
-  scale.add(link(0.99, 100.0));
-  scale.add(link(1.20, 1000.0, false));  // not used: no effect
-  scale.add(link(1.01, 30.0));
+  scale.add(link_of(1.010, 100.0));
+  scale.add(link_of(1.300, 1000.0, false));  // not used: no effect
+  scale.add(link_of(1.012, 30.0));
   EXPECT_EQ(scale.scale(), 1.0);  // two links: too few
-  scale.add(link(1.03, 40.0));
+  scale.add(link_of(1.014, 40.0));
   EXPECT_EQ(scale.links_used(), 3u);
-  // Weights 100 (0.99), 30 (1.01), 40 (1.03): half of 170 is reached at 0.99.
-  EXPECT_EQ(scale.scale(), 0.99);
-  scale.add(link(1.02, 200.0));
-  EXPECT_EQ(scale.scale(), 1.02);  // 100 + 30 < 185 <= 100 + 30 + 200 (sorted: 0.99, 1.01, 1.02, 1.03)
+  // Weights 100 (1.010), 30 (1.012), 40 (1.014): half of 170 is reached at 1.010.
+  EXPECT_EQ(scale.scale(), 1.010);
+  scale.add(link_of(1.013, 200.0));
+  EXPECT_EQ(scale.scale(), 1.013);  // 100 + 30 < 185 <= 100 + 30 + 200 (sorted: 1.010, 1.012, 1.013, 1.014)
+}
+
+TEST(OdometryScale, StaysOneUnlessTheLinksShowABiasBeyondTheirNoise) {
+  // Links spread by 0.2 % (as on the simulated streets) around a true scale: with 60 of them the median's
+  // standard error is about 3e-4, so a median 2e-4 off 1 is noise, and 1.2 % is a bias.
+  for (const double truth : {1.0, 1.0002, 1.012}) {
+    OdometryScale scale;
+    for (int k = 0; k < 60; ++k) scale.add(link_of(truth + 0.002 * std::sin(1.7 * k + 0.3), 1.0 + k % 5));
+    SCOPED_TRACE("true scale " + std::to_string(truth));
+    EXPECT_GT(scale.standard_error(), 1e-4);
+    EXPECT_LT(scale.standard_error(), 6e-4);
+    if (truth == 1.012)
+      EXPECT_NEAR(scale.scale(), truth, 5e-4);
+    else
+      EXPECT_EQ(scale.scale(), 1.0);
+  }
 }
 
 TEST(OdometryScale, ALinkMeasuresTheScaleOfAStreetStep) {
@@ -108,11 +125,16 @@ TEST(OdometryScale, TheCalibrationOverADriveFindsTheBiasAndFollowsItsSchedule) {
   EXPECT_NEAR(calibration.scale(), 1.0 / kBias, kRatioTolerance);
 }
 
-TEST(OdometryScale, TheKeyframeManagerCalibratesAGivenOdometryButNotTheLidars) {
+TEST(OdometryScale, TheKeyframeManagerCalibratesABiasedGivenOdometryOnly) {
   const simulate::Bvh street = test::street_scene();
-  constexpr double kBias = 0.98;  // the odometry is 2 % short
-  for (const bool from_lidar : {false, true}) {
-    SCOPED_TRACE(from_lidar ? "lidar odometry" : "given odometry");
+  struct Case {
+    double bias;  // odometry length over the true one
+    bool from_lidar;
+  };
+  for (const Case c : {Case{0.98, false}, Case{0.98, true}, Case{1.0, false}}) {
+    const double kBias = c.bias;
+    const bool from_lidar = c.from_lidar;
+    SCOPED_TRACE(std::string(from_lidar ? "lidar" : "given") + " odometry, length " + std::to_string(kBias));
     MappingConfig config;
     config.loop_closure = false;
     KeyframeManager manager(config);
@@ -129,6 +151,10 @@ TEST(OdometryScale, TheKeyframeManagerCalibratesAGivenOdometryButNotTheLidars) {
       continue;
     }
     ASSERT_GE(stats.scale_links_used, 10u) << stats.scale_links << " links measured";
+    if (kBias == 1.0) {  // a metric odometry is left as it is: no scale is significant
+      EXPECT_EQ(stats.odometry_scale, 1.0);
+      continue;
+    }
     EXPECT_NEAR(stats.odometry_scale, 1.0 / kBias, kRatioTolerance);
     // The keyframes made after the calibration dead-reckon at the calibrated scale: the distance from
     // a keyframe two thirds along (10 links were used by then) to the last is the true one to 0.5 %,
