@@ -107,8 +107,8 @@ struct MappingConfig {
   // Edge uncertainties (standard deviations) that set the information matrices
   double odometry_sigma_translation = 0.05;  ///< m
   double odometry_sigma_rotation = 0.005;    ///< rad
-  /// A given odometry's (`--poses`) scale is calibrated by registering each keyframe's cloud onto the
-  /// previous one's (mapping/pipeline/odometry_scale.hpp); the lidar's own odometry is not.
+  /// A given odometry's (`--poses`) scale and yaw drift are calibrated by registering each keyframe's cloud
+  /// onto the previous one's (mapping/pipeline/odometry_scale.hpp); the lidar's own odometry is not.
   bool odometry_scale_calibration = true;
   double odometry_scale_max_bias = 0.05;  ///< links measuring a scale outside 1 +- this are not used
   double loop_sigma_translation = 0.1;    ///< m

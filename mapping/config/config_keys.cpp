@@ -126,7 +126,7 @@ const std::vector<Entry>& entries() {
       {kGraph, "odometry_sigma_rotation", real(&M::odometry_sigma_rotation, 1e-6, 3.15, "rad"),
        "standard deviation of an odometry edge's rotation", ""},
       {kGraph, "odometry_scale_calibration", flag(&M::odometry_scale_calibration),
-       "calibrate a given odometry's scale from keyframe-to-keyframe registrations", ""},
+       "calibrate a given odometry's scale and yaw drift from keyframe-to-keyframe registrations", ""},
       {kGraph, "odometry_scale_max_bias", real(&M::odometry_scale_max_bias, 0.0, 0.5, ""),
        "keyframe links measuring a scale outside 1 +- this are not used", ""},
       {kGraph, "loop_sigma_translation", real(&M::loop_sigma_translation, 1e-6, 100.0, "m"),

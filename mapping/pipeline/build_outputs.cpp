@@ -73,8 +73,8 @@ void write_outputs(const BuildOutputs& outputs, const TopoMap& map, const FrameR
                    const std::optional<io::Calibration>& calibration, const nlohmann::json& metrics,
                    const std::string& config_yaml) {
   std::vector<io::FileContents> files{{outputs.map, encode_map(map)}, {outputs.config, config_yaml}};
-  const io::Poses optimised =
-      frame_poses(map, run.frames, run.T_odom, PoseSet::optimised, run.odometry_scale);
+  const io::Poses optimised = frame_poses(map, run.frames, run.T_odom, PoseSet::optimised, run.odometry_scale,
+                                          run.odometry_yaw_per_m);
   const io::Poses* poses[] = {&run.T_odom, &optimised};
   for (std::size_t k = 0; k < 2; ++k) {
     // KITTI files are camera-frame poses, so that they compare directly with KITTI ground truth.
@@ -112,6 +112,7 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
   metrics["solve_seconds"] = stats.solve_seconds;
   metrics["registration_seconds"] = stats.registration_seconds;
   metrics["odometry_scale"] = stats.odometry_scale;
+  metrics["odometry_yaw_per_m"] = stats.odometry_yaw_per_m;
   metrics["odometry_scale_links"] = stats.scale_links;
   metrics["odometry_scale_links_used"] = stats.scale_links_used;
   metrics["odometry_scale_seconds"] = stats.scale_seconds;

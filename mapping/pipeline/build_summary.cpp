@@ -83,11 +83,11 @@ std::string build_summary(const nlohmann::json& m, const std::string& out) {
                           " s, registration " + rounded(number(m, "registration_seconds")) + " s, solve " +
                           rounded(number(m, "solve_seconds")) + " s)");
   if (count(m, "odometry_scale_links") > 0)
-    text += row("odometry", "scale " + rounded(number(m, "odometry_scale"), 5) + " from " +
+    text += row("odometry", "scale " + rounded(number(m, "odometry_scale"), 5) + ", yaw drift " +
+                                rounded(1e3 * number(m, "odometry_yaw_per_m")) + " mrad/m, from " +
                                 std::to_string(count(m, "odometry_scale_links_used")) + " of " +
                                 std::to_string(count(m, "odometry_scale_links")) +
-                                " keyframe-to-keyframe registrations (the given odometry's translations, "
-                                "times this, are metric)");
+                                " keyframe-to-keyframe registrations (applied to the given odometry)");
   text += row("free space", rounded(number(m, "union_volume_m3")) + " m^3 covered (overlaps once; " +
                                 rounded(number(m, "total_volume_m3")) + " m^3 summed over polytopes)");
   if (m.contains("ate_keyframes_optimized_m")) {

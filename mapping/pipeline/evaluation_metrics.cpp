@@ -22,7 +22,8 @@ void add_trajectory_truth_metrics(nlohmann::json& metrics, const TopoMap& map, c
   for (const auto& [key, which] : {std::make_pair("ate_frames_odometry_m", PoseSet::odometry),
                                    std::make_pair("ate_frames_optimized_m", PoseSet::optimised)})
     metrics[key] = ate_frames_rmse(
-        run.frames, frame_poses(map, run.frames, run.T_odom, which, run.odometry_scale), truth);
+        run.frames,
+        frame_poses(map, run.frames, run.T_odom, which, run.odometry_scale, run.odometry_yaw_per_m), truth);
 
   nlohmann::json per_loop = nlohmann::json::array();
   std::size_t false_loops = 0;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mapping/pipeline/odometry_scale.hpp"
+
 namespace topomap::mapping {
 
 namespace {
@@ -20,7 +22,7 @@ const Eigen::Isometry3d& truth_at(const io::Poses& truth, std::size_t frame) {
 }  // namespace
 
 io::Poses frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames, const io::Poses& T_odom,
-                      PoseSet which, double odometry_scale) {
+                      PoseSet which, double odometry_scale, double odometry_yaw_per_m) {
   if (frames.size() != T_odom.size())
     throw std::invalid_argument("frame_poses: " + std::to_string(frames.size()) + " frames but " +
                                 std::to_string(T_odom.size()) + " odometry poses");
@@ -33,12 +35,12 @@ io::Poses frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames
     while (k < map.keyframes.size() && map.keyframes[k].frame_index <= frames[i]) last = &map.keyframes[k++];
     if (!last) {
       out.push_back(T_odom[i]);
-    } else if (odometry_scale == 1.0) {
+    } else if (odometry_scale == 1.0 && odometry_yaw_per_m == 0.0) {
       out.push_back(last->T_world_keyframe * last->T_world_keyframe_odometry.inverse() * T_odom[i]);
     } else {
-      Eigen::Isometry3d motion = last->T_world_keyframe_odometry.inverse() * T_odom[i];
-      motion.translation() *= odometry_scale;
-      out.push_back(last->T_world_keyframe * motion);
+      out.push_back(last->T_world_keyframe *
+                    calibrated_motion(last->T_world_keyframe_odometry.inverse() * T_odom[i], odometry_scale,
+                                      odometry_yaw_per_m));
     }
   }
   return out;

@@ -14,11 +14,12 @@ namespace topomap::mapping {
 
 /// The pose of every processed frame: with PoseSet::odometry its odometry pose `T_odom[i]`; with
 /// PoseSet::optimised that pose re-anchored on the optimised pose of the last keyframe at or before it,
-/// T_world_keyframe * S(T_world_keyframe_odometry^-1 * T_odom[i]), where S multiplies the translation by
-/// `odometry_scale` (the given odometry's calibrated scale, FrameRun) (frames before the first keyframe
-/// keep their odometry pose). `frames` (ascending) and `T_odom` have one entry per frame.
+/// T_world_keyframe * C(T_world_keyframe_odometry^-1 * T_odom[i]), where C multiplies the translation by
+/// `odometry_scale` and turns the rotation by `odometry_yaw_per_m` rad a metre of the motion (the given
+/// odometry's calibration, FrameRun; mapping/pipeline/odometry_scale.hpp) (frames before the first
+/// keyframe keep their odometry pose). `frames` (ascending) and `T_odom` have one entry per frame.
 io::Poses frame_poses(const TopoMap& map, const std::vector<std::size_t>& frames, const io::Poses& T_odom,
-                      PoseSet which, double odometry_scale = 1.0);
+                      PoseSet which, double odometry_scale = 1.0, double odometry_yaw_per_m = 0.0);
 
 /// RMSE of the positions `estimate[i]` of frames `frames[i]` against `truth`, metres, after expressing the
 /// estimate in the truth's frame by matching the first frame's pose. Throws std::out_of_range when the

@@ -112,12 +112,12 @@ void KeyframeManager::add_frame(std::size_t frame_index, double time,
 }
 
 Eigen::Isometry3d KeyframeManager::world_pose(const Eigen::Isometry3d& T_odom_lidar) const {
-  if (scale_ && scale_->scale() != 1.0 && !map_.keyframes.empty()) {
+  if (scale_ && (scale_->scale() != 1.0 || scale_->yaw_per_m() != 0.0) && !map_.keyframes.empty()) {
     // Dead reckoning from the last keyframe's pose with the odometry's motion made metric; with a scale
     // of 1 this is T_world_odom_ * T_odom_lidar (T_world_odom_ is set from the last keyframe).
     const Keyframe& last = map_.keyframes.back();
-    return last.T_world_keyframe *
-           scale_translation(last.T_world_keyframe_odometry.inverse() * T_odom_lidar, scale_->scale());
+    return last.T_world_keyframe * calibrated_motion(last.T_world_keyframe_odometry.inverse() * T_odom_lidar,
+                                                     scale_->scale(), scale_->yaw_per_m());
   }
   return T_world_odom_ * T_odom_lidar;
 }
@@ -199,6 +199,7 @@ void KeyframeManager::calibrate_scale(const Keyframe& added, const Eigen::Isomet
   stats_.scale_links = scale_->links_measured();
   stats_.scale_links_used = scale_->links_used();
   stats_.odometry_scale = scale_->scale();
+  stats_.odometry_yaw_per_m = scale_->yaw_per_m();
 }
 
 bool KeyframeManager::close_loops(KeyframeId current) {
@@ -248,13 +249,14 @@ bool KeyframeManager::close_loops(KeyframeId current) {
 namespace {
 /// The graph with every loop's robust loss widened `factor` times (nearly least squares) and every
 /// odometry edge's translation multiplied by `odometry_scale`.
-posegraph::PoseGraph adjusted_copy(const posegraph::PoseGraph& graph, double factor, double odometry_scale) {
+posegraph::PoseGraph adjusted_copy(const posegraph::PoseGraph& graph, double factor, double odometry_scale,
+                                   double yaw_per_m = 0.0) {
   posegraph::PoseGraph copy(graph.dimension());
   for (const auto& node : graph.nodes()) copy.add_node(node.id, node.T_world_node, node.fixed);
   for (posegraph::Edge edge : graph.edges()) {
     edge.loss.scale *= factor;
     if (edge.kind == posegraph::EdgeKind::kOdometry)
-      edge.T_from_to = scale_translation(edge.T_from_to, odometry_scale);
+      edge.T_from_to = calibrated_motion(edge.T_from_to, odometry_scale, yaw_per_m);
     copy.add_edge(edge);
   }
   return copy;
@@ -274,7 +276,10 @@ void KeyframeManager::solve_and_deform() {
   const double odometry_scale = scale_ ? scale_->scale() : 1.0;
   solved_scale_ = odometry_scale;
   std::optional<posegraph::PoseGraph> scaled;
-  if (odometry_scale != 1.0) scaled = adjusted_copy(*graph_, 1.0, odometry_scale);
+  const double yaw_per_m = scale_ ? scale_->yaw_per_m() : 0.0;
+  solved_yaw_ = yaw_per_m;
+  if (odometry_scale != 1.0 || yaw_per_m != 0.0)
+    scaled = adjusted_copy(*graph_, 1.0, odometry_scale, yaw_per_m);
   posegraph::PoseGraph& graph = scaled ? *scaled : *graph_;
   constexpr double kWidening = 100.0;
   posegraph::PoseGraph wide = adjusted_copy(graph, kWidening, 1.0);
@@ -330,7 +335,9 @@ void KeyframeManager::solve_and_deform() {
 void KeyframeManager::finish() {
   // The keyframes placed while the scale estimate was settling, and those since the last solve, take
   // the final scale: one more solve when it changed since the last (with or without loops).
-  if (scale_ && scale_->scale() != solved_scale_ && map_.keyframes.size() > 1) solve_and_deform();
+  if (scale_ && (scale_->scale() != solved_scale_ || scale_->yaw_per_m() != solved_yaw_) &&
+      map_.keyframes.size() > 1)
+    solve_and_deform();
   update_connectivity(map_, config_.connectivity_min_depth);
 }
 

@@ -40,9 +40,10 @@ struct MappingStats {
   std::size_t polytopes_repaired = 0;         ///< regenerated after a deformation left points inside
   /// Overlap LPs solved by the connectivity updates after solves (pairs of unmoved polytopes are kept).
   std::size_t connectivity_pairs_tested = 0;
-  /// Given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): the factor applied to its
-  /// translations at the end, keyframe links registered and used, their time.
+  /// Given odometry's calibration (mapping/pipeline/odometry_scale.hpp) at the end: the factor applied to
+  /// its translations and the yaw drift added; keyframe links registered and used for the scale, their time.
   double odometry_scale = 1.0;
+  double odometry_yaw_per_m = 0.0;  ///< yaw added to the given odometry's motions, rad a metre
   std::size_t scale_links = 0, scale_links_used = 0;
   double scale_seconds = 0.0;
   std::map<std::string, std::size_t> skipped;  ///< reason -> count
@@ -93,8 +94,9 @@ class KeyframeManager {
   std::unique_ptr<posegraph::PoseGraph> graph_;
   std::unique_ptr<PlaceDatabase> places_;    ///< keyframe descriptors; null when loop_descriptor is off
   std::unique_ptr<ScaleCalibration> scale_;  ///< null when off, or for the lidar's own odometry
-  double solved_scale_ = 1.0;                ///< the odometry scale of the last solve (1 before any)
-  bool scale_decided_ = false;               ///< whether the first frame said where the odometry comes from
+  double solved_scale_ = 1.0;
+  double solved_yaw_ = 0.0;     ///< the odometry scale of the last solve (1 before any)
+  bool scale_decided_ = false;  ///< whether the first frame said where the odometry comes from
   /// Per polytope: how far it moved since its overlaps were last tested (a bound, m).
   std::vector<double> unchecked_move_m_;
   std::size_t connected_polytopes_ = 0;  ///< polytopes when the connectivity was last updated

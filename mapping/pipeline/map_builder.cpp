@@ -131,6 +131,7 @@ bool MapBuilder::add_frame(io::Frame frame) {
 void MapBuilder::finish() {
   manager_.finish();
   run_.odometry_scale = manager_.stats().odometry_scale;
+  run_.odometry_yaw_per_m = manager_.stats().odometry_yaw_per_m;
 }
 
 void MapBuilder::request_stop() {

@@ -48,7 +48,8 @@ struct FrameRun {
   /// The given odometry's calibrated scale (KeyframeManager, odometry_scale_calibration; 1 when off or
   /// for the lidar odometry): frames between keyframes are re-anchored with their motion scaled by it.
   double odometry_scale = 1.0;
-  double seconds = 0.0;  ///< wall time spent in run() and add_frame(), seconds
+  double odometry_yaw_per_m = 0.0;  ///< and its calibrated yaw drift, rad a metre (0 when off)
+  double seconds = 0.0;             ///< wall time spent in run() and add_frame(), seconds
   /// CPU time of the process over the same spans, seconds: on a shared machine the wall time mostly
   /// measures the other users; this is the comparable figure (all of the process's threads).
   double cpu_seconds = 0.0;

@@ -48,6 +48,11 @@ ScaleLink measure_scale_link(const VoxelHashMap& map_previous, const std::vector
     link.why = "registration did not converge in " + std::to_string(result.iterations) + " iterations";
     return link;
   }
+  // The registered turn over the odometry's, about the start frame's vertical axis.
+  const Eigen::Matrix3d turn = result.T_map_scan.linear() * T_previous_new.linear().transpose();
+  const double yaw = std::atan2(turn(1, 0), turn(0, 0));
+  link.yaw_per_m = yaw / length;
+  link.yaw_used = std::abs(yaw) <= options.max_yaw_step_rad;
   const Eigen::Vector3d direction = T_previous_new.translation() / length;
   link.weight = direction.dot(result.normal_scatter * direction);
   link.ratio = direction.dot(result.T_map_scan.translation()) / length;
@@ -79,12 +84,6 @@ ScaleLink ScaleCalibration::add_keyframe(const std::vector<Eigen::Vector3d>& poi
   return link;
 }
 
-void OdometryScale::add(const ScaleLink& link) {
-  if (!link.used) return;
-  ratios_.emplace_back(link.ratio, link.weight);
-  update();
-}
-
 namespace {
 /// Weighted median of (value, weight) pairs: the smallest value at which the weights at or below it
 /// reach half the total.
@@ -101,19 +100,37 @@ double weighted_median(std::vector<std::pair<double, double>> values) {
 }
 }  // namespace
 
-void OdometryScale::update() {
-  if (ratios_.size() < min_links_) return;
-  const double median = weighted_median(ratios_);
-  // Its standard error, from the links' own spread (1.4826 MAD: the standard deviation of normal noise;
-  // a median's error is 1.2533 times a mean's). A metric odometry keeps scale 1 unless the links show
-  // otherwise beyond noise: the median of links around 1 wanders by a few 1e-4, which over a kilometre
-  // would bend a right trajectory by decimetres.
+SignificantMedian significant_median(const std::vector<std::pair<double, double>>& values, double reference,
+                                     double significance) {
+  SignificantMedian out;
+  if (values.empty()) return out;
+  out.median = weighted_median(values);
+  // The standard error from the values' own spread: 1.4826 MAD is the standard deviation of normal
+  // noise, and a median's error is 1.2533 times a mean's.
   std::vector<std::pair<double, double>> deviations;
-  deviations.reserve(ratios_.size());
-  for (const auto& [ratio, weight] : ratios_) deviations.emplace_back(std::abs(ratio - median), weight);
-  const double sigma = 1.4826 * weighted_median(deviations);
-  standard_error_ = 1.2533 * sigma / std::sqrt(static_cast<double>(ratios_.size()));
-  scale_ = std::abs(median - 1.0) > kSignificance * standard_error_ ? median : 1.0;
+  deviations.reserve(values.size());
+  for (const auto& [value, weight] : values) deviations.emplace_back(std::abs(value - out.median), weight);
+  out.standard_error =
+      1.2533 * 1.4826 * weighted_median(deviations) / std::sqrt(static_cast<double>(values.size()));
+  out.significant = std::abs(out.median - reference) > significance * out.standard_error;
+  return out;
+}
+
+void OdometryScale::add(const ScaleLink& link) {
+  if (link.yaw_used) yaws_.emplace_back(link.yaw_per_m, 1.0);
+  if (link.used) ratios_.emplace_back(link.ratio, link.weight);
+  // A metric odometry keeps scale 1 and yaw 0 unless the links show otherwise beyond their noise: the
+  // median of links around 1 wanders by a few 1e-4, which over a kilometre would bend a right trajectory
+  // by decimetres.
+  if (link.used && ratios_.size() >= min_links_) {
+    const SignificantMedian ratio = significant_median(ratios_, 1.0, kSignificance);
+    standard_error_ = ratio.standard_error;
+    scale_ = ratio.significant ? ratio.median : 1.0;
+  }
+  if (link.yaw_used && yaws_.size() >= min_links_) {
+    const SignificantMedian yaw = significant_median(yaws_, 0.0, kSignificance);
+    yaw_per_m_ = yaw.significant ? yaw.median : 0.0;
+  }
 }
 
 }  // namespace topomap::mapping

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The scale of a given odometry (`--poses`), calibrated from the keyframes' own clouds.
+/// The scale and the yaw drift of a given odometry (`--poses`), calibrated from the keyframes' own clouds.
 ///
 /// An odometry that is not the lidar's (wheels, an INS, a visual odometry without scale) is often short
 /// or long by a constant fraction of the distance driven: a wheel radius off by 1 % makes every step 1 %
@@ -10,7 +10,10 @@
 /// the odometry's own motion), and the registered length of the motion along its direction, over the
 /// odometry's, is one measurement of the scale. Only links whose surfaces face the direction of motion
 /// count (a street's walls alone say nothing along the street), weighted by how many do; the estimate is
-/// their weighted median, robust to the links that slid.
+/// their weighted median, robust to the links that slid. The same links measure the odometry's yaw drift
+/// per metre (unequal wheel radii turn every metre by the same angle), as the median of the registered
+/// turn minus the odometry's, over the length. Each is applied only once it differs from the metric
+/// odometry's (scale 1, yaw 0) by more than 3 of its standard errors.
 
 #include <Eigen/Geometry>
 #include <optional>
@@ -26,6 +29,7 @@ struct ScaleLinkOptions {
   double scan_voxel_m = 1.5;        ///< the new keyframe's cloud is registered at this resolution, m
   double min_motion_m = 2.0;        ///< shorter motions measure the scale too coarsely
   double max_bias = 0.05;           ///< ratios outside [1 - max_bias, 1 + max_bias] are not used
+  double max_yaw_step_rad = 0.02;   ///< links turning more than this from the odometry: not used for yaw
   double min_along_normals = 20.0;  ///< surface normals (of <= 2000 sampled pairs) along the motion, weighted
                                     ///< by cos^2: fewer leave the length unobserved
   /// Every keyframe is linked until this many links were used; from then on one keyframe in
@@ -34,12 +38,16 @@ struct ScaleLinkOptions {
   std::size_t link_every = 4;
 };
 
-/// What one link says of the odometry's scale.
+/// What one link says of the odometry's scale and yaw drift.
 struct ScaleLink {
   bool used = false;
   std::string why;      ///< why not used; empty when used
   double ratio = 1.0;   ///< registered length along the motion over the odometry's length
   double weight = 0.0;  ///< sum over sampled pairs of (n . u)^2, u the direction of motion
+  /// Registered yaw minus the odometry's (about the sensor's z axis) over the motion's length, rad/m;
+  /// `yaw_used` when the registration converged on a motion of at least min_motion_m.
+  double yaw_per_m = 0.0;
+  bool yaw_used = false;
 };
 
 /// The previous keyframe's cloud (its sensor frame, m) as the map a link registers onto.
@@ -51,8 +59,19 @@ VoxelHashMap scale_link_map(const std::vector<Eigen::Vector3d>& points_previous,
 ScaleLink measure_scale_link(const VoxelHashMap& map_previous, const std::vector<Eigen::Vector3d>& points_new,
                              const Eigen::Isometry3d& T_previous_new, const ScaleLinkOptions& options);
 
+/// A weighted median of (value, weight) pairs, its standard error from their spread (1.2533 * 1.4826 *
+/// the weighted median absolute deviation / sqrt(n)), and whether it differs from `reference` by more
+/// than `significance` standard errors.
+struct SignificantMedian {
+  double median = 0.0, standard_error = 0.0;
+  bool significant = false;
+};
+SignificantMedian significant_median(const std::vector<std::pair<double, double>>& values, double reference,
+                                     double significance);
+
 /// The weighted median of the used links' ratios, the factor that makes the odometry metric, once it
-/// differs from 1 by more than kSignificance of its standard errors; 1 until then.
+/// differs from 1 by more than kSignificance of its standard errors (1 until then); the same for the
+/// median yaw drift (0 until then).
 class OdometryScale {
  public:
   /// The median is taken as differing from 1 beyond noise from this many standard errors on.
@@ -65,15 +84,18 @@ class OdometryScale {
   double scale() const { return scale_; }
   /// Of the weighted median, from the links' spread (0 before min_links links).
   double standard_error() const { return standard_error_; }
+  /// Rad a metre to add to the odometry's yaw: the median of the links' yaw_per_m once significant.
+  double yaw_per_m() const { return yaw_per_m_; }
+  std::size_t yaw_links_used() const { return yaws_.size(); }
   std::size_t links_used() const { return ratios_.size(); }
 
  private:
-  void update();
-
   std::size_t min_links_;
   std::vector<std::pair<double, double>> ratios_;  ///< (ratio, weight)
   double scale_ = 1.0;
   double standard_error_ = 0.0;
+  std::vector<std::pair<double, double>> yaws_;  ///< (yaw_per_m, 1): every link counts alike
+  double yaw_per_m_ = 0.0;
 };
 
 /// What a keyframe manager runs: one link per new keyframe, onto the previous keyframe's cloud.
@@ -89,6 +111,7 @@ class ScaleCalibration {
                          const Eigen::Isometry3d* T_previous_new);
 
   double scale() const { return estimate_.scale(); }
+  double yaw_per_m() const { return estimate_.yaw_per_m(); }
   std::size_t links_measured() const { return links_measured_; }
   std::size_t links_used() const { return estimate_.links_used(); }
 
@@ -102,6 +125,17 @@ class ScaleCalibration {
 
 /// `T` with its translation multiplied by `scale` (the rotation unchanged).
 inline Eigen::Isometry3d scale_translation(Eigen::Isometry3d T, double scale) {
+  T.translation() *= scale;
+  return T;
+}
+
+/// An odometry motion `T` made metric: its translation times `scale`, its rotation turned by
+/// `yaw_per_m` rad a metre of its length about its start frame's z axis.
+inline Eigen::Isometry3d calibrated_motion(Eigen::Isometry3d T, double scale, double yaw_per_m) {
+  if (yaw_per_m != 0.0)
+    T.linear() =
+        Eigen::AngleAxisd(yaw_per_m * T.translation().norm(), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        T.linear();
   T.translation() *= scale;
   return T;
 }

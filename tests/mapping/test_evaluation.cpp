@@ -74,6 +74,23 @@ TEST(FrameAte, OptimisedFramesFollowTheCorrectionOfTheirKeyframe) {
   EXPECT_NEAR(ate_rmse(map, s.truth, PoseSet::optimised), 0.0, 1e-12);
 }
 
+TEST(FrameAte, OptimisedFramesTakeTheOdometryCalibrationOfTheirMotionSinceTheKeyframe) {
+  const Straight s;
+  const TopoMap map = s.map();
+  const double scale = 1.02, yaw_per_m = 1e-3;
+  const io::Poses optimised = frame_poses(map, s.frames, s.odometry, PoseSet::optimised, scale, yaw_per_m);
+  for (std::size_t i = 0; i < s.frames.size(); ++i) {
+    const Keyframe& kf = map.keyframes[i < 5 ? 0 : 1];  // the last keyframe at or before frame i
+    Eigen::Isometry3d motion = kf.T_world_keyframe_odometry.inverse() * s.odometry[i];
+    const double turn = yaw_per_m * motion.translation().norm();
+    motion.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * motion.linear();
+    motion.translation() *= scale;
+    EXPECT_TRUE(optimised[i].isApprox(kf.T_world_keyframe * motion, 1e-12)) << i;
+  }
+  // At a keyframe's own frame the motion is the identity: the keyframe's optimised pose.
+  EXPECT_TRUE(optimised[5].isApprox(map.keyframes[1].T_world_keyframe, 1e-12));
+}
+
 TEST(LoopTruth, MeasuresEachLoopAgainstTheTrueRelativePose) {
   const Straight s;
   TopoMap map = s.map();

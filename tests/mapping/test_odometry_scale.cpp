@@ -1,8 +1,9 @@
 // The given odometry's scale calibration (mapping/pipeline/odometry_scale.hpp): a link between two
 // simulated keyframe scans measures the scale of an odometry that is long by a known fraction; a corridor
-// (no surface facing the motion) and a short step are not used; the estimate over a drive is the weighted
-// median of its links, kept at 1 unless it differs beyond the links' noise; the keyframe manager solves
-// its graph at that scale, and leaves a metric odometry and the lidar's own alone.
+// (no surface facing the motion) and a short step are not used; the link's turn measures a yaw drift per
+// metre; the estimates over a drive are the medians of the links, kept at 1 and 0 unless they differ beyond
+// the links' noise; the keyframe manager solves its graph with them, and leaves a metric odometry and the
+// lidar's own alone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,8 +19,11 @@ namespace topomap::mapping {
 namespace {
 
 // A VLP-16 keyframe step of 8-10 m in the simulated street is registered to within 2 cm along the motion:
-// the ratio within 0.3 % of the truth.
+// the ratio within 0.3 % of the truth; and its turn to within 0.05 deg: 1e-4 rad a metre.
 constexpr double kRatioTolerance = 0.003;
+constexpr double kYawTolerance = 1e-4;  // rad/m
+// An odometry whose every metre turns 1 mrad too far left (unequal wheel radii): 0.5 deg over a step.
+constexpr double kYawDrift = 1e-3;  // rad/m
 
 /// The pose of street_drive()[k] relative to the drive's start (the scenes' frame).
 Eigen::Isometry3d drive_pose(std::size_t k) {
@@ -76,12 +80,17 @@ TEST(OdometryScale, ALinkMeasuresTheScaleOfAStreetStep) {
   ASSERT_GT(T_true.translation().norm(), 5.0);
   const VoxelHashMap map = scale_link_map(keyframe_cloud(street, a), ScaleLinkOptions());
   for (const double bias : {1.02, 0.97}) {
-    SCOPED_TRACE("odometry " + std::to_string(bias) + " of the true length");
-    const ScaleLink link = measure_scale_link(map, keyframe_cloud(street, b), scale_translation(T_true, bias),
-                                              ScaleLinkOptions());
-    ASSERT_TRUE(link.used) << link.why;
-    EXPECT_NEAR(link.ratio, 1.0 / bias, kRatioTolerance);
-    EXPECT_GT(link.weight, ScaleLinkOptions().min_along_normals);
+    for (const double drift : {0.0, kYawDrift}) {
+      SCOPED_TRACE("odometry " + std::to_string(bias) + " of the true length, yaw drift " +
+                   std::to_string(drift) + " rad/m");
+      const ScaleLink link = measure_scale_link(map, keyframe_cloud(street, b),
+                                                calibrated_motion(T_true, bias, drift), ScaleLinkOptions());
+      ASSERT_TRUE(link.used) << link.why;
+      EXPECT_NEAR(link.ratio, 1.0 / bias, kRatioTolerance);
+      EXPECT_GT(link.weight, ScaleLinkOptions().min_along_normals);
+      ASSERT_TRUE(link.yaw_used);
+      EXPECT_NEAR(link.yaw_per_m, -drift, kYawTolerance);
+    }
   }
 }
 
@@ -102,7 +111,7 @@ TEST(OdometryScale, ACorridorOrAShortStepSaysNothingOfTheScale) {
 
 TEST(OdometryScale, TheCalibrationOverADriveFindsTheBiasAndFollowsItsSchedule) {
   const simulate::Bvh street = test::street_scene();
-  constexpr double kBias = 1.015;  // the odometry is 1.5 % long
+  constexpr double kBias = 1.015;  // the odometry is 1.5 % long, and turns kYawDrift too far
   ScaleLinkOptions options;
   options.dense_links = 4;
   options.link_every = 2;
@@ -112,7 +121,7 @@ TEST(OdometryScale, TheCalibrationOverADriveFindsTheBiasAndFollowsItsSchedule) {
   for (std::size_t i = 0; i < kKeyframes; ++i) {
     const std::size_t k = i * kStep;
     const Eigen::Isometry3d T_odometry =
-        scale_translation(drive_pose(k - (i > 0 ? kStep : 0)).inverse() * drive_pose(k), kBias);
+        calibrated_motion(drive_pose(k - (i > 0 ? kStep : 0)).inverse() * drive_pose(k), kBias, kYawDrift);
     const ScaleLink link = calibration.add_keyframe(keyframe_cloud(street, k), i > 0 ? &T_odometry : nullptr);
     if (link.used) ++used;
   }
@@ -123,6 +132,7 @@ TEST(OdometryScale, TheCalibrationOverADriveFindsTheBiasAndFollowsItsSchedule) {
   ASSERT_EQ(calibration.links_used(), calibration.links_measured());
   EXPECT_EQ(calibration.links_measured(), 7u);
   EXPECT_NEAR(calibration.scale(), 1.0 / kBias, kRatioTolerance);
+  EXPECT_NEAR(calibration.yaw_per_m(), -kYawDrift, kYawTolerance);
 }
 
 TEST(OdometryScale, TheKeyframeManagerCalibratesABiasedGivenOdometryOnly) {
@@ -140,7 +150,9 @@ TEST(OdometryScale, TheKeyframeManagerCalibratesABiasedGivenOdometryOnly) {
     KeyframeManager manager(config);
     Eigen::Isometry3d T_odom = Eigen::Isometry3d::Identity();
     for (std::size_t k = 0; k < test::street_drive().size(); k += 2) {
-      if (k > 0) T_odom = T_odom * scale_translation(drive_pose(k - 2).inverse() * drive_pose(k), kBias);
+      const double drift = kBias == 1.0 ? 0.0 : kYawDrift;
+      if (k > 0)
+        T_odom = T_odom * calibrated_motion(drive_pose(k - 2).inverse() * drive_pose(k), kBias, drift);
       manager.add_frame(k, 0.1 * static_cast<double>(k), test::scan_of(street, drive_pose(k), "vlp16", k + 1),
                         T_odom, from_lidar);
     }
@@ -148,17 +160,20 @@ TEST(OdometryScale, TheKeyframeManagerCalibratesABiasedGivenOdometryOnly) {
     if (from_lidar) {
       EXPECT_EQ(stats.scale_links, 0u);
       EXPECT_EQ(stats.odometry_scale, 1.0);
+      EXPECT_EQ(stats.odometry_yaw_per_m, 0.0);
       continue;
     }
     ASSERT_GE(stats.scale_links_used, 10u) << stats.scale_links << " links measured";
-    if (kBias == 1.0) {  // a metric odometry is left as it is: no scale is significant
+    if (kBias == 1.0) {  // a metric odometry is left as it is: no scale or drift is significant
       EXPECT_EQ(stats.odometry_scale, 1.0);
+      EXPECT_EQ(stats.odometry_yaw_per_m, 0.0);
       continue;
     }
     EXPECT_NEAR(stats.odometry_scale, 1.0 / kBias, kRatioTolerance);
-    // The keyframes made after the calibration dead-reckon at the calibrated scale: the distance from
-    // a keyframe two thirds along (10 links were used by then) to the last is the true one to 0.5 %,
-    // where the odometry's is 2 % short.
+    EXPECT_NEAR(stats.odometry_yaw_per_m, -kYawDrift, kYawTolerance);
+    // The keyframes made after the calibration dead-reckon at the calibrated scale and drift: the
+    // distance from a keyframe two thirds along (10 links were used by then) to the last is the true one
+    // to 0.5 %, where the odometry's is 2 % short.
     const auto& keyframes = manager.map().keyframes;
     const Keyframe& middle = keyframes[2 * keyframes.size() / 3];
     const Keyframe& last = keyframes.back();
