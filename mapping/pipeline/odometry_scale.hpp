@@ -45,7 +45,8 @@ struct ScaleLink {
   double ratio = 1.0;   ///< registered length along the motion over the odometry's length
   double weight = 0.0;  ///< sum over sampled pairs of (n . u)^2, u the direction of motion
   /// Registered yaw minus the odometry's (about the sensor's z axis) over the motion's length, rad/m;
-  /// `yaw_used` when the registration converged on a motion of at least min_motion_m.
+  /// `yaw_used` when the registration converged on a motion of at least min_motion_m and turned at most
+  /// max_yaw_step_rad from the odometry (whatever the scale's verdict).
   double yaw_per_m = 0.0;
   bool yaw_used = false;
 };
@@ -55,7 +56,8 @@ VoxelHashMap scale_link_map(const std::vector<Eigen::Vector3d>& points_previous,
                             const ScaleLinkOptions& options);
 
 /// Registers `points_new` (the new keyframe's cloud, its sensor frame, m) onto `map_previous` from the
-/// odometry's motion `T_previous_new` and measures the ratio of the lengths along that motion.
+/// odometry's motion `T_previous_new` and measures the ratio of the lengths along that motion and the
+/// difference of the turns.
 ScaleLink measure_scale_link(const VoxelHashMap& map_previous, const std::vector<Eigen::Vector3d>& points_new,
                              const Eigen::Isometry3d& T_previous_new, const ScaleLinkOptions& options);
 
