@@ -125,6 +125,7 @@ IcpResult icp_to_map(const std::vector<Eigen::Vector3d>& scan, const VoxelHashMa
         Eigen::Translation3d(centre) * exp_se3_left(dx) * Eigen::Translation3d(-centre);
     for (auto& p : moved) p = step * p;
     result.T_map_scan = step * result.T_map_scan;
+    if ((result.T_map_scan.translation() - guess.translation()).norm() > options.max_motion) return result;
     last_update = dx.norm();
     if (last_update < options.convergence) {
       result.converged = true;

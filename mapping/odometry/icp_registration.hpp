@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "mapping/odometry/voxel_hash_map.hpp"
@@ -20,6 +21,9 @@ struct IcpOptions {
   int max_iterations = 500;
   double convergence = 1e-4;  ///< stop when the update is below this (metres + radians)
   double settled = 1e-3;      ///< after max_iterations, converged if the last update was below this
+  /// Metres: an estimate farther than this from the guess has diverged (along a direction no surface
+  /// constrains, where the normal equations are near singular) and is reported not converged.
+  double max_motion = std::numeric_limits<double>::infinity();
 };
 
 struct IcpResult {

@@ -15,10 +15,19 @@ VoxelHashMap::VoxelHashMap(double voxel_size, std::size_t max_points_per_voxel)
         "VoxelHashMap: voxel size must be positive and finite, points per voxel >= 1");
 }
 
+namespace {
+/// Beyond 2^30 voxels from the origin (a query from a diverged registration, never a point of a map) a
+/// voxel index saturates, so that it and its neighbours (+-1) stay ints; NaN goes to the lowest corner.
+constexpr double kIndexLimit = 1073741824.0;
+int voxel_index(double scaled) {
+  if (std::isnan(scaled)) return -static_cast<int>(kIndexLimit);
+  return static_cast<int>(std::clamp(std::floor(scaled), -kIndexLimit, kIndexLimit));
+}
+}  // namespace
+
 Eigen::Vector3i VoxelHashMap::voxel_of(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d s = p / voxel_size_;
-  return {static_cast<int>(std::floor(s.x())), static_cast<int>(std::floor(s.y())),
-          static_cast<int>(std::floor(s.z()))};
+  return {voxel_index(s.x()), voxel_index(s.y()), voxel_index(s.z())};
 }
 
 namespace {

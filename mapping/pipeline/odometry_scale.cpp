@@ -42,6 +42,8 @@ ScaleLink measure_scale_link(const VoxelHashMap& map_previous, const std::vector
   icp.kernel_scale = 0.3;
   icp.max_iterations = 50;
   icp.convergence = 1e-3;  // m + rad: 0.01 % of a 10 m step, far below the bias measured
+  // A used ratio moves the estimate by at most max_bias of the step: farther, the registration slid.
+  icp.max_motion = 2.0 * options.max_bias * length + options.map_voxel_m;
   const IcpResult result =
       icp_to_map(voxel_downsample(points_new, options.scan_voxel_m), map_previous, T_previous_new, icp);
   if (!result.converged) {

@@ -87,6 +87,19 @@ TEST(VoxelHashMap, AFlatVoxelHasItsNormalAndARingLineHasNoShape) {
   EXPECT_TRUE(map.nearest(Eigen::Vector3d(0.3, 0.3, 0.2)).shaped);
 }
 
+// A diverged registration asks for points 1e11 m away (or NaN): no neighbour, and no integer overflow
+// (the sanitizer tree checks the conversions).
+TEST(VoxelHashMap, QueriesFarOutsideAnyMapFindNothing) {
+  VoxelHashMap map(1.0, 20);
+  map.add({Eigen::Vector3d(0.2, 0.3, 0.4), Eigen::Vector3d(1.1e9, 0.0, 0.0)});
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(2.6e11, -3e11, 1e12), Eigen::Vector3d(-1e300, 0.0, 0.0),
+                                   Eigen::Vector3d(std::nan(""), 0.0, 0.0)})
+    EXPECT_LT(map.nearest(q).squared_distance, 0.0) << q.transpose();
+  EXPECT_EQ(map.voxel_of(Eigen::Vector3d(2.6e11, 0.0, 0.0)).x(),
+            map.voxel_of(Eigen::Vector3d(1e300, 0, 0)).x());
+  EXPECT_GE(map.nearest(Eigen::Vector3d(0.5, 0.5, 0.5)).squared_distance, 0.0);
+}
+
 TEST(VoxelHashMap, RefusesAZeroVoxel) {
   EXPECT_THROW(VoxelHashMap(0.0, 20), std::invalid_argument);
   EXPECT_THROW(VoxelHashMap(1.0, 0), std::invalid_argument);
