@@ -113,8 +113,11 @@ void KeyframeManager::add_frame(std::size_t frame_index, double time,
 
 Eigen::Isometry3d KeyframeManager::world_pose(const Eigen::Isometry3d& T_odom_lidar) const {
   if (scale_ && (scale_->scale() != 1.0 || scale_->yaw_per_m() != 0.0) && !map_.keyframes.empty()) {
-    // Dead reckoning from the last keyframe's pose with the odometry's motion made metric; with a scale
-    // of 1 this is T_world_odom_ * T_odom_lidar (T_world_odom_ is set from the last keyframe).
+    // Dead reckoning from the last keyframe's pose with the odometry's motion calibrated. Uncalibrated,
+    // T_world_odom_ * T_odom_lidar is the same (up to rounding) while the calibration is 1 and 0 from the
+    // start; should a calibration fall back to them, the frames until the next solve are placed by the
+    // last solve's correction, off by what the calibration had added since (small: it fell back because
+    // it was within noise of nothing).
     const Keyframe& last = map_.keyframes.back();
     return last.T_world_keyframe * calibrated_motion(last.T_world_keyframe_odometry.inverse() * T_odom_lidar,
                                                      scale_->scale(), scale_->yaw_per_m());
@@ -248,7 +251,7 @@ bool KeyframeManager::close_loops(KeyframeId current) {
 
 namespace {
 /// The graph with every loop's robust loss widened `factor` times (nearly least squares) and every
-/// odometry edge's translation multiplied by `odometry_scale`.
+/// odometry edge calibrated (calibrated_motion: translation times `odometry_scale`, `yaw_per_m` turn).
 posegraph::PoseGraph adjusted_copy(const posegraph::PoseGraph& graph, double factor, double odometry_scale,
                                    double yaw_per_m = 0.0) {
   posegraph::PoseGraph copy(graph.dimension());
@@ -272,7 +275,7 @@ void KeyframeManager::solve_and_deform() {
   // outlier. So first solve with the losses widened (the loops pull the graph in), then with the
   // configured ones from there (a loop that disagrees with the others is then down-weighted, and left
   // out when its chi2 stays above loop_reject_chi2).
-  // The given odometry's edges are solved at its calibrated scale; graph_ keeps them as measured.
+  // The given odometry's edges are solved calibrated; graph_ keeps them as measured.
   const double odometry_scale = scale_ ? scale_->scale() : 1.0;
   solved_scale_ = odometry_scale;
   std::optional<posegraph::PoseGraph> scaled;
