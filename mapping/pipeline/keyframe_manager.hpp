@@ -65,12 +65,12 @@ class KeyframeManager {
   /// observed too little (why_unobserved) makes none: counted in keyframes_unobserved, the next frame
   /// tries again. So no polytope claims space its scan never measured.
   /// `odometry_from_lidar`: the pose comes from the lidar odometry (metric already), not from a given
-  /// odometry, whose scale the manager calibrates (odometry_scale_calibration).
+  /// odometry, whose scale and yaw drift the manager calibrates (odometry_scale_calibration).
   void add_frame(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                  const Eigen::Isometry3d& T_odom_lidar, bool odometry_from_lidar = false);
 
-  /// Brings the map to the final odometry scale (one more solve when the calibrated scale changed since
-  /// the last solve) and the connectivity up to date.
+  /// Brings the map to the final odometry calibration (one more solve when the scale or the yaw drift
+  /// changed since the last solve) and the connectivity up to date.
   void finish();
 
   const TopoMap& map() const { return map_; }
@@ -82,7 +82,7 @@ class KeyframeManager {
   bool needs_keyframe(const Eigen::Vector3d& position_world, const Eigen::Vector3d& velocity) const;
   void make_keyframe(std::size_t frame_index, double time, const std::vector<Eigen::Vector3d>& scan_local,
                      const Eigen::Isometry3d& T_odom_lidar, const Eigen::Isometry3d& T_world_lidar);
-  /// The pose in the world of a frame at odometry pose `T_odom_lidar`, at the calibrated scale.
+  /// The pose in the world of a frame at odometry pose `T_odom_lidar`, its motion calibrated.
   Eigen::Isometry3d world_pose(const Eigen::Isometry3d& T_odom_lidar) const;
   void calibrate_scale(const Keyframe& added, const Eigen::Isometry3d* T_prev_added);
   bool close_loops(KeyframeId current);
@@ -94,8 +94,9 @@ class KeyframeManager {
   std::unique_ptr<posegraph::PoseGraph> graph_;
   std::unique_ptr<PlaceDatabase> places_;    ///< keyframe descriptors; null when loop_descriptor is off
   std::unique_ptr<ScaleCalibration> scale_;  ///< null when off, or for the lidar's own odometry
+  /// The odometry calibration the last solve used (1 and 0 before any).
   double solved_scale_ = 1.0;
-  double solved_yaw_ = 0.0;     ///< the odometry scale of the last solve (1 before any)
+  double solved_yaw_ = 0.0;
   bool scale_decided_ = false;  ///< whether the first frame said where the odometry comes from
   /// Per polytope: how far it moved since its overlaps were last tested (a bound, m).
   std::vector<double> unchecked_move_m_;
