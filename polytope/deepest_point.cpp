@@ -17,6 +17,18 @@ const Eigen::Vector4d kObjective(0.0, 0.0, 0.0, 1.0);  ///< maximise s
 bool in_basis(const int* basis, int m, int k) {
   return std::find(basis, basis + m, k) != basis + m;
 }
+
+/// Row k equals a row of the basis (two facets of one face give two equal planes). Its rate along a move
+/// that keeps the basis rows tight is zero but for rounding, and rounding can pass kTolerance (1.2e-12
+/// seen): entering, it would make the basis singular.
+bool copies_basis_row(const std::vector<Eigen::Vector4d>& rows, const std::vector<double>& rhs,
+                      const int* basis, int m, std::size_t k) {
+  for (int r = 0; r < m; ++r) {
+    const auto b = static_cast<std::size_t>(basis[r]);
+    if (rows[b] == rows[k] && rhs[b] == rhs[k]) return true;
+  }
+  return false;
+}
 }  // namespace
 
 DeepestPoint DeepestPointLp::solve(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b) {
@@ -59,6 +71,7 @@ int DeepestPointLp::ratio_test(const Eigen::Vector4d& z, const Eigen::Vector4d& 
   for (std::size_t j = 0; j < rows_.size(); ++j) {
     const double rate = rows_[j].dot(d);
     if (rate <= kTolerance || in_basis(basis, m, static_cast<int>(j))) continue;
+    if (copies_basis_row(rows_, rhs_, basis, m, j)) continue;
     const double step = std::max(0.0, rhs_[j] - rows_[j].dot(z)) / rate;
     if (step < t) {  // strict: ties keep the smallest index (Bland)
       t = step;
@@ -122,6 +135,7 @@ DeepestPoint DeepestPointLp::run() {
     for (int r = 0; r < 4; ++r) {
       if (multipliers(r) < -kTolerance && (leave < 0 || basis[r] < basis[leave])) leave = r;
     }
+    if (!z.allFinite() || !multipliers.allFinite()) return result;  // a singular basis: not solved
     if (leave < 0) {  // c = B^T multipliers with multipliers >= 0: optimal (KKT)
       result.solved = true;
       result.depth = z(3);

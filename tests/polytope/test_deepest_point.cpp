@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <cmath>
 #include <random>
 
 #include "polytope/box.hpp"
@@ -75,6 +76,50 @@ TEST(DeepestPoint, MatchesBruteForceOnRandomPolytopesIncludingEmptyOnes) {
   }
   EXPECT_GT(empty, 10) << "the trials include regions without interior (negative depth)";
   EXPECT_LT(empty, 290);
+}
+
+TEST(DeepestPoint, EqualPlanesDoNotMakeTheBasisSingular) {
+  // A re-oriented face of two facets gives two equal planes. In this polytope (a generate() case with the
+  // query a micrometre below the box top), the duplicate of a tight row entered the basis and the solver
+  // returned "solved" with a NaN depth.
+  const double rows[][4] = {
+      {-0.78264974669831899, 0.21133290977830207, 0.58548934681827758, 0.11158982515034951},
+      {-0.78264974669831899, 0.21133290977830207, 0.58548934681827758, 0.11158982515034951},
+      {-0.99999561419516336, 0.0029399320897963376, -0.00035831514768629137, 0.40767925231661223},
+      {-0.99999561419516336, 0.0029399320897963376, -0.00035831514768629137, 0.40767925231661223},
+      {-1, 0, 0, 1.2426857307760102},
+      {1, 0, 0, 0.059598400466150281},
+      {0, -1, 0, 0.93294592103548268},
+      {0, 1, 0, 0.91605888405102576},
+      {0, 0, -1, 7.8248639311717278},
+      {0, 0, 1, 1.000000000139778e-06}};
+  Eigen::MatrixX3d A(10, 3);
+  Eigen::VectorXd b(10);
+  for (int k = 0; k < 10; ++k) A.row(k) << rows[k][0], rows[k][1], rows[k][2], b(k) = rows[k][3];
+  DeepestPointLp lp;
+  const DeepestPoint found = lp.solve(A, b);
+  ASSERT_TRUE(found.solved);
+  EXPECT_NEAR(found.depth, brute_force_depth(A, b), 1e-9);
+  EXPECT_NEAR(-((A * found.point - b).maxCoeff()), found.depth, 1e-9);
+
+  // Random polytopes with every plane given twice or three times: the same answer as without the copies.
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::MatrixX3d A1;
+    Eigen::VectorXd b1;
+    random_polytope(rng, 4 + trial % 10, Eigen::Vector3d(3.0, -2.0, 1.0), A1, b1);
+    const int copies = 2 + trial % 2;
+    Eigen::MatrixX3d Ak(A1.rows() * copies, 3);
+    Eigen::VectorXd bk(A1.rows() * copies);
+    for (Eigen::Index r = 0; r < Ak.rows(); ++r) {
+      Ak.row(r) = A1.row(r % A1.rows());  // the copies interleaved with the other rows
+      bk(r) = b1(r % A1.rows());
+    }
+    const DeepestPoint single = lp.solve(A1, b1), repeated = lp.solve(Ak, bk);
+    ASSERT_TRUE(single.solved && repeated.solved) << "trial " << trial;
+    EXPECT_NEAR(repeated.depth, single.depth, 1e-9) << "trial " << trial;
+    EXPECT_TRUE(std::isfinite(repeated.depth) && repeated.point.allFinite()) << "trial " << trial;
+  }
 }
 
 TEST(DeepestPoint, TwoSetsAreTheirIntersection) {
