@@ -11,34 +11,6 @@
 
 namespace topomap::polytope {
 
-double clipped_tetra_fraction(double h0, double h1, double h2, double offset) {
-  // With s_k = h_k - offset (> 0 beyond the plane) and the apex at -offset. In each case the formula is a
-  // sum of products of non-negative terms over such products: no cancellation, whatever the shape.
-  const double s[3] = {h0 - offset, h1 - offset, h2 - offset};
-  int beyond[3], inside[3], n_beyond = 0, n_inside = 0;
-  for (int k = 0; k < 3; ++k) {
-    if (s[k] > 0.0)
-      beyond[n_beyond++] = k;
-    else
-      inside[n_inside++] = k;
-  }
-  if (n_beyond == 0) return 1.0;
-  if (n_beyond == 3)  // the corner at the apex is kept, scaled along each edge
-    return (offset / h0) * (offset / h1) * (offset / h2);
-  if (n_beyond == 1) {  // the corner at the vertex beyond is cut off, scaled along its three edges
-    const double x = s[beyond[0]];
-    const double cut = (x / (x + offset)) * (x / (x - s[inside[0]])) * (x / (x - s[inside[1]]));
-    return std::max(0.0, 1.0 - cut);
-  }
-  // Two beyond (x, y), the apex and z kept. The volume fraction of a tetrahedron where a linear function is
-  // below a level is sum_i (level - f_i)_+^3 / prod_{j != i} (f_j - f_i) over its vertices; for two values
-  // below (a1 = offset at the apex, a2 = -s_z) and two above (b1 = s_x, b2 = s_y) it factors to this.
-  const double a1 = offset, a2 = -s[inside[0]], b1 = s[beyond[0]], b2 = s[beyond[1]];
-  const double kept =
-      a1 * a1 * a2 * a2 + a1 * a2 * (a1 + a2) * (b1 + b2) + (a1 * a1 + a1 * a2 + a2 * a2) * b1 * b2;
-  return kept / ((a1 + b1) * (a1 + b2) * (a2 + b1) * (a2 + b2));
-}
-
 double clipped_tetra_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                             const Eigen::Vector3d& n, double offset) {
   const double whole = std::abs(a.dot(b.cross(c))) / 6.0;

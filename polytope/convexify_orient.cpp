@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "polytope/convexify.hpp"
@@ -73,7 +74,8 @@ struct ConeArrays {
   std::vector<Cone> sorted;
   std::vector<double> v[3][3];  ///< v[k][axis][i]: vertex k of cone i, query frame, metres
   std::vector<double> reach;
-  std::vector<double> h[3];  ///< scratch: the heights n.v_k of the plane being evaluated, metres
+  std::vector<double> h[3];              ///< scratch: the heights n.v_k of the plane being evaluated, metres
+  std::vector<std::uint32_t> cut_index;  ///< scratch: the cones with a vertex beyond it
 
   void assign() {
     std::sort(sorted.begin(), sorted.end(), [](const Cone& x, const Cone& y) { return x.reach > y.reach; });
@@ -85,6 +87,7 @@ struct ConeArrays {
       }
       h[k].resize(count);
     }
+    cut_index.resize(count);
     reach.resize(count);
     for (std::size_t i = 0; i < count; ++i) reach[i] = sorted[i].reach;
   }
@@ -100,8 +103,17 @@ struct ConeArrays {
       double* height = h[k].data();
       for (std::size_t i = 0; i < count; ++i) height[i] = nx * x[i] + ny * y[i] + nz * z[i];
     }
+    // About a third of the scanned cones are cut: list them without a branch, then clip only those.
+    std::size_t n_cut = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      cut_index[n_cut] = static_cast<std::uint32_t>(i);
+      n_cut += std::max({h[0][i], h[1][i], h[2][i]}) > offset ? 1 : 0;
+    }
     double total = 0.0;
-    for (std::size_t i = 0; i < count; ++i) total += cut(sorted[i], h[0][i], h[1][i], h[2][i], offset);
+    for (std::size_t c = 0; c < n_cut; ++c) {
+      const std::size_t i = cut_index[c];
+      total += sorted[i].volume * (1.0 - clipped_tetra_fraction(h[0][i], h[1][i], h[2][i], offset));
+    }
     return total;
   }
 };
