@@ -1,6 +1,7 @@
 #include "polytope/deepest_point.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +14,27 @@ constexpr double kTolerance = 1e-12;  ///< on multipliers and on unit-length dir
 /// direction of its own: the move follows the null space's longest axis instead.
 constexpr double kNullProjection = 1e-9;
 const Eigen::Vector4d kObjective(0.0, 0.0, 0.0, 1.0);  ///< maximise s
+/// How far the optimal vertex may lie beyond a row, metres per metre of the row's offset (in the shifted
+/// problem): rounding of a well-conditioned vertex is ~1e-15 of that.
+constexpr double kFeasibleSlack_m = 1e-9;
+
+/// A move of s-level within the null space of projector P: its longest column among the x, y, z axes (the
+/// lowest axis of equal length, within kTieLength), turned upwards in s, or when level in s, so that its
+/// first clear component is positive. Ties decided by rule, not by rounding, so that the point found on a
+/// flat optimum (a slab's width binds and the rest is free) does not depend on the projector's last bits.
+Eigen::Vector4d level_move(const Eigen::Matrix4d& P) {
+  constexpr double kTieLength = 1e-9, kLevel = 1e-12;
+  const Eigen::Vector3d length = P.topLeftCorner<4, 3>().colwise().norm().transpose();
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (length(k) > length(axis) + kTieLength) axis = k;
+  Eigen::Vector4d d = P.col(axis);
+  if (d(3) < -kLevel) return -d;
+  if (d(3) > kLevel) return d;
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(d(k)) > kTieLength) return d(k) < 0.0 ? Eigen::Vector4d(-d) : d;
+  return d;
+}
 
 bool in_basis(const int* basis, int m, int k) {
   return std::find(basis, basis + m, k) != basis + m;
@@ -87,17 +109,17 @@ bool DeepestPointLp::crash(Eigen::Vector4d& z, int basis[4]) {
   z = Eigen::Vector4d(0.0, 0.0, 0.0, *lowest);
   basis[0] = static_cast<int>(lowest - rhs_.begin());
   for (int m = 1; m < 4; ++m) {
-    // Move within the tight rows' null space, never downwards in s: the region is bounded that way.
-    Eigen::MatrixXd G(m, 4);
-    for (int r = 0; r < m; ++r) G.row(r) = rows_[static_cast<std::size_t>(basis[r])].transpose();
-    const Eigen::Matrix4d P = Eigen::Matrix4d::Identity() - G.transpose() * (G * G.transpose()).inverse() * G;
+    // Move within the tight rows' null space, never downwards in s: the region is bounded that way. The
+    // projector comes from an orthonormal basis of the rows (Householder QR): I - G^T (G G^T)^-1 G through
+    // an explicit inverse is wrong by O(1) when two tight rows are nearly parallel (planes 2e-4 rad apart:
+    // it moved the point off the null space, and the vertex the basis then defined lay 11 m outside the box).
+    Eigen::Matrix<double, 4, Eigen::Dynamic> Gt(4, m);
+    for (int r = 0; r < m; ++r) Gt.col(r) = rows_[static_cast<std::size_t>(basis[r])];
+    const Eigen::Matrix4d Q =
+        Eigen::HouseholderQR<Eigen::Matrix<double, 4, Eigen::Dynamic>>(Gt).householderQ();
+    const Eigen::Matrix4d P = Q.rightCols(4 - m) * Q.rightCols(4 - m).transpose();
     Eigen::Vector4d d = P * kObjective;
-    if (d.norm() < kNullProjection) {
-      Eigen::Index axis = 0;
-      P.topLeftCorner<4, 3>().colwise().norm().maxCoeff(&axis);
-      d = P.col(axis);
-      if (d(3) < 0.0) d = -d;
-    }
+    if (d.norm() < kNullProjection) d = level_move(P);
     d.normalize();
     double t = 0.0;
     const int hit = ratio_test(z, d, basis, m, t);
@@ -105,6 +127,12 @@ bool DeepestPointLp::crash(Eigen::Vector4d& z, int basis[4]) {
     z += t * d;
     basis[m] = hit;
   }
+  return true;
+}
+
+bool DeepestPointLp::feasible(const Eigen::Vector4d& z) const {
+  for (std::size_t j = 0; j < rows_.size(); ++j)
+    if (rows_[j].dot(z) - rhs_[j] > kFeasibleSlack_m * (1.0 + std::abs(rhs_[j]))) return false;
   return true;
 }
 
@@ -136,7 +164,8 @@ DeepestPoint DeepestPointLp::run() {
       if (multipliers(r) < -kTolerance && (leave < 0 || basis[r] < basis[leave])) leave = r;
     }
     if (!z.allFinite() || !multipliers.allFinite()) return result;  // a singular basis: not solved
-    if (leave < 0) {  // c = B^T multipliers with multipliers >= 0: optimal (KKT)
+    if (leave < 0) {                    // c = B^T multipliers with multipliers >= 0: optimal (KKT)
+      if (!feasible(z)) return result;  // a vertex of an ill-conditioned basis: not a result
       result.solved = true;
       result.depth = z(3);
       result.point = x_ref + z.head<3>();

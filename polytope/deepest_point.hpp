@@ -40,6 +40,8 @@ class DeepestPointLp {
   int ratio_test(const Eigen::Vector4d& z, const Eigen::Vector4d& d, const int* basis, int m,
                  double& t) const;
 
+  /// Every row holds at z (within kFeasibleSlack_m): the check of an optimal vertex.
+  bool feasible(const Eigen::Vector4d& z) const;
   std::vector<Eigen::Vector4d> rows_;  ///< (a_k, 1)
   std::vector<double> rhs_;            ///< b_k - a_k.x_ref
 };

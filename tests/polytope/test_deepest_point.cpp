@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <random>
@@ -119,6 +120,74 @@ TEST(DeepestPoint, EqualPlanesDoNotMakeTheBasisSingular) {
     ASSERT_TRUE(single.solved && repeated.solved) << "trial " << trial;
     EXPECT_NEAR(repeated.depth, single.depth, 1e-9) << "trial " << trial;
     EXPECT_TRUE(std::isfinite(repeated.depth) && repeated.point.allFinite()) << "trial " << trial;
+  }
+}
+
+TEST(DeepestPoint, NearlyParallelPlanesGiveAFeasiblePoint) {
+  // A generate() case (random halfspace cloud, the query a micrometre inside the box's +x face): the box's
+  // -x face and a facet plane 2.2e-4 rad from it were both tight, and the null-space projector computed
+  // through an explicit inverse moved the point off the null space; the vertex of the final basis lay
+  // 11 m outside the box's +y face, with the right depth.
+  const double rows[][4] = {
+      {0, 0.65752598532852558, 0.75343186726986244, 2.4513086977767822},
+      {0, -0.5246982975140716, -0.85128825704683309, 3.3570711229694892},
+      {0.73986145845910833, -0.67096621342268281, -0.04908525982398497, 2.1291781546149871},
+      {-0.26959373726298735, 0.243791338590504, 0.93160345644315079, 2.3997827670944933},
+      {-0.6894087204173649, -0.72437256726942079, 0, 3.0362443505686043},
+      {-0.99999997626875459, 0, 0.00021785887677264469, 1.2299346948666805},
+      {0, -0.5246982975140716, -0.85128825704683309, 3.3570711229694892},
+      {-0.91862269055389689, 0.2082031057488829, 0.33583302273010451, 1.9271324729543615},
+      {-0.99786532156888041, -0.031251190539269551, 0.05734250692211685, 1.3341317012442528},
+      {0.97213194842591011, -0.23443437215912613, 0, 0.7082335970067819},
+      {-0.65654447702223784, -0.52815503097897443, 0.53851797829152814, 2.9504986490724958},
+      {-0.74539866157389878, -0.57137555755857583, 0.34338143157204465, 2.7175053509084939},
+      {-0.49263685836828514, -0.86243528207288189, 0.11625106456671627, 3.2365866600857331},
+      {0.62394563391492308, 0.07682674186864677, 0.77768213149869481, 0.79722819209418261},
+      {0.68958207506240476, 0.024984384759525111, 0.72377644495439053, 0.71275003904358791},
+      {0.46589840047638426, 0.51095219016951532, 0.72240330826659582, 1.9346205748677738},
+      {-0.26067743173697727, 0.55908373518289622, 0.78706585088984449, 2.4367285916728219},
+      {0.24810420607186248, 0.22468040482599186, 0.94231789679315714, 1.3480433985846545},
+      {-0.0090055153693092294, 0.65049638914116392, 0.75945595554136036, 2.4392365803680875},
+      {0.38528337812198138, 0.52749365523046865, 0.75717049746705922, 2.0258845717486111},
+      {-1, 0, 0, 1.2298873890124007},
+      {1, 0, 0, 9.9999999925159955e-07},
+      {0, -1, 0, 6.2710976965348522},
+      {0, 1, 0, 3.4791136655219788},
+      {0, 0, -1, 2.0814844530156336},
+      {0, 0, 1, 4.8147905128516388},
+  };
+  const int count = static_cast<int>(sizeof(rows) / sizeof(rows[0]));
+  Eigen::MatrixX3d A(count, 3);
+  Eigen::VectorXd b(count);
+  for (int k = 0; k < count; ++k) A.row(k) << rows[k][0], rows[k][1], rows[k][2], b(k) = rows[k][3];
+  DeepestPointLp lp;
+  const DeepestPoint found = lp.solve(A, b);
+  ASSERT_TRUE(found.solved);
+  EXPECT_NEAR(found.depth, brute_force_depth(A, b), 1e-9);
+  EXPECT_NEAR(-((A * found.point - b).maxCoeff()), found.depth, 1e-9) << "the point is inside, that deep";
+
+  // Random polytopes where each plane has a twin turned by 1e-6 to 1e-3 rad about a random axis.
+  std::mt19937 rng(8);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    Eigen::MatrixX3d A1;
+    Eigen::VectorXd b1;
+    random_polytope(rng, 4 + trial % 6, Eigen::Vector3d(-1.0, 0.5, 2.0), A1, b1);
+    const double angle = std::pow(10.0, -6.0 + 3.0 * (trial % 4) / 3.0);
+    Eigen::MatrixX3d A2(2 * A1.rows(), 3);
+    Eigen::VectorXd b2(2 * A1.rows());
+    for (Eigen::Index r = 0; r < A1.rows(); ++r) {
+      const Eigen::Vector3d axis = topomap::testing::random_vector(g, rng).normalized();
+      const Eigen::Vector3d n = A1.row(r).transpose();
+      A2.row(2 * r) = n.transpose();
+      A2.row(2 * r + 1) = (Eigen::AngleAxisd(angle, axis) * n).transpose();
+      b2(2 * r) = b1(r);
+      b2(2 * r + 1) = b1(r) + 1e-5 * g(rng);
+    }
+    const DeepestPoint twin = lp.solve(A2, b2);
+    ASSERT_TRUE(twin.solved) << "trial " << trial;
+    EXPECT_NEAR(twin.depth, brute_force_depth(A2, b2), 1e-9) << "trial " << trial;
+    EXPECT_NEAR(-((A2 * twin.point - b2).maxCoeff()), twin.depth, 1e-9) << "trial " << trial;
   }
 }
 

@@ -110,8 +110,10 @@ TEST(GenerateStress, QueryOnTheBoxBoundaryIsAClearError) {
 }
 
 TEST(GenerateStress, QueryJustInsideTheBoxBoundaryKeepsEveryGuarantee) {
+  const char* soak = std::getenv("TOPOMAP_STRESS_SEEDS");  // the soak covers this case too
+  const unsigned n_seeds = soak ? static_cast<unsigned>(std::stoul(soak)) : 1000u;
   std::size_t cases = 0;
-  for (unsigned seed = 0; seed < 1000; ++seed) {
+  for (unsigned seed = 0; seed < n_seeds; ++seed) {
     testing::RandomCase c = testing::random_case(seed);
     if (!c.query_clear || c.options.margin > 0.0) continue;
     // Put the query a micrometre inside a face of the box, keeping it 5 cm from every point.
