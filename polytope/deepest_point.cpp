@@ -17,6 +17,12 @@ const Eigen::Vector4d kObjective(0.0, 0.0, 0.0, 1.0);  ///< maximise s
 /// How far the optimal vertex may lie beyond a row, metres per metre of the row's offset (in the shifted
 /// problem): rounding of a well-conditioned vertex is ~1e-15 of that.
 constexpr double kFeasibleSlack_m = 1e-9;
+/// How far Harris' ratio test lets a move overshoot a row to choose a steeper one, metres.
+constexpr double kHarrisSlack_m = 1e-10;
+/// Rows whose normals and offsets differ by at most this (unit normals; metres, per metre of offset) are
+/// one row: a cloud moved 1e6 m away gives planes that differ by its rounding (1e-10), and two of them
+/// in one basis make it singular to the millimetre.
+constexpr double kNearCopy = 1e-9;
 
 /// A move of s-level within the null space of projector P: its longest column among the x, y, z axes (the
 /// lowest axis of equal length, within kTieLength), turned upwards in s, or when level in s, so that its
@@ -90,12 +96,39 @@ int DeepestPointLp::ratio_test(const Eigen::Vector4d& z, const Eigen::Vector4d& 
                                double& t) const {
   int best = -1;
   t = std::numeric_limits<double>::infinity();
+  const auto candidate = [&](std::size_t j, double& rate) {
+    rate = rows_[j].dot(d);
+    return rate > kTolerance && !in_basis(basis, m, static_cast<int>(j)) &&
+           !copies_basis_row(rows_, rhs_, basis, m, j);
+  };
+  if (!harris_) {
+    for (std::size_t j = 0; j < rows_.size(); ++j) {
+      double rate = 0.0;
+      if (!candidate(j, rate)) continue;
+      const double step = std::max(0.0, rhs_[j] - rows_[j].dot(z)) / rate;
+      if (step < t) {  // strict: ties keep the smallest index (Bland)
+        t = step;
+        best = static_cast<int>(j);
+      }
+    }
+    return best;
+  }
+  // Harris' two passes: the longest step that overshoots no row by more than kHarrisSlack_m, then among the
+  // rows that block within it the one the move meets most steeply (a row nearly parallel to the move makes a
+  // nearly singular basis), the lowest index on ties.
+  double reach = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < rows_.size(); ++j) {
-    const double rate = rows_[j].dot(d);
-    if (rate <= kTolerance || in_basis(basis, m, static_cast<int>(j))) continue;
-    if (copies_basis_row(rows_, rhs_, basis, m, j)) continue;
+    double rate = 0.0;
+    if (candidate(j, rate))
+      reach = std::min(reach, (std::max(0.0, rhs_[j] - rows_[j].dot(z)) + kHarrisSlack_m) / rate);
+  }
+  double steepest = 0.0;
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
+    double rate = 0.0;
+    if (!candidate(j, rate)) continue;
     const double step = std::max(0.0, rhs_[j] - rows_[j].dot(z)) / rate;
-    if (step < t) {  // strict: ties keep the smallest index (Bland)
+    if (step <= reach && rate > steepest) {
+      steepest = rate;
       t = step;
       best = static_cast<int>(j);
     }
@@ -130,6 +163,38 @@ bool DeepestPointLp::crash(Eigen::Vector4d& z, int basis[4]) {
   return true;
 }
 
+void DeepestPointLp::drop_near_copies() {
+  // Sorted on the normal's x, a row's near copies follow it within kNearCopy; of each group the lowest
+  // offset stays (the region grows by at most kNearCopy metres), the others leave.
+  order_.resize(rows_.size());
+  for (std::size_t k = 0; k < rows_.size(); ++k) order_[k] = k;
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+    return rows_[a](0) < rows_[b](0) || (rows_[a](0) == rows_[b](0) && a < b);
+  });
+  keep_.assign(rows_.size(), 1);
+  for (std::size_t x = 0; x < order_.size(); ++x) {
+    const std::size_t i = order_[x];
+    if (!keep_[i]) continue;
+    for (std::size_t y = x + 1; y < order_.size() && rows_[order_[y]](0) - rows_[i](0) <= kNearCopy; ++y) {
+      const std::size_t j = order_[y];
+      if (!keep_[j] || (rows_[j] - rows_[i]).lpNorm<Eigen::Infinity>() > kNearCopy ||
+          std::abs(rhs_[j] - rhs_[i]) > kNearCopy * (1.0 + std::abs(rhs_[i])))
+        continue;
+      const std::size_t looser = rhs_[j] < rhs_[i] || (rhs_[j] == rhs_[i] && j < i) ? i : j;
+      keep_[looser] = 0;
+      if (looser == i) break;  // j took i's place; its own copies are met when j's turn comes
+    }
+  }
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < rows_.size(); ++k) {
+    if (!keep_[k]) continue;
+    rows_[n] = rows_[k];
+    rhs_[n++] = rhs_[k];
+  }
+  rows_.resize(n);
+  rhs_.resize(n);
+}
+
 bool DeepestPointLp::feasible(const Eigen::Vector4d& z) const {
   for (std::size_t j = 0; j < rows_.size(); ++j)
     if (rows_[j].dot(z) - rhs_[j] > kFeasibleSlack_m * (1.0 + std::abs(rhs_[j]))) return false;
@@ -137,14 +202,31 @@ bool DeepestPointLp::feasible(const Eigen::Vector4d& z) const {
 }
 
 DeepestPoint DeepestPointLp::run() {
-  DeepestPoint result;
-  if (rows_.size() < 4) return result;
+  if (rows_.size() < 4) return DeepestPoint{};
   // Shift to a nearby origin so that slacks are metres, not kilometres: the mean of the planes' feet.
   Eigen::Vector3d x_ref = Eigen::Vector3d::Zero();
   for (std::size_t k = 0; k < rows_.size(); ++k) x_ref += rows_[k].head<3>() * rhs_[k];
   x_ref /= static_cast<double>(rows_.size());
   for (std::size_t k = 0; k < rows_.size(); ++k) rhs_[k] -= rows_[k].head<3>().dot(x_ref);
+  // Bland's rule first. When its vertex fails the check (a nearly singular basis on the way), near copies
+  // of rows are merged and it runs again; then Harris' ratio test, which avoids rows nearly parallel to
+  // the move.
+  harris_ = false;
+  DeepestPoint result = run_once(x_ref);
+  if (result.solved) return result;
+  const std::size_t before = rows_.size();
+  drop_near_copies();
+  if (rows_.size() < 4) return result;
+  if (rows_.size() < before) result = run_once(x_ref);
+  if (result.solved) return result;
+  harris_ = true;
+  result = run_once(x_ref);
+  harris_ = false;
+  return result;
+}
 
+DeepestPoint DeepestPointLp::run_once(const Eigen::Vector3d& x_ref) {
+  DeepestPoint result;
   Eigen::Vector4d z;
   int basis[4];
   if (!crash(z, basis)) return result;

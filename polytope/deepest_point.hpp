@@ -34,16 +34,23 @@ class DeepestPointLp {
  private:
   void append(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b);
   DeepestPoint run();
+  /// One simplex run on the rows shifted to x_ref (the answer is moved back by it).
+  DeepestPoint run_once(const Eigen::Vector3d& x_ref);
   /// Moves from the top of the feasible region above x_ref to a vertex (four tight rows).
   bool crash(Eigen::Vector4d& z, int basis[4]);
   /// Nearest row j not in basis[0..m) that z + t d hits (t >= 0); -1 when none.
   int ratio_test(const Eigen::Vector4d& z, const Eigen::Vector4d& d, const int* basis, int m,
                  double& t) const;
 
+  /// Leaves one row of each group of near copies (kNearCopy), the tightest.
+  void drop_near_copies();
   /// Every row holds at z (within kFeasibleSlack_m): the check of an optimal vertex.
   bool feasible(const Eigen::Vector4d& z) const;
+  bool harris_ = false;  ///< the ratio test: Bland's smallest index, or Harris' steepest within a slack
   std::vector<Eigen::Vector4d> rows_;  ///< (a_k, 1)
   std::vector<double> rhs_;            ///< b_k - a_k.x_ref
+  std::vector<std::size_t> order_;     ///< scratch of drop_near_copies
+  std::vector<char> keep_;
 };
 
 }  // namespace topomap::polytope

@@ -16,14 +16,18 @@ namespace topomap::polytope {
 
 constexpr double kInsideTolerance = 1e-9;
 
-/// Largest violation of "some plane has a.p >= b - 1e-9" over the points, and how many violate.
+/// How many points violate "some plane has a.p >= b - 1e-9 m". The generator checks that in the query's
+/// frame, where the coordinates are exact; A x <= b is in the cloud's, and evaluating a.p - b there rounds by
+/// a few units in the last place of |p| (16 ulp allowed: 3.6e-9 m a million metres away, 1e-13 m near the
+/// origin; soak seed 64505 at 1e6 m had two points 1.16e-9 m inside in the cloud's frame).
 inline std::size_t points_strictly_inside(const Polytope& poly, const std::vector<Eigen::Vector3d>& points) {
   std::size_t inside = 0;
   for (const auto& p : points) {
     if (!p.allFinite()) continue;
+    const double rounding = 16.0 * 2.2e-16 * p.lpNorm<Eigen::Infinity>();
     bool cut_off = false;
     for (Eigen::Index i = 0; i < poly.b.size() && !cut_off; ++i)
-      cut_off = poly.A.row(i).dot(p) >= poly.b[i] - kInsideTolerance;
+      cut_off = poly.A.row(i).dot(p) >= poly.b[i] - kInsideTolerance - rounding;
     inside += cut_off ? 0 : 1;
   }
   return inside;
