@@ -14,6 +14,10 @@ namespace {
 /// largest component (6), then a kCells x kCells grid on that face, rows walked alternately left and right
 /// so that consecutive cells are neighbours.
 constexpr int kCells = 8;
+/// Up to this many (vertex, plane) pairs the check also tests every vertex against every plane in scope
+/// (about 10 ns a pair: 1 ms at the limit; a KITTI polytope has a few thousand pairs, the 1000-plane
+/// cylinders of the build tests 10^6 and keep the ascent alone).
+constexpr std::size_t kBruteForcePairs = 100000;
 
 int normal_cell(const Eigen::Vector3d& n) {
   int axis = 0;
@@ -142,6 +146,14 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
     }
   }
   std::sort(by_cell.begin(), by_cell.end());
+  // A plane dropped as a duplicate of a face's (within kDuplicatePlaneTolerance in normal and depth) may
+  // be crossed by that much per metre of the vertex's L1 distance from the interior point, plus once;
+  // capped like every allowance at kCheckPerDepth times the smallest depth (thin slabs stay tight).
+  const auto slack = [&](std::size_t v) {
+    const double duplicate = std::min(std::max(0.0, kCheckPerDepth * min_depth - allowance[v]),
+                                      kDuplicatePlaneTolerance * (1.0 + local[v].lpNorm<1>()));
+    return allowance[v] + duplicate;
+  };
   int at = result.faces[0][0];  // a vertex on the surface
   for (const auto& cell_plane : by_cell) {
     const auto plane = static_cast<std::size_t>(cell_plane.second);
@@ -156,13 +168,21 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
         if (h > top) top = h, at = b;
       }
     }
-    // A plane dropped as a duplicate of a face's (within kDuplicatePlaneTolerance in normal and depth) may
-    // be crossed by that much per metre of the vertex's L1 distance from the interior point, plus once;
-    // capped like every allowance at kCheckPerDepth times the smallest depth (thin slabs stay tight).
-    const auto v = static_cast<std::size_t>(at);
-    const double duplicate = std::min(std::max(0.0, kCheckPerDepth * min_depth - allowance[v]),
-                                      kDuplicatePlaneTolerance * (1.0 + local[v].lpNorm<1>()));
-    if (top > allowance[v] + duplicate) return "a vertex outside a plane";
+    if (top > slack(static_cast<std::size_t>(at))) return "a vertex outside a plane";
+  }
+  // The ascent relies on the surface being convex, which the local tests above did not prove in soak seed
+  // 81866 (a flat cloud 1e6 m away: they passed, and a vertex lay 0.3 m outside four face planes that the
+  // ascent never reached). Where it is affordable, every vertex meets every plane in scope.
+  if (n_vertices * by_cell.size() <= kBruteForcePairs) {
+    thread_local std::vector<double> vertex_slack;
+    vertex_slack.resize(n_vertices);
+    for (std::size_t v = 0; v < n_vertices; ++v) vertex_slack[v] = slack(v);
+    for (const auto& cell_plane : by_cell) {
+      const Eigen::Vector4d& p = plane_depth[static_cast<std::size_t>(cell_plane.second)];
+      for (std::size_t v = 0; v < n_vertices; ++v)
+        if (p.head<3>().dot(local[v]) - p[3] > vertex_slack[v])
+          return "a vertex outside a plane (not on the ascent: the surface folds)";
+    }
   }
   return {};
 }
