@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "polytope/box.hpp"
 #include "polytope/chebyshev.hpp"
@@ -62,9 +63,12 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
     if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
     // Every point is verified against the kept planes below: the check need not hold dropped point planes.
-    const bool bounded = remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes);
+    std::string why;
+    const bool bounded =
+        remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes, &why);
     out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
-    if (!bounded) throw std::logic_error("polytope: redundancy removal found no bounded polytope");
+    if (!bounded)
+      throw std::logic_error("polytope: redundancy removal found no bounded polytope (" + why + ")");
     Planes box_faces;
     for (const Plane& q : planes)
       if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);

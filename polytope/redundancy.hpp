@@ -4,6 +4,7 @@
 /// halfspace intersection (halfspace_intersection.hpp), in the form the generator's stages use.
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "polytope/convex_hull.hpp"
@@ -25,8 +26,9 @@ struct ReducedPolytope {
 /// only is redundant; of duplicates one is kept (halfspace_intersection.hpp). `hull` holds the dual hull
 /// (from_qhull() tells whether qhull computed it). `scope`: which dropped planes the intersection's check
 /// covers (halfspace_intersection.hpp). Returns false when the planes do not bound a 3D polytope around
-/// centre.
+/// centre, and then says why in `why` when given.
 bool remove_redundant(const Planes& planes, const Eigen::Vector3d& centre, ConvexHull3& hull,
-                      ReducedPolytope& out, CheckScope scope = CheckScope::kEveryPlane);
+                      ReducedPolytope& out, CheckScope scope = CheckScope::kEveryPlane,
+                      std::string* why = nullptr);
 
 }  // namespace topomap::polytope
