@@ -14,9 +14,9 @@ namespace {
 /// largest component (6), then a kCells x kCells grid on that face, rows walked alternately left and right
 /// so that consecutive cells are neighbours.
 constexpr int kCells = 8;
-/// Up to this many (vertex, plane) pairs the check also tests every vertex against every plane in scope
-/// (about 10 ns a pair: 1 ms at the limit; a KITTI polytope has a few thousand pairs, the 1000-plane
-/// cylinders of the build tests 10^6 and keep the ascent alone).
+/// Up to this many (vertex, plane) pairs the check tests every vertex against every plane in scope instead of
+/// the steepest ascent (about 10 ns a pair: 1 ms at the limit; a KITTI polytope has a few thousand pairs,
+/// the 1000-plane cylinders of the build tests 10^6 and keep the ascent).
 constexpr std::size_t kBruteForcePairs = 100000;
 
 int normal_cell(const Eigen::Vector3d& n) {
@@ -128,10 +128,11 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
   if (euler != 2) return "V - E + F = " + std::to_string(euler) + ", not 2";
   if (!(result.volume_m3 > 0.0)) return "volume " + std::to_string(result.volume_m3) + " m^3, not positive";
 
-  // Every plane in scope: its farthest vertex, found by steepest ascent on the edge graph (a closed,
-  // connected, locally convex polyhedral surface bounds a convex polytope, on whose edge graph a linear
-  // function has no local maximum but the global one). A face's plane climbs from its own face; the others
-  // in the order of their normals' cells on the unit sphere, each from the previous one's top, near its own.
+  // Every plane in scope: no vertex above it. Beyond kBruteForcePairs, each plane's farthest vertex is found
+  // by steepest ascent on the edge graph (a closed, connected, locally convex polyhedral surface bounds a
+  // convex polytope, on whose edge graph a linear function has no local maximum but the global one). A face's
+  // plane climbs from its own face; the others in the order of their normals' cells on the unit sphere, each
+  // from the previous one's top, near its own.
   thread_local std::vector<int> face_of;  // per plane, its face or -1
   face_of.assign(planes.size(), -1);
   for (std::size_t f = 0; f < result.faces.size(); ++f)
@@ -145,7 +146,6 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
       by_cell.emplace_back(normal_cell(planes[i].n), static_cast<int>(i));
     }
   }
-  std::sort(by_cell.begin(), by_cell.end());
   // A plane dropped as a duplicate of a face's (within kDuplicatePlaneTolerance in normal and depth) may
   // be crossed by that much per metre of the vertex's L1 distance from the interior point, plus once;
   // capped like every allowance at kCheckPerDepth times the smallest depth (thin slabs stay tight).
@@ -154,6 +154,21 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
                                       kDuplicatePlaneTolerance * (1.0 + local[v].lpNorm<1>()));
     return allowance[v] + duplicate;
   };
+  // The ascent below relies on the surface being convex, which the local tests above did not prove in soak
+  // seed 81866 (a flat cloud 1e6 m away: they passed, and a vertex lay 0.3 m outside four face planes that
+  // the ascent never reached). Where it is affordable, every vertex meets every plane in scope instead.
+  if (n_vertices * by_cell.size() <= kBruteForcePairs) {
+    thread_local std::vector<double> vertex_slack;
+    vertex_slack.resize(n_vertices);
+    for (std::size_t v = 0; v < n_vertices; ++v) vertex_slack[v] = slack(v);
+    for (const auto& cell_plane : by_cell) {
+      const Eigen::Vector4d& p = plane_depth[static_cast<std::size_t>(cell_plane.second)];
+      for (std::size_t v = 0; v < n_vertices; ++v)
+        if (p.head<3>().dot(local[v]) - p[3] > vertex_slack[v]) return "a vertex outside a plane";
+    }
+    return {};
+  }
+  std::sort(by_cell.begin(), by_cell.end());
   int at = result.faces[0][0];  // a vertex on the surface
   for (const auto& cell_plane : by_cell) {
     const auto plane = static_cast<std::size_t>(cell_plane.second);
@@ -169,20 +184,6 @@ std::string check_intersection(const Planes& planes, const Eigen::Vector3d& inte
       }
     }
     if (top > slack(static_cast<std::size_t>(at))) return "a vertex outside a plane";
-  }
-  // The ascent relies on the surface being convex, which the local tests above did not prove in soak seed
-  // 81866 (a flat cloud 1e6 m away: they passed, and a vertex lay 0.3 m outside four face planes that the
-  // ascent never reached). Where it is affordable, every vertex meets every plane in scope.
-  if (n_vertices * by_cell.size() <= kBruteForcePairs) {
-    thread_local std::vector<double> vertex_slack;
-    vertex_slack.resize(n_vertices);
-    for (std::size_t v = 0; v < n_vertices; ++v) vertex_slack[v] = slack(v);
-    for (const auto& cell_plane : by_cell) {
-      const Eigen::Vector4d& p = plane_depth[static_cast<std::size_t>(cell_plane.second)];
-      for (std::size_t v = 0; v < n_vertices; ++v)
-        if (p.head<3>().dot(local[v]) - p[3] > vertex_slack[v])
-          return "a vertex outside a plane (not on the ascent: the surface folds)";
-    }
   }
   return {};
 }
