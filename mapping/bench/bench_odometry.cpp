@@ -3,8 +3,11 @@
 // prints frames/s (median of the repeats), the motion difference icp vs gicp per frame pair and, when the
 // sequence has poses.txt, the KITTI-metric drift of each against it.
 //
-//   bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp]
+//   bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp] [--motions FILE]
 //   bench_odometry SEQUENCE --ate MAP.topomap
+//
+// --motions writes each method's frame-to-frame motions of the last repeat, a line each:
+// `METHOD I r11 r12 r13 tx r21 r22 r23 ty r31 r32 r33 tz` (T_{I-1}_I, row-major 3x4, metres).
 //
 // The second form prints the keyframe ATE (odometry and optimised; metrics.json's ate_keyframes_*_m) of
 // a map built from a copy of SEQUENCE without its poses.txt (so that `topomap build` estimates the
@@ -13,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -56,6 +60,21 @@ Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, c
   return run;
 }
 
+void write_motions(const std::string& path, const std::vector<std::string>& methods,
+                   std::map<std::string, Run>& runs, std::size_t frames) {
+  std::ofstream out(path);
+  out.precision(12);
+  for (const auto& m : methods)
+    for (std::size_t i = 1; i < frames; ++i) {
+      const Eigen::Matrix4d T = (runs[m].poses[i - 1].inverse() * runs[m].poses[i]).matrix();
+      out << m << ' ' << i;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) out << ' ' << T(r, c);
+      out << '\n';
+    }
+  if (!out.flush()) throw std::runtime_error(path + ": cannot write the motions");
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
@@ -65,7 +84,8 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp]\n";
+    std::cerr << "usage: bench_odometry SEQUENCE [--frames N] [--repeats R] [--methods icp,gicp] "
+                 "[--motions FILE]\n";
     return 2;
   }
   const topomap::io::KittiSequence sequence(argv[1]);
@@ -82,6 +102,7 @@ int main(int argc, char** argv) {
   std::size_t frames = sequence.size();
   int repeats = 3;
   std::vector<std::string> methods = {"icp", "gicp"};
+  std::string motions_path;
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--frames")
@@ -95,6 +116,8 @@ int main(int argc, char** argv) {
         methods.push_back(value.substr(s, e - s));
         s = e + 1;
       }
+    } else if (key == "--motions") {
+      motions_path = value;
     } else {
       std::cerr << "bench_odometry: unknown option " << key << "\n";
       return 2;
@@ -144,6 +167,16 @@ int main(int argc, char** argv) {
     }
     std::printf("icp vs gicp, worst frame pair: %.2f cm, %.4f deg\n", 100.0 * worst_t, worst_r);
   }
+  if (std::getenv("DUMP_MOTIONS"))
+    for (const auto& m : methods)
+      for (std::size_t i = 1; i < frames; ++i) {
+        const Eigen::Isometry3d d = last[m].poses[i - 1].inverse() * last[m].poses[i];
+        std::printf("%s %zu", m.c_str(), i);
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 4; ++c) std::printf(" %.12g", d.matrix()(r, c));
+        std::printf("\n");
+      }
+  if (!motions_path.empty()) write_motions(motions_path, methods, last, frames);
   if (sequence.has_poses()) {
     const Poses truth(sequence.lidar_poses().begin(),
                       sequence.lidar_poses().begin() + static_cast<long>(frames));

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 
 #include "mapping/odometry/icp_registration.hpp"
@@ -23,6 +24,20 @@ constexpr std::size_t kMinRegistrationPoints = 100;
 /// Weakest over strongest translation constraint (icp_registration.hpp) below which the scan is called
 /// degenerate: a featureless corridor measures 0.0001-0.007, a street 0.05 or more (docs/algorithm.md).
 constexpr double kMinConstraintRatio = 0.01;
+/// Metres: the spread of a point-to-plane residual at the right pose, the lidar's range noise (KITTI's
+/// HDL-64 is specified at 2 cm; a VLP-16 at 3 cm).
+constexpr double kPlaneResidualSigma = 0.02;
+
+/// The residual variances of the two kinds of pair (IcpOptions::PairVariances). A point-to-point pair's
+/// residual at the right pose is the offset from the scan point to the nearest map sample, spread
+/// uniformly over the map's sampling cell (edge `cell`, m): cell^2 / 12 per axis, at least the range
+/// noise. Weighting by it keeps that sampling offset from biasing the motion where planes are plentiful
+/// (with equal weights the first real KITTI pair tilted 0.1 deg, docs/benchmarks.md); where only
+/// point-to-point pairs exist the weight cancels.
+IcpOptions::PairVariances pair_variances(double cell) {
+  const double noise = kPlaneResidualSigma * kPlaneResidualSigma;
+  return {std::max(noise, cell * cell / 12.0), noise};
+}
 
 std::vector<Eigen::Vector3d> transformed(const std::vector<Eigen::Vector3d>& points,
                                          const Eigen::Isometry3d& T) {
@@ -54,8 +69,13 @@ IcpOdometry::IcpOdometry(const MappingConfig& config)
 
 IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>& scan_local) {
   const auto start = std::chrono::steady_clock::now();
+  // Registered at the map's own resolution, not KISS-ICP's coarser 1.5 voxels: the plane pairs need
+  // the density (at 1.5 voxels the first real KITTI pair tilted 0.06 deg more, docs/benchmarks.md).
   frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_);
-  const std::vector<Eigen::Vector3d> source = voxel_downsample(frame_, 1.5 * voxel_size_);
+  in_range_.clear();
+  for (const auto& p : scan_local)
+    if (const double range = p.norm(); range >= min_range_ && range <= max_range_) in_range_.push_back(p);
+  const std::vector<Eigen::Vector3d>& source = frame_;
   Step step;
   step.downsample_seconds = seconds_since(start);
   step.T_predicted = T_world_last_ * velocity_;
@@ -70,6 +90,7 @@ IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>&
   IcpOptions options;
   options.max_correspondence = kCorrespondenceSigmas * step.threshold;
   options.kernel_scale = kKernelSigmas * step.threshold;
+  options.variances = pair_variances(0.5 * voxel_size_);
   const auto icp_start = std::chrono::steady_clock::now();
   const IcpResult r = icp_to_map(source, map_, step.T_predicted, options);
   step.registration_seconds = seconds_since(icp_start);
@@ -109,7 +130,7 @@ void IcpOdometry::commit(const Step& step) {
   velocity_ = scans_ > 0 ? T_world_last_.inverse() * step.T_world_scan : Eigen::Isometry3d::Identity();
   T_world_last_ = step.T_world_scan;
   const auto start = std::chrono::steady_clock::now();
-  map_.add(transformed(frame_, step.T_world_scan));
+  map_.add(transformed(frame_, step.T_world_scan), transformed(in_range_, step.T_world_scan));
   map_.crop(step.T_world_scan.translation(), max_range_);
   last_map_update_seconds_ = seconds_since(start);
   ++scans_;

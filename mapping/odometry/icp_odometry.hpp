@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// Scan-to-map lidar odometry after the published KISS-ICP method: each scan is voxel-downsampled twice
-/// (half the map voxel for the map, 1.5 map voxels for registration), predicted by constant velocity,
-/// registered by robust point-to-point ICP onto a voxel-hash local map of real points whose
-/// correspondence distance and kernel follow an adaptive threshold, then added to the map, which is
+/// Scan-to-map lidar odometry after the published KISS-ICP method: each scan is voxel-downsampled to half
+/// the map voxel, predicted by constant velocity, registered by robust ICP (point to plane where the map
+/// is planar, point to point with a smaller weight elsewhere) onto a voxel-hash local map of real points
+/// whose correspondence distance and kernel follow an adaptive threshold, then added to the map, which is
 /// cropped to the sensor's range around the new pose.
 
 #include <Eigen/Geometry>
@@ -59,6 +59,9 @@ class IcpOdometry {
   VoxelHashMap map_;
   AdaptiveThreshold threshold_;
   std::vector<Eigen::Vector3d> frame_;  ///< the scan at map resolution, kept for commit()
+  /// The scan's points within range at full resolution, kept for commit(): they tell the map's voxels
+  /// their shape.
+  std::vector<Eigen::Vector3d> in_range_;
   Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< T_last_current of the last step
   std::size_t scans_ = 0;

@@ -62,15 +62,19 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen
             // Point to point (a pole, a bush, an edge). Geman-McClure: rho(r) = (k^2 r^2 / 2) / (k^2 + r^2),
             // so the weight rho'(r) / r = (k^2 / (k^2 + r^2))^2.
             const double s = k2 / (k2 + r.squaredNorm());
-            local.JtJ.noalias() += s * s * J.transpose() * J;
-            local.Jtr.noalias() += s * s * J.transpose() * r;
+            const double w = (options.variances ? 1.0 / options.variances->point_to_point : 1.0) * s * s;
+            local.JtJ.noalias() += w * J.transpose() * J;
+            local.Jtr.noalias() += w * J.transpose() * r;
           } else {
             // Point to the voxel's plane, with the same kernel on the plane distance.
             const double d = n.normal.dot(r);
             const Eigen::Matrix<double, 1, 6> Jn = n.normal.transpose() * J;
             const double s = k2 / (k2 + d * d);
-            local.JtJ.noalias() += s * s * Jn.transpose() * Jn;
-            local.Jtr.noalias() += s * s * d * Jn.transpose();
+            const double w =
+                (options.variances ? 1.0 / (options.variances->range_noise + n.normal_variance) : 1.0) * s *
+                s;
+            local.JtJ.noalias() += w * Jn.transpose() * Jn;
+            local.Jtr.noalias() += w * d * Jn.transpose();
           }
           ++local.pairs;
         }

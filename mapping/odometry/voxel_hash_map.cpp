@@ -30,17 +30,17 @@ Eigen::Vector3i VoxelHashMap::voxel_of(const Eigen::Vector3d& p) const {
   return {voxel_index(s.x()), voxel_index(s.y()), voxel_index(s.z())};
 }
 
-namespace {
-
 /// The shape of a voxel's points from their scatter (eigenvalues l0 <= l1 <= l2): fewer than
 /// kMinShapePoints, or a line (l1 < kMinSpread l2: one scan ring crossing the voxel, whose direction
-/// says nothing about the surface), is no shape; a plane (l0 < kMaxFlatness l1) gives its normal.
-void update_shape(std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& normal, bool& shaped) {
+/// says nothing about the surface), is no shape; a plane (l0 < kMaxFlatness l1, and enough measured points
+/// in the voxel) gives its normal.
+void VoxelHashMap::Voxel::update_shape() {
   constexpr double kMaxFlatness = 0.1;
   constexpr double kMinSpread = 0.1;
   normal.setZero();
+  normal_variance = 0.0;
   shaped = false;
-  if (points.size() < VoxelHashMap::kMinShapePoints) return;
+  if (points.size() < kMinShapePoints) return;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : points) mean += p;
   mean /= static_cast<double>(points.size());
@@ -51,12 +51,13 @@ void update_shape(std::vector<Eigen::Vector3d>& points, Eigen::Vector3d& normal,
   const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
   if (!(ev(2) > 0.0) || ev(1) < kMinSpread * ev(2)) return;
   shaped = true;
-  if (ev(0) <= kMaxFlatness * ev(1)) normal = eig.eigenvectors().col(0).normalized();
+  if (measured >= kMinPlaneMeasurements && ev(0) <= kMaxFlatness * ev(1)) {
+    normal = eig.eigenvectors().col(0).normalized();
+    normal_variance = std::max(0.0, ev(0)) / static_cast<double>(points.size());
+  }
 }
 
-}  // namespace
-
-void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world) {
+std::vector<VoxelHashMap::Voxel*> VoxelHashMap::store(const std::vector<Eigen::Vector3d>& points_world) {
   std::vector<Voxel*> changed;
   for (const auto& p : points_world) {
     Voxel& voxel = voxels_[voxel_of(p)];
@@ -66,9 +67,31 @@ void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world) {
     ++points_;
     changed.push_back(&voxel);  // pointers stay valid: unordered_map does not move its elements
   }
+  return changed;
+}
+
+void VoxelHashMap::update_shapes(std::vector<Voxel*>& changed) {
   std::sort(changed.begin(), changed.end());
   changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-  for (Voxel* voxel : changed) update_shape(voxel->points, voxel->normal, voxel->shaped);
+  for (Voxel* voxel : changed) voxel->update_shape();
+}
+
+void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world) {
+  std::vector<Voxel*> changed = store(points_world);
+  // Without the scan they came from, the points are all that is known of the voxel: no measured-points rule.
+  for (Voxel* voxel : changed) voxel->measured = kMinPlaneMeasurements;
+  update_shapes(changed);
+}
+
+void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world,
+                       const std::vector<Eigen::Vector3d>& measured_world) {
+  std::vector<Voxel*> changed = store(points_world);
+  for (const auto& p : measured_world) {
+    const auto it = voxels_.find(voxel_of(p));
+    if (it == voxels_.end() || it->second.measured >= kMinPlaneMeasurements) continue;
+    if (++it->second.measured == kMinPlaneMeasurements) changed.push_back(&it->second);
+  }
+  update_shapes(changed);
 }
 
 void VoxelHashMap::crop(const Eigen::Vector3d& centre, double radius) {
@@ -111,6 +134,7 @@ VoxelHashMap::Neighbour VoxelHashMap::nearest(const Eigen::Vector3d& query,
         best.voxel = it->first;
         best.squared_distance = d2;
         best.normal = it->second.normal;
+        best.normal_variance = it->second.normal_variance;
         best.shaped = it->second.shaped;
       }
     }

@@ -22,8 +22,12 @@ class VoxelHashMap {
   /// `max_points_per_voxel`: later points falling in a full voxel are dropped (bounded memory and time).
   VoxelHashMap(double voxel_size, std::size_t max_points_per_voxel);
 
-  /// Adds points (world frame) while their voxel has room.
+  /// Adds points (world frame) while their voxel has room; their voxels' shape is taken from them alone.
   void add(const std::vector<Eigen::Vector3d>& points_world);
+  /// The same, and counts `measured_world` (the full-resolution scan the points were downsampled from)
+  /// towards their voxels' measured points: a voxel's plane needs kMinPlaneMeasurements of them.
+  void add(const std::vector<Eigen::Vector3d>& points_world,
+           const std::vector<Eigen::Vector3d>& measured_world);
   /// Drops every voxel whose first point lies farther than `radius` metres from `centre`.
   void crop(const Eigen::Vector3d& centre, double radius);
 
@@ -32,10 +36,18 @@ class VoxelHashMap {
     double squared_distance = -1.0;  ///< m^2; negative: no map point in the 27 voxels around the query
     Eigen::Vector3i voxel = Eigen::Vector3i::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< of the point's voxel; zero: not planar
+    /// m^2: variance of the voxel's points along `normal` (their spread about the plane); 0 when not
+    /// planar.
+    double normal_variance = 0.0;
     bool shaped = false;  ///< the voxel's points tell its shape (enough of them, not a single line)
   };
   /// Fewer points than this in a voxel do not tell its shape (plane or not).
   static constexpr std::size_t kMinShapePoints = 4;
+  /// With the full-resolution scan given to add(), a voxel is called planar only when at least this many
+  /// of its measured points fell in it. In a cloud of bushes a
+  /// third of the voxels holding 4 to 9 points look planar by chance (tests/mapping/test_icp_odometry.cpp);
+  /// the ground and walls near a sensor are hit by tens of points a voxel.
+  static constexpr std::size_t kMinPlaneMeasurements = 15;
   /// The map point nearest `query` among the 27 voxels around (and including) the query's voxel, if
   /// nearer than sqrt(max_squared_distance) metres. Every map point within one voxel edge of the query
   /// is in those voxels, so up to that distance this is the true nearest point; farther points are found
@@ -64,8 +76,15 @@ class VoxelHashMap {
   struct Voxel {
     std::vector<Eigen::Vector3d> points;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    double normal_variance = 0.0;
     bool shaped = false;
+    std::size_t measured =
+        0;  ///< measured points that fell in the voxel, saturating at kMinPlaneMeasurements
+    void update_shape();
   };
+  /// Adds the points to their voxels while there is room; returns the voxels that took some.
+  std::vector<Voxel*> store(const std::vector<Eigen::Vector3d>& points_world);
+  static void update_shapes(std::vector<Voxel*>& changed);
   std::unordered_map<Eigen::Vector3i, Voxel, CellHash> voxels_;
 };
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -162,6 +163,49 @@ TEST(IcpToMap, ConvergesAsFastFarFromTheMapOrigin) {
     EXPECT_LT(e.translation().norm(), kTranslationTolerance) << distance << " m from the origin";
     EXPECT_LT(angle_deg(e), kYawTolerance) << distance << " m from the origin";
   }
+}
+
+/// Gaussian blobs of points (sigma 0.25 m, 60 points each: bushes) at fixed centres, sampled afresh per
+/// seed. A third of the voxels that catch only a blob's edge (4 to 9 points) look planar by chance.
+std::vector<Eigen::Vector3d> blobs(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::mt19937 centres(7);
+  std::uniform_real_distribution<double> centre(-15.0, 15.0);
+  std::normal_distribution<double> spread(0.0, 0.25);
+  std::vector<Eigen::Vector3d> points;
+  for (int b = 0; b < 80; ++b) {
+    const Eigen::Vector3d c(centre(centres), centre(centres), 0.2 * centre(centres));
+    for (int i = 0; i < 60; ++i) points.push_back(c + Eigen::Vector3d(spread(rng), spread(rng), spread(rng)));
+  }
+  return points;
+}
+
+TEST(IcpToMap, BushesMakeNoPlanesAndThePairVariancesThenCancel) {
+  // A few points of a bush that happen to lie flat are not a plane: without the voxel's measured-points
+  // rule such voxels, weighted as planes, pulled this registration 0.74 deg off (0.13 deg unweighted).
+  // With no plane pair the variances scale both sides of the normal equations alike: the registration
+  // is the plain one.
+  VoxelHashMap map(1.0, 20);
+  const std::vector<Eigen::Vector3d> measured = blobs(1);
+  map.add(measured, measured);  // as the odometry adds a scan: every measured point counts
+  const Eigen::Isometry3d motion = test::pose(0.4, -0.2, 2.0);
+  std::vector<Eigen::Vector3d> scan;
+  for (const auto& p : blobs(2)) scan.push_back(motion.inverse() * p);
+  IcpOptions options;
+  options.max_correspondence = 2.0;
+  options.kernel_scale = 0.3;
+  const IcpResult plain = icp_to_map(scan, map, Eigen::Isometry3d::Identity(), options);
+  options.variances = IcpOptions::PairVariances{0.02, 0.0004};  // m^2: the odometry's at 1 m voxels
+  const IcpResult weighted = icp_to_map(scan, map, Eigen::Isometry3d::Identity(), options);
+  ASSERT_TRUE(plain.converged);
+  ASSERT_TRUE(weighted.converged);
+  EXPECT_EQ(weighted.constraint_ratio, 0.0);  // no voxel was paired as a plane
+  EXPECT_LT((plain.T_map_scan.inverse() * weighted.T_map_scan).translation().norm(), 1e-9);  // m
+  EXPECT_LT(angle_deg(plain.T_map_scan.inverse() * weighted.T_map_scan), 1e-7);
+  // Two independent samples of the bushes fix the motion only to their sampling noise.
+  const Eigen::Isometry3d e = motion.inverse() * weighted.T_map_scan;
+  EXPECT_LT(e.translation().norm(), 0.05);  // m
+  EXPECT_LT(angle_deg(e), 0.3);
 }
 
 TEST(IcpOdometry, AFeaturelessCorridorIsReportedNotSilentlyTrusted) {
