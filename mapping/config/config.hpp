@@ -53,7 +53,7 @@ struct MappingConfig {
   OdometryMethod odometry = OdometryMethod::icp;
   RegistrationMethod registration = RegistrationMethod::gicp;  ///< loop verification and odometry: gicp
   double odometry_voxel_size = 0.5;                            ///< m
-  double odometry_icp_voxel_size = 1.0;    ///< icp map voxel, m: scans kept at half, registered at 1.5 times
+  double odometry_icp_voxel_size = 1.0;    ///< icp map voxel, m: scans kept and registered at half of it
   int odometry_max_points_per_voxel = 20;  ///< icp map: later points in a full voxel are dropped
   double odometry_max_speed = 50.0;        ///< m/s: a registered motion faster than this is a failed frame
   /// A failed frame (not converged, degenerate, too fast) keeps the constant-velocity prediction and is

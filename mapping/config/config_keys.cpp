@@ -57,7 +57,7 @@ const std::vector<Entry>& entries() {
       {kOdometry, "odometry_voxel_size", real(&M::odometry_voxel_size, 0.01, 10.0, "m"),
        "odometry: gicp scan resolution", ""},
       {kOdometry, "odometry_icp_voxel_size", real(&M::odometry_icp_voxel_size, 0.05, 10.0, "m"),
-       "odometry: icp map voxel; scans are kept at half of it and registered at 1.5 times it", ""},
+       "odometry: icp map voxel; scans are downsampled to half of it, kept and registered at that", ""},
       {kOdometry, "odometry_max_points_per_voxel",
        integer(&M::odometry_max_points_per_voxel, 1, 1000, "points"),
        "odometry: icp map: later points in a full voxel are dropped", ""},

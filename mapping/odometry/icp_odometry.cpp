@@ -22,8 +22,10 @@ constexpr double kKernelSigmas = 1.0 / 3.0;
 /// scan): the frame is reported.
 constexpr std::size_t kMinRegistrationPoints = 100;
 /// Weakest over strongest translation constraint (icp_registration.hpp) below which the scan is called
-/// degenerate: a featureless corridor measures 0.0001-0.007, a street 0.05 or more (docs/algorithm.md).
-constexpr double kMinConstraintRatio = 0.01;
+/// degenerate. The simulated featureless corridor measures 0.003-0.011 (its normals' noise), the lowest
+/// street frames 0.04 (simulated VLP-16 KITTI 00) and 0.10 (real KITTI, simulated HDL-64): about the
+/// geometric middle (docs/algorithm.md).
+constexpr double kMinConstraintRatio = 0.02;
 /// Metres: the spread of a point-to-plane residual at the right pose, the lidar's range noise (KITTI's
 /// HDL-64 is specified at 2 cm; a VLP-16 at 3 cm).
 constexpr double kPlaneResidualSigma = 0.02;
@@ -71,10 +73,7 @@ IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>&
   const auto start = std::chrono::steady_clock::now();
   // Registered at the map's own resolution, not KISS-ICP's coarser 1.5 voxels: the plane pairs need
   // the density (at 1.5 voxels the first real KITTI pair tilted 0.06 deg more, docs/benchmarks.md).
-  frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_);
-  in_range_.clear();
-  for (const auto& p : scan_local)
-    if (const double range = p.norm(); range >= min_range_ && range <= max_range_) in_range_.push_back(p);
+  frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_, &represented_);
   const std::vector<Eigen::Vector3d>& source = frame_;
   Step step;
   step.downsample_seconds = seconds_since(start);
@@ -130,7 +129,7 @@ void IcpOdometry::commit(const Step& step) {
   velocity_ = scans_ > 0 ? T_world_last_.inverse() * step.T_world_scan : Eigen::Isometry3d::Identity();
   T_world_last_ = step.T_world_scan;
   const auto start = std::chrono::steady_clock::now();
-  map_.add(transformed(frame_, step.T_world_scan), transformed(in_range_, step.T_world_scan));
+  map_.add(transformed(frame_, step.T_world_scan), represented_);
   map_.crop(step.T_world_scan.translation(), max_range_);
   last_map_update_seconds_ = seconds_since(start);
   ++scans_;

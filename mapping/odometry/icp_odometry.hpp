@@ -58,10 +58,8 @@ class IcpOdometry {
   double voxel_size_, min_range_, max_range_;
   VoxelHashMap map_;
   AdaptiveThreshold threshold_;
-  std::vector<Eigen::Vector3d> frame_;  ///< the scan at map resolution, kept for commit()
-  /// The scan's points within range at full resolution, kept for commit(): they tell the map's voxels
-  /// their shape.
-  std::vector<Eigen::Vector3d> in_range_;
+  std::vector<Eigen::Vector3d> frame_;    ///< the scan at map resolution, kept for commit()
+  std::vector<std::size_t> represented_;  ///< measured points each point of frame_ stands for
   Eigen::Isometry3d T_world_last_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d velocity_ = Eigen::Isometry3d::Identity();  ///< T_last_current of the last step
   std::size_t scans_ = 0;

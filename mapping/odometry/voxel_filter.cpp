@@ -9,7 +9,8 @@
 namespace topomap::mapping {
 
 std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>& points, double voxel_size,
-                                              double min_range, double max_range) {
+                                              double min_range, double max_range,
+                                              std::vector<std::size_t>* represented) {
   struct Slot {
     std::size_t output;
     double distance_to_centre;
@@ -17,6 +18,7 @@ std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>
   std::unordered_map<Eigen::Vector3i, Slot, CellHash> voxels;
   voxels.reserve(points.size() / 2 + 1);
   std::vector<Eigen::Vector3d> kept;
+  if (represented) represented->clear();
   for (const auto& p : points) {
     const double range = p.norm();
     if (!(range >= min_range && range <= max_range)) continue;
@@ -28,7 +30,10 @@ std::vector<Eigen::Vector3d> voxel_downsample(const std::vector<Eigen::Vector3d>
     auto [it, inserted] = voxels.try_emplace(key, Slot{kept.size(), d});
     if (inserted) {
       kept.push_back(p);
-    } else if (d < it->second.distance_to_centre) {
+      if (represented) represented->push_back(0);
+    }
+    if (represented) ++(*represented)[it->second.output];
+    if (!inserted && d < it->second.distance_to_centre) {
       it->second.distance_to_centre = d;
       kept[it->second.output] = p;
     }

@@ -57,41 +57,38 @@ void VoxelHashMap::Voxel::update_shape() {
   }
 }
 
-std::vector<VoxelHashMap::Voxel*> VoxelHashMap::store(const std::vector<Eigen::Vector3d>& points_world) {
-  std::vector<Voxel*> changed;
-  for (const auto& p : points_world) {
-    Voxel& voxel = voxels_[voxel_of(p)];
-    if (voxel.points.size() >= max_per_voxel_) continue;
-    if (voxel.points.empty()) voxel.points.reserve(max_per_voxel_);
-    voxel.points.push_back(p);
-    ++points_;
-    changed.push_back(&voxel);  // pointers stay valid: unordered_map does not move its elements
+std::vector<VoxelHashMap::Voxel*> VoxelHashMap::store(const std::vector<Eigen::Vector3d>& points_world,
+                                                      const std::vector<std::size_t>* represented) {
+  if (represented && represented->size() != points_world.size())
+    throw std::invalid_argument("VoxelHashMap::add: one count of measured points is needed per point");
+  std::vector<Voxel*> changed;  // pointers stay valid: unordered_map does not move its elements
+  for (std::size_t i = 0; i < points_world.size(); ++i) {
+    Voxel& voxel = voxels_[voxel_of(points_world[i])];
+    const std::size_t before = voxel.measured;
+    voxel.measured =
+        represented ? std::min(kMinPlaneMeasurements, before + (*represented)[i]) : kMinPlaneMeasurements;
+    if (voxel.points.size() < max_per_voxel_) {
+      if (voxel.points.empty()) voxel.points.reserve(max_per_voxel_);
+      voxel.points.push_back(points_world[i]);
+      ++points_;
+      changed.push_back(&voxel);
+    } else if (voxel.measured != before) {
+      changed.push_back(&voxel);
+    }
   }
+  std::sort(changed.begin(), changed.end());
+  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
   return changed;
 }
 
-void VoxelHashMap::update_shapes(std::vector<Voxel*>& changed) {
-  std::sort(changed.begin(), changed.end());
-  changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-  for (Voxel* voxel : changed) voxel->update_shape();
-}
-
+// Without the scan they came from, the points are all that is known of a voxel: no measured-points rule.
 void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world) {
-  std::vector<Voxel*> changed = store(points_world);
-  // Without the scan they came from, the points are all that is known of the voxel: no measured-points rule.
-  for (Voxel* voxel : changed) voxel->measured = kMinPlaneMeasurements;
-  update_shapes(changed);
+  for (Voxel* voxel : store(points_world, nullptr)) voxel->update_shape();
 }
 
 void VoxelHashMap::add(const std::vector<Eigen::Vector3d>& points_world,
-                       const std::vector<Eigen::Vector3d>& measured_world) {
-  std::vector<Voxel*> changed = store(points_world);
-  for (const auto& p : measured_world) {
-    const auto it = voxels_.find(voxel_of(p));
-    if (it == voxels_.end() || it->second.measured >= kMinPlaneMeasurements) continue;
-    if (++it->second.measured == kMinPlaneMeasurements) changed.push_back(&it->second);
-  }
-  update_shapes(changed);
+                       const std::vector<std::size_t>& represented) {
+  for (Voxel* voxel : store(points_world, &represented)) voxel->update_shape();
 }
 
 void VoxelHashMap::crop(const Eigen::Vector3d& centre, double radius) {

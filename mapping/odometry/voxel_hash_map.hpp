@@ -24,10 +24,10 @@ class VoxelHashMap {
 
   /// Adds points (world frame) while their voxel has room; their voxels' shape is taken from them alone.
   void add(const std::vector<Eigen::Vector3d>& points_world);
-  /// The same, and counts `measured_world` (the full-resolution scan the points were downsampled from)
-  /// towards their voxels' measured points: a voxel's plane needs kMinPlaneMeasurements of them.
-  void add(const std::vector<Eigen::Vector3d>& points_world,
-           const std::vector<Eigen::Vector3d>& measured_world);
+  /// The same for downsampled points, `represented[i]` being how many measured points `points_world[i]`
+  /// stands for (voxel_downsample's count): each voxel counts the measured points of all the points that
+  /// fall in it, kept or not, and is called planar only from kMinPlaneMeasurements of them.
+  void add(const std::vector<Eigen::Vector3d>& points_world, const std::vector<std::size_t>& represented);
   /// Drops every voxel whose first point lies farther than `radius` metres from `centre`.
   void crop(const Eigen::Vector3d& centre, double radius);
 
@@ -43,10 +43,10 @@ class VoxelHashMap {
   };
   /// Fewer points than this in a voxel do not tell its shape (plane or not).
   static constexpr std::size_t kMinShapePoints = 4;
-  /// With the full-resolution scan given to add(), a voxel is called planar only when at least this many
-  /// of its measured points fell in it. In a cloud of bushes a
-  /// third of the voxels holding 4 to 9 points look planar by chance (tests/mapping/test_icp_odometry.cpp);
-  /// the ground and walls near a sensor are hit by tens of points a voxel.
+  /// With the measured points counted (the second add()), a voxel is called planar only when at least
+  /// this many of them fell in it. In a cloud of bushes a third of the voxels holding 4 to 9 points look
+  /// planar by chance (tests/mapping/test_icp_odometry.cpp); the ground and walls near a sensor are hit
+  /// by tens of points a voxel.
   static constexpr std::size_t kMinPlaneMeasurements = 15;
   /// The map point nearest `query` among the 27 voxels around (and including) the query's voxel, if
   /// nearer than sqrt(max_squared_distance) metres. Every map point within one voxel edge of the query
@@ -82,9 +82,11 @@ class VoxelHashMap {
         0;  ///< measured points that fell in the voxel, saturating at kMinPlaneMeasurements
     void update_shape();
   };
-  /// Adds the points to their voxels while there is room; returns the voxels that took some.
-  std::vector<Voxel*> store(const std::vector<Eigen::Vector3d>& points_world);
-  static void update_shapes(std::vector<Voxel*>& changed);
+  /// Adds the points to their voxels while there is room, and each point's count of measured points
+  /// (saturating at kMinPlaneMeasurements; all count as plenty when `represented` is null); returns the
+  /// voxels whose shape may have changed.
+  std::vector<Voxel*> store(const std::vector<Eigen::Vector3d>& points_world,
+                            const std::vector<std::size_t>* represented);
   std::unordered_map<Eigen::Vector3i, Voxel, CellHash> voxels_;
 };
 

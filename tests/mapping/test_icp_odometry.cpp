@@ -187,7 +187,7 @@ TEST(IcpToMap, BushesMakeNoPlanesAndThePairVariancesThenCancel) {
   // is the plain one.
   VoxelHashMap map(1.0, 20);
   const std::vector<Eigen::Vector3d> measured = blobs(1);
-  map.add(measured, measured);  // as the odometry adds a scan: every measured point counts
+  map.add(measured, std::vector<std::size_t>(measured.size(), 1));  // each point is one measurement
   const Eigen::Isometry3d motion = test::pose(0.4, -0.2, 2.0);
   std::vector<Eigen::Vector3d> scan;
   for (const auto& p : blobs(2)) scan.push_back(motion.inverse() * p);

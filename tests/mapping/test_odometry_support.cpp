@@ -88,23 +88,24 @@ TEST(VoxelHashMap, AFlatVoxelHasItsNormalAndARingLineHasNoShape) {
 }
 
 TEST(VoxelHashMap, WithItsScanAVoxelIsPlanarOnlyWhenEnoughPointsWereMeasuredInIt) {
-  // Five flat kept points; the scan they were downsampled from is given as the measured points.
+  // Five flat kept points, each standing for `n` measured points of the scan they were downsampled from.
   const std::vector<Eigen::Vector3d> kept = {
       {0.1, 0.1, 0.2}, {0.6, 0.1, 0.2}, {0.1, 0.6, 0.2}, {0.6, 0.6, 0.2}, {0.4, 0.3, 0.2}};
-  std::vector<Eigen::Vector3d> measured = kept;
+  const auto standing_for = [&](std::size_t n) { return std::vector<std::size_t>(kept.size(), n); };
   VoxelHashMap few(1.0, 20);
-  few.add(kept, measured);
+  few.add(kept, standing_for(1));
   EXPECT_TRUE(few.voxel_normal(Eigen::Vector3i(0, 0, 0)).isZero());  // 5 measured: could be chance
   EXPECT_TRUE(few.nearest(Eigen::Vector3d(0.3, 0.3, 0.2)).shaped);
-  while (measured.size() < VoxelHashMap::kMinPlaneMeasurements) measured.push_back({0.3, 0.3, 0.2});
   VoxelHashMap enough(1.0, 20);
-  enough.add(kept, measured);
+  enough.add(kept, standing_for(VoxelHashMap::kMinPlaneMeasurements / kept.size() + 1));
   EXPECT_NEAR(std::abs(enough.voxel_normal(Eigen::Vector3i(0, 0, 0)).z()), 1.0, 1e-9);
   // Measured points counted over later scans make the voxel planar too, though it keeps no new point.
   VoxelHashMap later(1.0, 5);
-  later.add(kept, kept);
-  later.add(kept, std::vector<Eigen::Vector3d>(measured.begin(), measured.end() - 5));
+  for (int scan = 0; scan < 3 && later.voxel_normal(Eigen::Vector3i(0, 0, 0)).isZero(); ++scan)
+    later.add(kept, standing_for(1));
+  EXPECT_EQ(later.points(), 5u);
   EXPECT_NEAR(std::abs(later.voxel_normal(Eigen::Vector3i(0, 0, 0)).z()), 1.0, 1e-9);
+  EXPECT_THROW(later.add(kept, std::vector<std::size_t>(2, 1)), std::invalid_argument);  // a count a point
 }
 
 // A diverged registration asks for points 1e11 m away (or NaN): no neighbour, and no integer overflow
