@@ -22,8 +22,9 @@ struct IcpOptions {
   /// Each pair weighted by the inverse variance of its residual at the right pose (before the kernel).
   /// A point-to-point pair (a voxel shaped but not planar) holds the offset between the scan point and
   /// the nearest map sample, spread over the map's sampling cell; a point-to-plane pair only the range
-  /// noise plus its voxel's own spread about the plane (VoxelHashMap::Neighbour::normal_variance), so a
-  /// voxel that looks planar only by chance (a few points of a bush) does not outweigh the rest.
+  /// noise plus its voxel's own spread about the plane (VoxelHashMap::Neighbour::normal_variance). Plane
+  /// pairs then weigh tens of times more, so the map must not call a voxel planar by chance (a few points
+  /// of a bush): VoxelHashMap::kMinPlaneMeasurements.
   struct PairVariances {
     double point_to_point = 1.0;  ///< m^2, per axis
     double range_noise = 1.0;     ///< m^2, along the normal
