@@ -18,6 +18,7 @@ add_library(topomap_polytope STATIC
   corridor_piece.cpp
   corridor_reduce.cpp
   deepest_point.cpp
+  deepest_point_moves.cpp
   enlarge.cpp
   observation.cpp
   options_check.cpp

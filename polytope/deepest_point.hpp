@@ -32,6 +32,7 @@ class DeepestPointLp {
                      const Eigen::VectorXd& b2);
 
  private:
+  static constexpr double kTolerance = 1e-12;  ///< on multipliers and on unit-length directions
   void append(const Eigen::MatrixX3d& A, const Eigen::VectorXd& b);
   DeepestPoint run();
   /// One simplex run on the rows shifted to x_ref (the answer is moved back by it).
