@@ -71,8 +71,9 @@ IcpOdometry::IcpOdometry(const MappingConfig& config)
 
 IcpOdometry::Step IcpOdometry::register_scan(const std::vector<Eigen::Vector3d>& scan_local) {
   const auto start = std::chrono::steady_clock::now();
-  // Registered at the map's own resolution, not KISS-ICP's coarser 1.5 voxels: the plane pairs need
-  // the density (at 1.5 voxels the first real KITTI pair tilted 0.06 deg more, docs/benchmarks.md).
+  // Registered at the map's own resolution, not KISS-ICP's coarser 1.5 voxels: the plane pairs need the
+  // density (at 1.5 voxels the real KITTI pairs are up to 1.8 cm, 0.048 deg from GICP instead of 1.3 cm,
+  // 0.033 deg; docs/benchmarks.md), and it costs half the registration's time.
   frame_ = voxel_downsample(scan_local, 0.5 * voxel_size_, min_range_, max_range_, &represented_);
   const std::vector<Eigen::Vector3d>& source = frame_;
   Step step;
