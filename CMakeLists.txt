@@ -39,6 +39,13 @@ target_compile_features(topomap_warnings INTERFACE cxx_std_17)
 
 if(TOPOMAP_NATIVE)
   add_compile_options(-march=native)
+  # With AVX-512, GCC 12 warns inside its own intrinsics headers (`__Y` of avx512fintrin.h "may be used
+  # uninitialized", 969 times) and inside Eigen's size-checked packet paths (gebp_kernel, umeyama: array
+  # bounds); none is in topomap's code, and the portable build keeps every one of these checks.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(topomap_warnings INTERFACE -Wno-maybe-uninitialized -Wno-uninitialized
+                                                      -Wno-array-bounds)
+  endif()
 endif()
 if(TOPOMAP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -16,8 +16,10 @@ namespace {
 /// far beyond any coordinate.
 double load(const char* p, const ScalarType& t, bool big_endian) {
   unsigned char b[8];
-  std::memcpy(b, p, t.bytes);
-  if (big_endian) std::reverse(b, b + t.bytes);
+  // The header check allows 1, 2, 4 or 8 bytes; the bound is also stated here, for the compiler.
+  const std::size_t n = std::min<std::size_t>(t.bytes, sizeof b);
+  std::memcpy(b, p, n);
+  if (big_endian) std::reverse(b, b + n);
   const auto as = [&](auto v) {
     std::memcpy(&v, b, sizeof v);
     return static_cast<double>(v);
