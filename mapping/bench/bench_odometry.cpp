@@ -61,12 +61,13 @@ Run run_method(const topomap::io::KittiSequence& sequence, std::size_t frames, c
 }
 
 void write_motions(const std::string& path, const std::vector<std::string>& methods,
-                   std::map<std::string, Run>& runs, std::size_t frames) {
+                   const std::map<std::string, Run>& runs, std::size_t frames) {
   std::ofstream out(path);
   out.precision(12);
   for (const auto& m : methods)
     for (std::size_t i = 1; i < frames; ++i) {
-      const Eigen::Matrix4d T = (runs[m].poses[i - 1].inverse() * runs[m].poses[i]).matrix();
+      const Poses& poses = runs.at(m).poses;
+      const Eigen::Matrix4d T = (poses[i - 1].inverse() * poses[i]).matrix();
       out << m << ' ' << i;
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 4; ++c) out << ' ' << T(r, c);
@@ -167,15 +168,6 @@ int main(int argc, char** argv) {
     }
     std::printf("icp vs gicp, worst frame pair: %.2f cm, %.4f deg\n", 100.0 * worst_t, worst_r);
   }
-  if (std::getenv("DUMP_MOTIONS"))
-    for (const auto& m : methods)
-      for (std::size_t i = 1; i < frames; ++i) {
-        const Eigen::Isometry3d d = last[m].poses[i - 1].inverse() * last[m].poses[i];
-        std::printf("%s %zu", m.c_str(), i);
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 4; ++c) std::printf(" %.12g", d.matrix()(r, c));
-        std::printf("\n");
-      }
   if (!motions_path.empty()) write_motions(motions_path, methods, last, frames);
   if (sequence.has_poses()) {
     const Poses truth(sequence.lidar_poses().begin(),

@@ -42,6 +42,12 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen
                           const VoxelHashMap& map, const IcpOptions& options) {
   const double max_d2 = options.max_correspondence * options.max_correspondence;
   const double k2 = options.kernel_scale * options.kernel_scale;
+  // Inverse variances (IcpOptions::variances), 1 when pairs are not weighted: a plane pair's also holds
+  // its voxel's spread about the plane, so only the point-to-point weight is the same for every pair.
+  const double point_weight = options.variances ? 1.0 / options.variances->point_to_point : 1.0;
+  const auto plane_weight = [&options](double normal_variance) {
+    return options.variances ? 1.0 / (options.variances->range_noise + normal_variance) : 1.0;
+  };
   // Deterministic: the same chunks summed in the same order whatever the threads do, so that a run
   // gives the same poses (and a map byte for byte) every time.
   return tbb::parallel_deterministic_reduce(
@@ -62,7 +68,7 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen
             // Point to point (a pole, a bush, an edge). Geman-McClure: rho(r) = (k^2 r^2 / 2) / (k^2 + r^2),
             // so the weight rho'(r) / r = (k^2 / (k^2 + r^2))^2.
             const double s = k2 / (k2 + r.squaredNorm());
-            const double w = (options.variances ? 1.0 / options.variances->point_to_point : 1.0) * s * s;
+            const double w = point_weight * s * s;
             local.JtJ.noalias() += w * J.transpose() * J;
             local.Jtr.noalias() += w * J.transpose() * r;
           } else {
@@ -70,9 +76,7 @@ LinearSystem build_system(const std::vector<Eigen::Vector3d>& moved, const Eigen
             const double d = n.normal.dot(r);
             const Eigen::Matrix<double, 1, 6> Jn = n.normal.transpose() * J;
             const double s = k2 / (k2 + d * d);
-            const double w =
-                (options.variances ? 1.0 / (options.variances->range_noise + n.normal_variance) : 1.0) * s *
-                s;
+            const double w = plane_weight(n.normal_variance) * s * s;
             local.JtJ.noalias() += w * Jn.transpose() * Jn;
             local.Jtr.noalias() += w * d * Jn.transpose();
           }

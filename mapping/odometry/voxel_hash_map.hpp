@@ -78,8 +78,8 @@ class VoxelHashMap {
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     double normal_variance = 0.0;
     bool shaped = false;
-    std::size_t measured =
-        0;  ///< measured points that fell in the voxel, saturating at kMinPlaneMeasurements
+    /// Measured points that fell in the voxel, saturating at kMinPlaneMeasurements.
+    std::size_t measured = 0;
     void update_shape();
   };
   /// Adds the points to their voxels while there is room, and each point's count of measured points
