@@ -92,9 +92,13 @@ bool grow_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, Con
                                        static_cast<int>(squared_norm[i] >= ball));
   }
   outside.clear();
+  int previous_cell = -1, previous_facet = 0;
   for (std::size_t k = 0; k < n_test; ++k) {
     const int i = to_test[k];
-    const int facet = scratch.locate(points[i], start[cell[i]]);
+    // Scans list their points in firing order: the previous point's facet, when in the same cell, is the
+    // nearer start.
+    const int facet = scratch.locate(points[i], cell[i] == previous_cell ? previous_facet : start[cell[i]]);
+    previous_cell = cell[i], previous_facet = facet;
     if (scratch.normals()[facet].dot(points[i]) - scratch.offsets()[facet] > tolerance)
       outside.emplace_back(i, facet);
   }

@@ -88,15 +88,21 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
     near[n_near] = static_cast<int>(j);
     n_near += static_cast<std::size_t>(points_local[j].squaredNorm() <= far_squared);
   }
+  int last = 0;
   for (std::size_t k = 0; k < n_near && violators.size() < max_violators; ++k) {
     const int j = near[k];
     const Eigen::Vector3d& p = points_local[j];
+    // Scans list their points in firing order, so the plane of the previous point is tried first: no cell.
+    if (planes[last].signed_distance(p) >= -tolerance) continue;
     const int cell = cube_cell(p, cells);
-    if (planes[cached[cell]].signed_distance(p) >= -tolerance) continue;
+    if (planes[cached[cell]].signed_distance(p) >= -tolerance) {
+      last = cached[cell];
+      continue;
+    }
     if (walk) {
       const int exit = exit_plane(planes, neighbours, p, cached[cell]);
       if (planes[exit].signed_distance(p) >= -tolerance) {
-        cached[cell] = exit;
+        cached[cell] = last = exit;
         continue;
       }
     }
@@ -107,7 +113,7 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
         break;
       }
     if (found >= 0)
-      cached[cell] = found;
+      cached[cell] = last = found;
     else
       violators.push_back(j);
   }
