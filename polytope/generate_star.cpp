@@ -19,7 +19,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// Indices of the points of local[0, n_real) nearest to the origin in each cube-map direction cell
-/// (g x g per face), ascending, followed by n_real .. local.size()-1 (the box points, all kept).
+/// (g x g per face), in cell order (neighbouring directions together; no sort, which cost more than the
+/// selection on a 25,000-point scan), followed by n_real .. local.size()-1 (the box points, all kept).
 void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_real, int g,
                       std::vector<int>& nearest, std::vector<int>& kept) {
   std::vector<double> squared(static_cast<std::size_t>(6 * g * g), std::numeric_limits<double>::infinity());
@@ -34,7 +35,6 @@ void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_r
   kept.clear();
   for (int i : nearest)
     if (i >= 0) kept.push_back(i);
-  std::sort(kept.begin(), kept.end());
   for (std::size_t i = n_real; i < local.size(); ++i) kept.push_back(static_cast<int>(i));
 }
 }  // namespace
@@ -88,9 +88,12 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   if (!(out.radius > 0.5 * farthest))
     throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
   const auto flip_start = Clock::now();
-  const bool dense = n_real_ > kDenseCloudPoints;
+  const int cells = options.star_cells > 0        ? options.star_cells
+                    : n_real_ > kDenseCloudPoints ? kDenseCells
+                                                  : 0;
+  const bool dense = cells > 0;
   if (dense) {
-    nearest_per_cell(local_, n_real_, kDenseCells, cell_nearest_, hull_input_);
+    nearest_per_cell(local_, n_real_, cells, cell_nearest_, hull_input_);
     selected_.resize(hull_input_.size());
     for (std::size_t k = 0; k < hull_input_.size(); ++k) selected_[k] = local_[hull_input_[k]];
   }

@@ -73,6 +73,8 @@ void validate_options(const Options& o) {
              "distance under which a point on a plane is not inside");
   require_in("box_face_samples", o.box_face_samples, 0, limits::max_box_face_samples, "",
              "virtual points per box edge between the corners");
+  require_in("star_cells", o.star_cells, 0, limits::max_star_cells, "",
+             "direction cells per cube face for the star polytope (0: every point)");
   require_in("large_iterations", o.large_iterations, 0, limits::max_large_iterations, "",
              "large mode's enlargement rounds");
   if (o.mode != Mode::paper && o.mode != Mode::large)

@@ -20,6 +20,7 @@ namespace topomap::polytope {
 /// million of a 5-million-point room), so no filter that keeps every vertex could make it cheap. The
 /// guarantee does not rest on the star polytope: the verification checks every point of the box against
 /// the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense clouds").
+/// Options::star_cells asks for the same on any cloud.
 constexpr std::size_t kDenseCloudPoints = 400000;
 constexpr int kDenseCells = 32;
 

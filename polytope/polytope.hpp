@@ -47,6 +47,7 @@ constexpr double min_tolerance_m = 1e-15;  ///< hull_tolerance in [this, max_tol
 constexpr double max_tolerance_m = 1e-3;   ///< hull_tolerance and verify_tolerance (which may be 0)
 constexpr int max_box_face_samples = 64;   ///< box_face_samples in [0, this]: 6 (64+2)^2 box points
 constexpr int max_large_iterations = 100;  ///< large_iterations in [0, this]
+constexpr int max_star_cells = 256;        ///< star_cells in [0, this]: at most 6 * 256^2 flipped points
 }  // namespace limits
 
 struct Options {
@@ -58,6 +59,13 @@ struct Options {
   double hull_tolerance = 1e-9;    ///< absolute distance (m) under which a point counts as on a hull facet
   double verify_tolerance = 1e-9;  ///< point p is outside when some plane has a.p >= b - this
   int box_face_samples = 2;        ///< virtual points per box edge between the corners (grid on each face)
+  /// The star polytope from the nearest point in each direction cell, star_cells x star_cells cells per face
+  /// of a cube map about the query, instead of from every point in the box: the hull then costs the cells,
+  /// not the points (a KITTI crop of 25,000 points: 32 gives 0.45 ms instead of 0.9 and 96 % of the
+  /// volume). The guarantee is unchanged: every point is verified against the final planes and any found
+  /// inside is cut off (docs/algorithm.md, "Dense clouds"). 0: every point, except above kDenseCloudPoints
+  /// points in the box, where 32 is used.
+  int star_cells = 0;
   Mode mode = Mode::paper;
   int large_iterations = 3;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;

@@ -36,6 +36,7 @@ struct Options {
   double min_range = 0.0;
   double radius_factor = poly::Options{}.radius_factor;
   int box_samples = poly::Options{}.box_face_samples;
+  int star_cells = poly::Options{}.star_cells;
   std::string mode = "paper";
   std::string hull = "quickhull";
   int repeat = 1;
@@ -78,6 +79,7 @@ poly::Options polytope_options(const Options& o) {
   options.margin = o.margin;
   options.radius_factor = o.radius_factor;
   options.box_face_samples = o.box_samples;
+  options.star_cells = o.star_cells;
   options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
@@ -218,6 +220,10 @@ const bool registered = topomap::tools::register_command(
            ->check(finite_in(0.5, lim::max_radius_factor));
        sub.add_option("--box-samples", opt->box_samples, "virtual points per box edge between corners")
            ->check(finite_in(0, lim::max_box_face_samples));
+       sub.add_option("--star-cells", opt->star_cells,
+                      "star polytope from the nearest point per direction cell, this many cells per cube "
+                      "face edge (every point still verified; 0: from every point)")
+           ->check(finite_in(0, lim::max_star_cells));
        sub.add_option("--mode", opt->mode, "paper or large");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")

@@ -2,10 +2,14 @@
 // scans of ../shared/data/kitti/scans_6frames: volume, planes, points inside, repairs and the median
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
-//                  [--cloud FILE] [--hull quickhull|qhull]
+//                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
+//                  [--star-cells G]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 // --cloud runs one cloud file instead (default box, query at the origin) and prints its stage timings.
 // --hull runs only that hull backend (default: both, one row each).
+// --scene runs only the scenes whose name starts with PREFIX ("kitti", "room").
+// --star-cells G builds the star polytope from the nearest point per direction cell (Options::star_cells).
+// --stages prints, below each row, each stage's median wall time (Polytope::timings) over the N runs.
 #include <time.h>
 
 #include <algorithm>
@@ -64,18 +68,35 @@ std::size_t points_inside(const poly::Polytope& p, const std::vector<Eigen::Vect
   return p.count_strictly_inside(points, 1e-9);
 }
 
+/// One line of stage medians (wall ms) over the runs' timings.
+void print_stages(const std::vector<poly::Timings>& runs) {
+  const auto stage = [&](double poly::Timings::*field) {
+    std::vector<double> v;
+    for (const poly::Timings& t : runs) v.push_back(t.*field);
+    return median(v);
+  };
+  std::printf(
+      "  stages, median wall ms: crop %.3f, flip %.3f, hull %.3f, convexify %.3f, reduce_verify_repair %.3f, "
+      "enlarge %.3f, finish %.3f, total %.3f\n",
+      stage(&poly::Timings::crop_ms), stage(&poly::Timings::flip_ms), stage(&poly::Timings::hull_ms),
+      stage(&poly::Timings::convexify_ms), stage(&poly::Timings::reduce_verify_repair_ms),
+      stage(&poly::Timings::enlarge_ms), stage(&poly::Timings::finish_ms), stage(&poly::Timings::total_ms));
+}
+
 void run(const Scene& scene, poly::Options options, int repeat,
-         const std::vector<poly::HullBackend>& backends) {
+         const std::vector<poly::HullBackend>& backends, bool stages) {
   for (poly::HullBackend backend : backends) {
     options.box = scene.box;
     options.hull = backend;
     std::vector<double> wall, cpu;
+    std::vector<poly::Timings> timings;
     poly::Polytope result;
     for (int r = 0; r < repeat; ++r) {
       const auto start = std::chrono::steady_clock::now();
       const double cpu_start = thread_cpu_ms();
       result = poly::generate(scene.points, Eigen::Vector3d::Zero(), options);
       cpu.push_back(thread_cpu_ms() - cpu_start);
+      timings.push_back(result.timings);
       wall.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
@@ -84,6 +105,7 @@ void run(const Scene& scene, poly::Options options, int repeat,
                 backend == poly::HullBackend::qhull ? "qhull" : "quickhull", result.volume(),
                 result.plane_count(), result.counts.star_vertices, points_inside(result, scene.points),
                 result.counts.repaired_violations, median(wall), median(cpu));
+    if (stages) print_stages(timings);
     const poly::Timings& t = result.timings;
     if (scene.name.rfind("file ", 0) == 0)
       std::printf(
@@ -100,16 +122,20 @@ int main(int argc, char** argv) {
   int repeat = 51;
   std::string shared = TOPOMAP_SHARED_DIR;
   poly::Options options;
-  bool ground = false;
-  std::string cloud;
+  bool ground = false, stages = false;
+  std::string cloud, only;
   std::vector<poly::HullBackend> backends{poly::HullBackend::quickhull, poly::HullBackend::qhull};
   for (int i = 1; i < argc; ++i)
     if (!std::strcmp(argv[i], "--ground")) ground = true;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--stages")) stages = true;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
     if (!std::strcmp(argv[i], "--cloud")) cloud = argv[i + 1];
+    if (!std::strcmp(argv[i], "--scene")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--star-cells")) options.star_cells = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--hull"))
       backends = {std::strcmp(argv[i + 1], "qhull") ? poly::HullBackend::quickhull
                                                     : poly::HullBackend::qhull};
@@ -121,13 +147,16 @@ int main(int argc, char** argv) {
     scenes = load_scenes(shared, ground);
   else
     scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, {}});
-  std::printf("mode %s, radius factor %.2f, KITTI z in [%.1f, %.1f], %d runs per row, median times\n\n",
-              options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor,
-              ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
+  std::printf(
+      "mode %s, radius factor %.2f, star cells %d, KITTI z in [%.1f, %.1f], %d runs per row, median "
+      "times\n\n",
+      options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor, options.star_cells,
+      ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
   std::printf(
       "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
       "cpu ms |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const Scene& s : scenes) run(s, options, repeat, backends);
+  for (const Scene& s : scenes)
+    if (s.name.rfind(only, 0) == 0) run(s, options, repeat, backends, stages);
   return 0;
 }

@@ -96,6 +96,42 @@ TEST(DenseCloud, RoomWithThinPillarsIsPointFreeAndNoSmallerThanFromASparseSubset
   EXPECT_GT(dense.volume(), 0.8 * all.volume()) << what << " against " << describe(all);
 }
 
+// Options::star_cells asks for the nearest point per direction cell on any cloud. Coarse cells (4 x 4 a face,
+// 22 degrees across) leave many points in front of the star's triangles: the repair must cut every one off.
+TEST(StarCells, EveryCellSizeGivesAPointFreePolytopeOnRandomCases) {
+  std::size_t cases = 0, repaired = 0;
+  for (unsigned seed = 0; seed < 80; ++seed) {
+    testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    ++cases;
+    for (int cells : {4, 16, 64}) {
+      c.options.star_cells = cells;
+      const Polytope p = generate(c.points, c.query, c.options);
+      const std::string what =
+          c.shape + " seed " + std::to_string(seed) + ", " + std::to_string(cells) + " cells: " + describe(p);
+      EXPECT_EQ(points_strictly_inside(p, c.points), 0u) << what;
+      EXPECT_TRUE(p.contains(c.query)) << what;
+      EXPECT_LE(p.counts.flipped_points, 6u * cells * cells + p.box_points.size()) << what;
+      repaired += p.counts.repaired_violations;
+    }
+  }
+  EXPECT_GT(cases, 40u);
+  EXPECT_GT(repaired, 0u);  // the coarse cells did leave points for the repair to find
+}
+
+TEST(StarCells, ARoomBelowTheDenseThresholdKeepsMostOfItsVolume) {
+  const auto points = room_points(30000, 5);
+  Options options;
+  const Polytope all = generate(points, Eigen::Vector3d::Zero(), options);
+  options.star_cells = kDenseCells;
+  const Polytope cells = generate(points, Eigen::Vector3d::Zero(), options);
+  const std::string what = describe(cells) + " against " + describe(all);
+  EXPECT_EQ(all.counts.flipped_points, points.size() + all.box_points.size());
+  EXPECT_LE(cells.counts.flipped_points, kMostHullInputs) << what;
+  EXPECT_EQ(points_strictly_inside(cells, points), 0u) << what;
+  EXPECT_GT(cells.volume(), 0.8 * all.volume()) << what;
+}
+
 TEST(CountStrictlyInside, AgreesWithTheTestOfEveryPlaneOnRandomCases) {
   for (unsigned seed = 0; seed < 60; ++seed) {
     const testing::RandomCase c = testing::random_case(seed);

@@ -194,6 +194,8 @@ TEST(Regressions, OptionsOutsideTheirRangeAreRefusedNamingTheOption) {
        "outside"},
       {"large_iterations", [](Options& o, double v) { o.large_iterations = static_cast<int>(v); }, 1e6,
        "outside"},
+      {"star_cells", [](Options& o, double v) { o.star_cells = static_cast<int>(v); }, 257, "[0, 256]"},
+      {"star_cells", [](Options& o, double v) { o.star_cells = static_cast<int>(v); }, -1, "outside"},
       {"box.max.z", [](Options& o, double v) { o.box.max.z() = v; }, nan, "not a finite number"},
       {"box.min.x", [](Options& o, double v) { o.box.min.x() = v; }, -1e300, "outside"},
   };

@@ -148,6 +148,8 @@ TEST(PolytopeCommand, NumericOptionsOutsideTheirRangeAreRefusedNamingThem) {
       {"--radius-factor nan", "--radius-factor: 'nan' is not a finite number"},
       {"--radius-factor inf", "--radius-factor: 'inf' is not a finite number"},
       {"--box-samples 100000", "--box-samples: '100000' is outside [0, 64]"},
+      {"--star-cells 300", "--star-cells: '300' is outside [0, 256]"},
+      {"--star-cells -2", "--star-cells: '-2' is outside [0, 256]"},
       {"--margin nan", "--margin: 'nan' is not a finite number"},
       {"--margin -1", "--margin: '-1' is outside [0, 1e+06] m"},
       {"--min-range nan", "--min-range: 'nan' is not a finite number"},
@@ -174,6 +176,8 @@ TEST(PolytopeCommand, NumericOptionsOutsideTheirRangeAreRefusedNamingThem) {
   EXPECT_EQ(
       timed_run("--cloud " + cloud.string() + " --radius-factor 1000 --box-samples 64 --json", out, err), 0)
       << err;
+  EXPECT_EQ(nlohmann::json::parse(out)["points_inside"].get<int>(), 0);
+  EXPECT_EQ(timed_run("--cloud " + cloud.string() + " --star-cells 256 --json", out, err), 0) << err;
   EXPECT_EQ(nlohmann::json::parse(out)["points_inside"].get<int>(), 0);
 }
 
