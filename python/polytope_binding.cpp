@@ -1,5 +1,5 @@
-// topomap.polytope(points, query, box=None, margin=0.0, mode="paper"): polytope::generate on a NumPy
-// array. The points are copied once (into the std::vector generate() takes); the result's arrays are
+// topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0): polytope::generate on a
+// NumPy array. The points are copied once (into the std::vector generate() takes); the result's arrays are
 // read-only views of the C++ result, which the returned topomap.Polytope owns.
 #include <cmath>
 #include <cstdio>
@@ -38,7 +38,7 @@ poly::Box box_from(const py::handle& value) {
   return box;
 }
 
-poly::Options options_from(const py::handle& box, double margin, const std::string& mode) {
+poly::Options options_from(const py::handle& box, double margin, const std::string& mode, int star_cells) {
   poly::Options options;
   options.box = box_from(box);
   if (!std::isfinite(margin) || margin < 0.0) {
@@ -50,6 +50,11 @@ poly::Options options_from(const py::handle& box, double margin, const std::stri
     throw std::invalid_argument("mode must be 'paper' or 'large', not '" + mode + "'");
   }
   options.mode = mode == "large" ? poly::Mode::large : poly::Mode::paper;
+  if (star_cells < 0 || star_cells > poly::limits::max_star_cells) {
+    throw std::invalid_argument("star_cells must be in [0, " + std::to_string(poly::limits::max_star_cells) +
+                                "], not " + std::to_string(star_cells));
+  }
+  options.star_cells = star_cells;
   return options;
 }
 
@@ -136,18 +141,21 @@ void bind_polytope(py::module_& m) {
   m.def(
       "polytope",
       [](const py::handle& points, const py::handle& query, const py::handle& box, double margin,
-         const std::string& mode) {
-        const poly::Options options = options_from(box, margin, mode);
+         const std::string& mode, int star_cells) {
+        const poly::Options options = options_from(box, margin, mode, star_cells);
         const Eigen::Vector3d q = finite_point(query, "query");
         const std::vector<Eigen::Vector3d> cloud = points_from_array(points, "points");
         py::gil_scoped_release unlocked;  // generate() touches no Python object
         return poly::generate(cloud, q, options);
       },
       py::arg("points"), py::arg("query"), py::arg("box") = py::none(), py::arg("margin") = 0.0,
-      py::arg("mode") = "paper",
+      py::arg("mode") = "paper", py::arg("star_cells") = 0,
       "The largest convex polytope around `query` free of `points` ((N, 3) float64, metres; rows with NaN "
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
-      "at least this far from the query (m); mode: 'paper' or 'large'. Raises ValueError for bad input "
+      "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope from "
+      "the "
+      "nearest point per direction cell, this many cells per cube face edge (faster on lidar scans, every "
+      "point still verified; 0: from every point). Raises ValueError for bad input "
       "(also a query outside the box or too close to a point).");
 }
 

@@ -39,6 +39,19 @@ def test_same_polytope_as_the_program(tmp_path, cli, mode, margin):
     assert expected["points_inside"] == 0
 
 
+def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
+    points = hollow_cloud(n=6000)
+    cloud = write_xyz(tmp_path / "cloud.xyz", points)
+    expected = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--json")
+    p = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8)
+    assert p.planes == expected["planes"]
+    assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
+    assert expected["points_inside"] == 0
+    assert not (points @ p.A.T < p.b - 1e-9).all(axis=1).any()
+    with pytest.raises(ValueError, match="star_cells must be in"):
+        topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=257)
+
+
 def test_room_scene_same_as_the_program(cli):
     room = shared_file("bench/polytope/room.xyz")
     points = np.loadtxt(room)
