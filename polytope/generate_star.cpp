@@ -46,7 +46,7 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
   refs_.resize(points.size());
   const Box& box = options.box;
   const double clearance = std::max(options.margin, options.min_clearance);
-  double nearest_squared = std::numeric_limits<double>::infinity();
+  double nearest_squared = std::numeric_limits<double>::infinity(), farthest_squared = 0.0;
   std::size_t nearest_index = 0, kept = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
@@ -61,6 +61,7 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
     refs_[kept] = {PointRef::Kind::input, static_cast<std::uint32_t>(i)};
     ++kept;
     const double d2 = x.squaredNorm();
+    farthest_squared = std::max(farthest_squared, d2);
     if (d2 < nearest_squared) nearest_squared = d2, nearest_index = i;
   }
   local_.resize(kept);
@@ -77,13 +78,13 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
   for (std::size_t k = 0; k < out.box_points.size(); ++k) {
     local_.push_back(out.box_points[k] - query);
     refs_.push_back({PointRef::Kind::box, static_cast<std::uint32_t>(k)});
+    farthest_squared = std::max(farthest_squared, local_.back().squaredNorm());
   }
+  farthest_ = std::sqrt(farthest_squared);
 }
 
 void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
-  double farthest_squared = 0.0;
-  for (const auto& p : local_) farthest_squared = std::max(farthest_squared, p.squaredNorm());
-  const double farthest = std::sqrt(farthest_squared);
+  const double farthest = farthest_;
   out.radius = options.radius > 0.0 ? options.radius : options.radius_factor * farthest;
   if (!(out.radius > 0.5 * farthest))
     throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
