@@ -40,6 +40,11 @@ struct CorridorOptions {
   /// alone keep out, on each polytope as generated (polytope/corridor_reduce.hpp): fewer planes, more
   /// volume, the same point-free test. Off, and in large mode: polytope::generate's planes as they are.
   bool reduce_planes = true;
+  /// Options::star_cells of every polytope: the star polytope from the nearest point per direction cell,
+  /// this many cells per cube face edge (0: from every point). A local box holds a few thousand points, and
+  /// 12 (864 cells) keeps the volume per polytope of every point on the benchmark's forests (13.51 against
+  /// 13.46 m^3) at two thirds of the time; every point is verified either way (docs/benchmarks.md).
+  int star_cells = 12;
 };
 
 /// One polytope of the corridor, in path order.

@@ -98,6 +98,7 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
   const Eigen::Vector3d seed = path_.point_at(s);
   Options options;
   options.mode = options_.mode;
+  options.star_cells = options_.star_cells;
   options.box.min = (seed - options_.box_half).cwiseMax(grid_.extent().min);
   options.box.max = (seed + options_.box_half).cwiseMin(grid_.extent().max);
   auto t = Clock::now();
@@ -162,6 +163,9 @@ void validate_options(const CorridorOptions& options) {
   if (!(options.min_overlap_depth > 0.0 && options.min_overlap_depth <= lim::max_min_overlap_m))
     fail("minimum overlap depth " + num(options.min_overlap_depth) + " m is outside (0, " +
          num(lim::max_min_overlap_m) + "] m");
+  if (!(options.star_cells >= 0 && options.star_cells <= limits::max_star_cells))
+    fail("star cells " + std::to_string(options.star_cells) + " is outside [0, " +
+         std::to_string(limits::max_star_cells) + "]");
 }
 
 void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& path,

@@ -35,6 +35,7 @@ struct Options {
   std::vector<double> box_half{2.0, 2.0, 1.0};
   double margin = 0.0;
   double min_overlap = poly::CorridorOptions{}.min_overlap_depth;
+  int star_cells = poly::CorridorOptions{}.star_cells;
   int repeat = 1;
   bool json = false;
 };
@@ -83,6 +84,7 @@ nlohmann::json corridor_document(const Options& o, const poly::Corridor& c) {
           {"cloud", o.cloud},
           {"path", o.path},
           {"mode", o.mode},
+          {"star_cells", o.star_cells},
           {"margin_m", o.margin},
           {"box_half_m", o.box_half},
           {"path_covered", c.path_covered},
@@ -128,6 +130,7 @@ int run(const Options& o) {
   options.box_half = Eigen::Vector3d(o.box_half[0], o.box_half[1], o.box_half[2]);
   options.margin = o.margin;
   options.min_overlap_depth = o.min_overlap;
+  options.star_cells = o.star_cells;
   options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   std::vector<std::size_t> lines;
   const std::vector<Eigen::Vector3d> path = read_path(o.path, lines);
@@ -161,6 +164,7 @@ int run(const Options& o) {
                             {"cloud", o.cloud},
                             {"path", o.path},
                             {"mode", o.mode},
+                            {"star_cells", o.star_cells},
                             {"margin_m", o.margin},
                             {"box_half_m", o.box_half},
                             {"waypoints", path.size()},
@@ -212,6 +216,10 @@ const bool registered = topomap::tools::register_command(
                       "consecutive polytopes overlap at least this deep when possible (m)")
            ->check(finite_in(1e-9, lim::max_min_overlap_m, "m"));
        sub.add_option("--mode", opt->mode, "paper or large");
+       sub.add_option("--star-cells", opt->star_cells,
+                      "each polytope's star from the nearest point per direction cell, this many cells per "
+                      "cube face edge (0: every point; every point is verified either way)")
+           ->check(finite_in(0, poly::limits::max_star_cells));
        sub.add_option("--out", opt->out,
                       "write the corridor as JSON (docs/formats.md, atomically; default: not written)");
        sub.add_option("--ply", opt->ply,

@@ -3,8 +3,10 @@
 // against DecompUtil's corridors in reference/ (volume per polytope computed here from their halfspaces).
 //
 //   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages] [--no-reduce]
+//                  [--star-cells G]
 //
 // --no-reduce: polytope::generate's planes as they are (CorridorOptions::reduce_planes off), for comparing.
+// --star-cells: CorridorOptions::star_cells (default 12; 0: every point of each local box flipped).
 //
 // --stages also prints where the time goes: the median over the runs of each stage (wall ms, summed over
 // the polytopes generated), averaged over the five maps.
@@ -138,6 +140,8 @@ int main(int argc, char** argv) {
       base.margin = std::atof(argv[++i]);
     } else if (a == "--stages") {
       stages = true;
+    } else if (a == "--star-cells" && i + 1 < argc) {
+      base.star_cells = std::atoi(argv[++i]);
     } else if (a == "--no-reduce") {
       base.reduce_planes = false;
     } else if (a == "--box-half" && i + 3 < argc) {
@@ -145,13 +149,15 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] "
-                   "[--stages] [--no-reduce]\n");
+                   "[--stages] [--no-reduce] [--star-cells G]\n");
       return 2;
     }
   }
-  std::printf("box half (%g, %g, %g) m, margin %g m, planes %s, median of %d runs, modes interleaved\n",
-              base.box_half.x(), base.box_half.y(), base.box_half.z(), base.margin,
-              base.reduce_planes ? "dropped and pushed" : "as generated", repeat);
+  std::printf(
+      "box half (%g, %g, %g) m, margin %g m, planes %s, star cells %d, median of %d runs, modes "
+      "interleaved\n",
+      base.box_half.x(), base.box_half.y(), base.box_half.z(), base.margin,
+      base.reduce_planes ? "dropped and pushed" : "as generated", base.star_cells, repeat);
   std::printf(
       "| map | mode | polytopes | planes | wall ms / CPU ms (crop ms) | path covered | min overlap m | "
       "points inside "

@@ -3,7 +3,7 @@
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
 //                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
-//                  [--star-cells G]
+//                  [--star-cells G] [--large-iterations K]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 // --cloud runs one cloud file instead (default box, query at the origin) and prints its stage timings.
 // --hull runs only that hull backend (default: both, one row each).
@@ -136,6 +136,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--cloud")) cloud = argv[i + 1];
     if (!std::strcmp(argv[i], "--scene")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--star-cells")) options.star_cells = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--large-iterations")) options.large_iterations = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--hull"))
       backends = {std::strcmp(argv[i + 1], "qhull") ? poly::HullBackend::quickhull
                                                     : poly::HullBackend::qhull};

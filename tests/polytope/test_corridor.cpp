@@ -66,6 +66,7 @@ double distance_to(const poly::Polytope& p, const Vector3d& x) {
 struct Case {
   poly::Mode mode;
   double margin;
+  int star_cells = poly::CorridorOptions{}.star_cells;  ///< 0: every point; 4: coarse, many repairs
 };
 
 class CorridorScene : public ::testing::TestWithParam<Case> {};
@@ -75,6 +76,7 @@ TEST_P(CorridorScene, CoversThePathOverlapsAndIsPointFree) {
   poly::CorridorOptions options;
   options.mode = GetParam().mode;
   options.margin = GetParam().margin;
+  options.star_cells = GetParam().star_cells;
   const poly::Corridor c = poly::corridor(cloud, kPath, options);
   ASSERT_GE(c.pieces.size(), 2u) << "the bend cannot be one convex free polytope";
   EXPECT_TRUE(c.path_covered);
@@ -127,7 +129,10 @@ TEST_P(CorridorScene, CoversThePathOverlapsAndIsPointFree) {
 
 INSTANTIATE_TEST_SUITE_P(Modes, CorridorScene,
                          ::testing::Values(Case{poly::Mode::paper, 0.0}, Case{poly::Mode::paper, 0.3},
-                                           Case{poly::Mode::large, 0.0}, Case{poly::Mode::large, 0.3}));
+                                           Case{poly::Mode::large, 0.0}, Case{poly::Mode::large, 0.3},
+                                           Case{poly::Mode::paper, 0.0, 0}, Case{poly::Mode::paper, 0.3, 0},
+                                           Case{poly::Mode::large, 0.3, 0}, Case{poly::Mode::paper, 0.0, 4},
+                                           Case{poly::Mode::large, 0.3, 4}));
 
 TEST(Corridor, TheMarginMakesPolytopesSmaller) {
   const std::vector<Vector3d> cloud = hallway();
@@ -187,6 +192,11 @@ TEST(Corridor, OptionsOutOfRangeAreRefused) {
   options = {};
   options.min_overlap_depth = 0.0;
   EXPECT_THROW(poly::corridor(hallway(), kPath, options), std::invalid_argument);
+  for (int cells : {-1, 257}) {
+    options = {};
+    options.star_cells = cells;
+    EXPECT_THROW(poly::corridor(hallway(), kPath, options), std::invalid_argument) << cells;
+  }
 }
 
 TEST(CorridorGrid, CropsExactlyTheBoxAndFindsTheNearestPoint) {

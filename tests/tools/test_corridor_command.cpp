@@ -73,6 +73,7 @@ TEST_F(CorridorCommand, JsonHasTheIssuesKeysAndOutReadsBack) {
   EXPECT_GT(r["min_overlap_depth_m"].get<double>(), 0.0);
   EXPECT_EQ(r["points_inside"].get<int>(), 0);
   EXPECT_GT(r["volume_m3"].get<double>(), 0.0);
+  EXPECT_EQ(r["star_cells"].get<int>(), 12) << "the default is reported";
   EXPECT_NE(topomap::testing::read_all(ply).find("element face"), std::string::npos);
   // Where the time went: the corridor's own stages, and polytope::generate's under the names that
   // `topomap polytope --json` gives them.
@@ -155,8 +156,13 @@ TEST_F(CorridorCommand, BadPathsExitOneNamingTheLineAndWaypointAndWriteNothing) 
 
 TEST_F(CorridorCommand, OutOfRangeOptionsAreRefused) {
   const std::string path = dir.write("path.txt", "0.5 0 1\n6 0 1\n");
-  for (const std::vector<std::string>& extra : std::vector<std::vector<std::string>>{
-           {"--margin", "nan"}, {"--margin", "-1"}, {"--box-half", "0", "2", "1"}, {"--mode", "huge"}}) {
+  for (const std::vector<std::string>& extra :
+       std::vector<std::vector<std::string>>{{"--margin", "nan"},
+                                             {"--margin", "-1"},
+                                             {"--box-half", "0", "2", "1"},
+                                             {"--mode", "huge"},
+                                             {"--star-cells", "257"},
+                                             {"--star-cells", "-1"}}) {
     std::vector<std::string> args = {"--path", path};
     args.insert(args.end(), extra.begin(), extra.end());
     const CliRun run = corridor(args);
