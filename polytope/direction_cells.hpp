@@ -13,17 +13,22 @@ namespace topomap::polytope {
 /// cell's row and column come from the next two components (cyclically) over that largest one.
 inline int cube_cell(const Eigen::Vector3d& x, int g) {
   const double ax = std::abs(x.x()), ay = std::abs(x.y()), az = std::abs(x.z());
-  // Arithmetic, not branches: for points in random directions a branch here mispredicts every other time.
-  // The components are loaded by index from x itself (already in memory), not from a copy on the stack.
-  const int x_dominant = static_cast<int>(ax >= ay) & static_cast<int>(ax >= az);
-  const int axis = (1 - x_dominant) * (2 - static_cast<int>(ay >= az));
-  static constexpr int kNext[3] = {1, 2, 0}, kAfter[3] = {2, 0, 1};
-  const double* c = x.data();
-  const double inv = 1.0 / std::abs(c[axis]);
-  const double s = c[kNext[axis]] * inv, t = c[kAfter[axis]] * inv;
-  const int i = std::clamp(static_cast<int>((s + 1.0) * 0.5 * g), 0, g - 1);
-  const int j = std::clamp(static_cast<int>((t + 1.0) * 0.5 * g), 0, g - 1);
-  const int face = 2 * axis + (c[axis] > 0.0 ? 1 : 0);
+  // Selections by the axis, which GCC compiles partly to branches. Measured both ways (bench_polytope,
+  // alternating builds): on lidar scans, whose points come in firing order, they predict, and the star
+  // cells' selection of a KITTI crop takes half the time of the index form (loading the components by a
+  // computed index); on the random-order synthetic scenes the index form is 15-30 % faster. Topomap's
+  // clouds are scans, so the selections stay.
+  const bool on_x = ax >= ay && ax >= az;
+  const bool on_y = !on_x && ay >= az;
+  const double largest = on_x ? ax : on_y ? ay : az;
+  const double along = on_x ? x.x() : on_y ? x.y() : x.z();
+  const double first = on_x ? x.y() : on_y ? x.z() : x.x();
+  const double second = on_x ? x.z() : on_y ? x.x() : x.y();
+  const int axis = on_x ? 0 : on_y ? 1 : 2;
+  const double inv = 1.0 / largest;
+  const int i = std::clamp(static_cast<int>((first * inv + 1.0) * 0.5 * g), 0, g - 1);
+  const int j = std::clamp(static_cast<int>((second * inv + 1.0) * 0.5 * g), 0, g - 1);
+  const int face = 2 * axis + (along > 0.0 ? 1 : 0);
   return (face * g + i) * g + j;
 }
 
