@@ -88,14 +88,23 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
     near[n_near] = static_cast<int>(j);
     n_near += static_cast<std::size_t>(points_local[j].squaredNorm() <= far_squared);
   }
-  int last = 0;
+  constexpr int kMostTrust = 8;
+  int last = 0, trust = kMostTrust / 2;
   for (std::size_t k = 0; k < n_near && violators.size() < max_violators; ++k) {
     const int j = near[k];
     const Eigen::Vector3d& p = points_local[j];
-    // Scans list their points in firing order, so the plane of the previous point is tried first: no cell.
-    if (planes[last].signed_distance(p) >= -tolerance) continue;
+    // Scans list their points in firing order, so the plane of the previous point is tried first, which
+    // needs no cell; but only while it keeps working: in a cloud of random order it is a wasted test.
+    if (trust > 0) {
+      if (planes[last].signed_distance(p) >= -tolerance) {
+        trust += trust < kMostTrust ? 1 : 0;
+        continue;
+      }
+      trust = std::max(0, trust - 2);
+    }
     const int cell = cube_cell(p, cells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) {
+      trust += cached[cell] == last ? 1 : 0;  // the previous point's plane would have done
       last = cached[cell];
       continue;
     }
