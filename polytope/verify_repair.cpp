@@ -79,19 +79,11 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
   const int cells = std::clamp(static_cast<int>(std::sqrt(m / 6.0)), 4, 128);
   thread_local std::vector<int> cached;
   cached.assign(static_cast<std::size_t>(6 * cells * cells), 0);
-  // Only points within the bounding ball can be inside; collected without a branch, which would mispredict.
+  // Only points within the bounding ball can be inside.
   const double far_squared = bounding_radius * bounding_radius;
-  thread_local std::vector<int> near;
-  near.resize(count);
-  std::size_t n_near = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    near[n_near] = static_cast<int>(j);
-    n_near += static_cast<std::size_t>(points_local[j].squaredNorm() <= far_squared);
-  }
   constexpr int kMostTrust = 8;
   int last = 0, trust = kMostTrust / 2;
-  for (std::size_t k = 0; k < n_near && violators.size() < max_violators; ++k) {
-    const int j = near[k];
+  for (std::size_t j = 0; j < count && violators.size() < max_violators; ++j) {
     const Eigen::Vector3d& p = points_local[j];
     // Scans list their points in firing order, so the plane of the previous point is tried first, which
     // needs no cell; but only while it keeps working: in a cloud of random order it is a wasted test.
@@ -102,6 +94,7 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
       }
       trust = std::max(0, trust - 2);
     }
+    if (p.squaredNorm() > far_squared) continue;
     const int cell = cube_cell(p, cells);
     if (planes[cached[cell]].signed_distance(p) >= -tolerance) {
       trust += cached[cell] == last ? 1 : 0;  // the previous point's plane would have done
@@ -124,7 +117,7 @@ void find_violators(const Planes& planes, const std::vector<std::vector<int>>* f
     if (found >= 0)
       cached[cell] = last = found;
     else
-      violators.push_back(j);
+      violators.push_back(static_cast<int>(j));
   }
 }
 
