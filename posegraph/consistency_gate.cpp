@@ -27,12 +27,55 @@ constexpr double kMaxScale = 1e6;
 constexpr int kBisectionSteps = 40;
 /// Pair cycles the translation factor is fitted on at most (evenly spaced among the candidates).
 constexpr std::size_t kFitPairs = 2000;
+/// max_chain_disagreement compares with at least this fraction of the median odometry step: a chain that
+/// barely moved would call any noise a disagreement. A tenth, not a whole step: steps vary (sphere2500: a
+/// median of 4.5 m, its survivor's two steps 1.1 m).
+constexpr double kMinTravelledSteps = 0.1;
+
+/// Prefix sums of the chain's step lengths (metres), and the median step length.
+class ChainDistances {
+ public:
+  explicit ChainDistances(const OdometryChain& chain) : prefix_(chain.size(), 0.0) {
+    std::vector<double> steps;
+    for (std::size_t p = 1; p < chain.size(); ++p) {
+      const double length =
+          chain.same_stretch(p - 1, p) ? chain.relative(p - 1, p).translation().norm() : 0.0;
+      prefix_[p] = prefix_[p - 1] + length;
+      if (chain.same_stretch(p - 1, p)) steps.push_back(length);
+    }
+    median_step_ = steps.empty() ? 0.0 : median(steps);
+  }
+  /// Distance travelled along the chain from node a to node b > a, metres.
+  double travelled(std::size_t a, std::size_t b) const { return prefix_[b] - prefix_[a]; }
+  double median_step() const { return median_step_; }
+
+ private:
+  std::vector<double> prefix_;
+  double median_step_ = 0.0;
+};
+
+/// ConsistencyOptions::max_chain_disagreement: a loop within the window whose translation differs from the
+/// chain's between its ends by more than that fraction of the distance travelled (kMinTravelledSteps at
+/// least).
+bool disagrees_with_short_chain(const OdometryChain& chain, const ChainDistances& distances,
+                                const LoopEnds& loop, const ConsistencyOptions& options) {
+  if (OdometryChain::steps(loop.a, loop.b) > options.window || !chain.same_stretch(loop.a, loop.b))
+    return false;
+  const double disagreement = (loop.Z.inverse() * chain.relative(loop.a, loop.b)).translation().norm();
+  const double travelled =
+      std::max(distances.travelled(loop.a, loop.b), kMinTravelledSteps * distances.median_step());
+  if (!(travelled > 0.0)) return false;  // a chain that never moved gives no scale to compare with
+  return disagreement > options.max_chain_disagreement * travelled;
+}
 
 }  // namespace
 
 ConsistencyResult consistent_loops(const PoseGraph& graph, const ConsistencyOptions& options) {
-  if (!(options.threshold >= 0.0 && std::isfinite(options.threshold)) || options.window == 0) {
-    throw std::invalid_argument("consistency gate: need a finite threshold >= 0 and a window >= 1 step");
+  if (!(options.threshold >= 0.0 && std::isfinite(options.threshold)) || options.window == 0 ||
+      !(options.max_chain_disagreement >= 0.0 && std::isfinite(options.max_chain_disagreement))) {
+    throw std::invalid_argument(
+        "consistency gate: need a finite threshold >= 0, a window >= 1 step and a finite "
+        "max_chain_disagreement >= 0");
   }
   ConsistencyResult result;
   if (options.threshold == 0.0) return result;
@@ -110,10 +153,16 @@ ConsistencyResult consistent_loops(const PoseGraph& graph, const ConsistencyOpti
 
   // A loop inconsistent with the chain between its own ends is rejected outright (the chain is trusted).
   std::vector<bool> rejected(loops.size(), false);
+  const ChainDistances distances(chain);
   for (std::size_t k = 0; k < loops.size(); ++k) {
     // Not finite: untestable (ends in different stretches) and kept.
     const double c = loop_chain_chi2(chain, loops[k], graph.dimension(), scale);
-    if (std::isfinite(c) && c > limit) rejected[k] = true, ++result.chain_rejected;
+    if (std::isfinite(c) && c > limit) {
+      rejected[k] = true, ++result.chain_rejected;
+    } else if (std::isfinite(c) && options.max_chain_disagreement > 0.0 &&
+               disagrees_with_short_chain(chain, distances, loops[k], options)) {
+      rejected[k] = true, ++result.chain_rejected, ++result.disagreement_rejected;
+    }
   }
   std::vector<std::pair<std::size_t, std::size_t>> inconsistent;
   for (const auto& [x, y] : candidates) {

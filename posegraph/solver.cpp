@@ -107,6 +107,8 @@ SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
         "and >= 0");
   }
   if (options.consistency_window < 1) throw std::invalid_argument("solver options: consistency_window < 1");
+  if (!(options.max_chain_disagreement >= 0.0 && std::isfinite(options.max_chain_disagreement)))
+    throw std::invalid_argument("solver options: max_chain_disagreement must be finite and >= 0");
   SolveSummary summary;
   summary.chi2_initial = chi2(graph);
   summary.objective_initial = robust_objective(graph);
@@ -120,12 +122,14 @@ SolveSummary solve(PoseGraph& graph, const SolverOptions& options) {
     ConsistencyOptions consistency;
     consistency.threshold = options.reject_inconsistent;
     consistency.window = static_cast<std::size_t>(options.consistency_window);
+    consistency.max_chain_disagreement = options.max_chain_disagreement;
     const auto start = std::chrono::steady_clock::now();
     const ConsistencyResult result = consistent_loops(graph, consistency);
     summary.consistency_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.inconsistent_edges = result.rejected;
     summary.consistency_pairs_tested = result.pairs_tested;
+    summary.consistency_disagreement_rejected = result.disagreement_rejected;
     summary.consistency_greedy_components = result.greedy_components;
     summary.consistency_translation_scale = result.scale.translation;
     summary.consistency_rotation_scale = result.scale.rotation;

@@ -42,6 +42,10 @@ struct SolverOptions {
   double reject_inconsistent = 0.0;
   /// The consistency gate compares two loops when both pairs of ends lie within this many odometry steps.
   int consistency_window = 50;
+  /// The consistency gate also rejects a loop within the window whose translation disagrees with the
+  /// chain between its ends by more than this fraction of the distance travelled
+  /// (ConsistencyOptions::max_chain_disagreement; 0: not this test).
+  double max_chain_disagreement = 0.5;
   bool verbose = false;  ///< print Ceres' iterations and full report to stdout
 };
 
@@ -55,10 +59,11 @@ struct SolveSummary {
   /// Indices into graph.edges() of the loop edges rejected by the last round of the gate, increasing.
   /// Both gates' rejections together: the consistency gate's and the chi2 gate's last round.
   std::vector<std::size_t> rejected_edges;
-  std::vector<std::size_t> inconsistent_edges;    ///< the consistency gate's rejections, increasing
-  std::size_t consistency_pairs_tested = 0;       ///< loop pairs the consistency gate compared
-  double consistency_seconds = 0.0;               ///< the consistency gate's wall-clock time, seconds
-  std::size_t consistency_greedy_components = 0;  ///< components it covered greedily (0: exact)
+  std::vector<std::size_t> inconsistent_edges;        ///< the consistency gate's rejections, increasing
+  std::size_t consistency_pairs_tested = 0;           ///< loop pairs the consistency gate compared
+  std::size_t consistency_disagreement_rejected = 0;  ///< of its rejections, by max_chain_disagreement alone
+  double consistency_seconds = 0.0;                   ///< the consistency gate's wall-clock time, seconds
+  std::size_t consistency_greedy_components = 0;      ///< components it covered greedily (0: exact)
   /// The consistency gate's fitted factors on the information's translation and rotation variances.
   double consistency_translation_scale = 0.0;
   double consistency_rotation_scale = 0.0;

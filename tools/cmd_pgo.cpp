@@ -206,6 +206,7 @@ int run(const Options& options) {
       {"rejected_inconsistent", summary.inconsistent_edges.size()},
       {"rejected_inconsistent_false", count_at_or_after(summary.inconsistent_edges, true_edges)},
       {"consistency_pairs_tested", summary.consistency_pairs_tested},
+      {"consistency_disagreement_rejected", summary.consistency_disagreement_rejected},
       {"consistency_seconds", summary.consistency_seconds},
       {"consistency_greedy_components", summary.consistency_greedy_components},
       {"consistency_translation_scale", summary.consistency_translation_scale},
@@ -299,6 +300,12 @@ const bool registered = topomap::tools::register_command(
                       "--reject-inconsistent compares two loops when both pairs of ends lie within this many "
                       "odometry steps")
            ->check(finite_in(1, 1e6))
+           ->capture_default_str();
+       sub.add_option("--chain-disagreement", opt->solver.max_chain_disagreement,
+                      "--reject-inconsistent also drops a loop within the window whose translation disagrees "
+                      "with the odometry between its ends by more than this fraction of the distance "
+                      "travelled (0: not this test)")
+           ->check(finite_in(0, 1e6))
            ->capture_default_str();
        sub.add_option("--false-loops", opt->false_loops,
                       "experiment: first add this fraction (of the edge count) of false loop edges")

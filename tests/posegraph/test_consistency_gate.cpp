@@ -136,6 +136,34 @@ TEST(ConsistencyGate, PairTestRejectsAnAliasOnARevisitThatTheChainTestCannotSee)
   EXPECT_GT(result.pairs_inconsistent, 0u);
 }
 
+// sphere2500's survivor (docs/benchmarks.md): a near-identity false loop two steps apart whose cycle chi2 is
+// small because the graph's fitted noise is large. Whatever the chi2, "the same place" contradicts a chain
+// that travelled 1.05 m in two steps by more than half of it; a true loop over the same steps does not.
+TEST(ConsistencyGate, ALoopThatContradictsAShortChainByHalfItsLengthIsRejectedWhateverItsChi2) {
+  for (const Dimension dimension : {Dimension::kSE2, Dimension::kSE3}) {
+    PoseGraph graph = two_laps(3, dimension);
+    graph.add_loop_edge(10, 12, graph.pose(10).inverse() * graph.pose(12), graph.edges()[0].information,
+                        RobustLoss::cauchy(1.0));
+    const std::size_t false_loop = graph.edges().size();
+    graph.add_loop_edge(20, 22, Eigen::Isometry3d::Identity(), graph.edges()[0].information,
+                        RobustLoss::cauchy(1.0));
+    ConsistencyOptions options;
+    options.threshold = 1e9;  // no chi2 test rejects anything: the rule alone decides
+    const ConsistencyResult result = consistent_loops(graph, options);
+    EXPECT_EQ(result.rejected, std::vector<std::size_t>{false_loop});
+    EXPECT_EQ(result.disagreement_rejected, 1u);
+    EXPECT_EQ(result.chain_rejected, 1u);
+    // Two steps of 1.05 m: disagreeing by 2.1 m is 1.0 of the chain, kept at a limit of 1.01, rejected at
+    // 0.99; 0 turns the rule off.
+    options.max_chain_disagreement = 1.01;
+    EXPECT_TRUE(consistent_loops(graph, options).rejected.empty());
+    options.max_chain_disagreement = 0.99;
+    EXPECT_EQ(consistent_loops(graph, options).rejected, std::vector<std::size_t>{false_loop});
+    options.max_chain_disagreement = 0.0;
+    EXPECT_TRUE(consistent_loops(graph, options).rejected.empty());
+  }
+}
+
 TEST(ConsistencyGate, RefusesBadOptions) {
   const PoseGraph graph = two_laps(1, Dimension::kSE2);
   for (const double threshold : {-1.0, std::nan(""), HUGE_VAL}) {
@@ -147,6 +175,12 @@ TEST(ConsistencyGate, RefusesBadOptions) {
   options.threshold = kThreshold;
   options.window = 0;
   EXPECT_THROW(consistent_loops(graph, options), std::invalid_argument);
+  for (const double fraction : {-0.5, std::nan(""), HUGE_VAL}) {
+    options = {};
+    options.threshold = kThreshold;
+    options.max_chain_disagreement = fraction;
+    EXPECT_THROW(consistent_loops(graph, options), std::invalid_argument) << fraction;
+  }
   PoseGraph copy = graph;
   SolverOptions solver;
   solver.reject_inconsistent = -1.0;

@@ -145,9 +145,10 @@ TEST_F(PgoCommand, IterationCapIsNotConvergedExitFourAndWritesNothing) {
 
 TEST_F(PgoCommand, NonFiniteAndOutOfRangeOptionsAreRefusedByName) {
   const std::vector<std::string> options = {
-      "--iterations",     "--threads",    "--time-limit",          "--function-tolerance",
-      "--initial-radius", "--loss-scale", "--reject-chi2",         "--reject-calibrated",
-      "--false-loops",    "--seed",       "--reject-inconsistent", "--consistency-window"};
+      "--iterations",        "--threads",    "--time-limit",          "--function-tolerance",
+      "--initial-radius",    "--loss-scale", "--reject-chi2",         "--reject-calibrated",
+      "--false-loops",       "--seed",       "--reject-inconsistent", "--consistency-window",
+      "--chain-disagreement"};
   for (const std::string& option : options) {
     for (const char* value : {"nan", "inf", "-inf", "1e300", "-5"}) {
       expect_refused(graph_ + " " + option + " " + value + " --out " + out_, 105, option);
