@@ -163,9 +163,11 @@ void validate_options(const CorridorOptions& options) {
   if (!(options.min_overlap_depth > 0.0 && options.min_overlap_depth <= lim::max_min_overlap_m))
     fail("minimum overlap depth " + num(options.min_overlap_depth) + " m is outside (0, " +
          num(lim::max_min_overlap_m) + "] m");
-  if (!(options.star_cells >= 0 && options.star_cells <= limits::max_star_cells))
-    fail("star cells " + std::to_string(options.star_cells) + " is outside [0, " +
-         std::to_string(limits::max_star_cells) + "]");
+  // What goes on into every polytope's Options is refused now, by generate()'s own check, not at a waypoint.
+  Options each;
+  each.mode = options.mode;
+  each.star_cells = options.star_cells;
+  topomap::polytope::validate_options(each);
 }
 
 void validate_input(const CloudGrid& grid, const std::vector<Eigen::Vector3d>& path,

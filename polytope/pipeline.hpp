@@ -46,8 +46,8 @@ class PolytopeGenerator {
   std::vector<Eigen::Vector3d> local_;     ///< cropped points then box points, query frame
   std::vector<PointRef> refs_;             ///< what each entry of local_ is
   std::size_t n_real_ = 0;                 ///< local_[0, n_real_) are input points
-  std::vector<int> cell_nearest_;          ///< dense clouds: per direction cell, its nearest point
   double farthest_ = 0.0;                  ///< largest |local_| (box points included), metres
+  std::vector<int> cell_nearest_;          ///< dense clouds: per direction cell, its nearest point
   std::vector<int> hull_input_;            ///< dense clouds: the indices into local_ that are flipped
   std::vector<Eigen::Vector3d> selected_;  ///< dense clouds: local_ at hull_input_
   std::vector<Eigen::Vector3d> flipped_;

@@ -38,10 +38,10 @@ class ChainDistances {
   explicit ChainDistances(const OdometryChain& chain) : prefix_(chain.size(), 0.0) {
     std::vector<double> steps;
     for (std::size_t p = 1; p < chain.size(); ++p) {
-      const double length =
-          chain.same_stretch(p - 1, p) ? chain.relative(p - 1, p).translation().norm() : 0.0;
-      prefix_[p] = prefix_[p - 1] + length;
-      if (chain.same_stretch(p - 1, p)) steps.push_back(length);
+      prefix_[p] = prefix_[p - 1];
+      if (!chain.same_stretch(p - 1, p)) continue;  // no step across a break
+      steps.push_back(chain.relative(p - 1, p).translation().norm());
+      prefix_[p] += steps.back();
     }
     median_step_ = steps.empty() ? 0.0 : median(steps);
   }

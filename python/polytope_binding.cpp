@@ -50,11 +50,7 @@ poly::Options options_from(const py::handle& box, double margin, const std::stri
     throw std::invalid_argument("mode must be 'paper' or 'large', not '" + mode + "'");
   }
   options.mode = mode == "large" ? poly::Mode::large : poly::Mode::paper;
-  if (star_cells < 0 || star_cells > poly::limits::max_star_cells) {
-    throw std::invalid_argument("star_cells must be in [0, " + std::to_string(poly::limits::max_star_cells) +
-                                "], not " + std::to_string(star_cells));
-  }
-  options.star_cells = star_cells;
+  options.star_cells = star_cells;  // its range is generate()'s own check (polytope::validate_options)
   return options;
 }
 
@@ -152,11 +148,10 @@ void bind_polytope(py::module_& m) {
       py::arg("mode") = "paper", py::arg("star_cells") = 0,
       "The largest convex polytope around `query` free of `points` ((N, 3) float64, metres; rows with NaN "
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
-      "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope from "
-      "the "
-      "nearest point per direction cell, this many cells per cube face edge (faster on lidar scans, every "
-      "point still verified; 0: from every point). Raises ValueError for bad input "
-      "(also a query outside the box or too close to a point).");
+      "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
+      "from the nearest point per direction cell, this many cells per cube face edge (faster on lidar "
+      "scans, every point still verified; 0: from every point). Raises ValueError for bad input (also a "
+      "query outside the box or too close to a point).");
 }
 
 }  // namespace topomap::python

@@ -125,10 +125,10 @@ int main(int argc, char** argv) {
   bool ground = false, stages = false;
   std::string cloud, only;
   std::vector<poly::HullBackend> backends{poly::HullBackend::quickhull, poly::HullBackend::qhull};
-  for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--ground")) ground = true;
-  for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "--stages")) stages = true;
+  for (int i = 1; i < argc; ++i) {
+    ground = ground || !std::strcmp(argv[i], "--ground");
+    stages = stages || !std::strcmp(argv[i], "--stages");
+  }
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));

@@ -48,7 +48,7 @@ def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
     assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
     assert expected["points_inside"] == 0
     assert not (points @ p.A.T < p.b - 1e-9).all(axis=1).any()
-    with pytest.raises(ValueError, match="star_cells must be in"):
+    with pytest.raises(ValueError, match=r"star_cells = 257 is outside its valid range \[0, 256\]"):
         topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=257)
 
 
