@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -22,9 +23,32 @@ double hull_volume(const std::vector<Eigen::Vector3d>& p, const std::vector<std:
   return v;
 }
 
+/// A lidar sweep of a 24 x 16 x 4 m room with a pillar, sphere-flipped (radius 30 m) about the sensor: 16
+/// rings from -15 to +10 degrees, listed in firing order. Its points fill only the cube map's cells of that
+/// elevation band and lie on the flipped walls, most of them just under the hull.
+std::vector<Eigen::Vector3d> flipped_sweep(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  const int per_ring = std::max(1, n / 16);
+  std::vector<Eigen::Vector3d> pts;
+  for (int k = 0; k < per_ring; ++k)
+    for (int ring = 0; ring < 16; ++ring) {
+      const double azimuth = 2.0 * M_PI * k / per_ring,
+                   elevation = (-15.0 + 25.0 * ring / 15.0) * M_PI / 180.0;
+      const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
+                              std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+      double range = std::min({12.0 / std::abs(d.x()), 8.0 / std::abs(d.y()), 2.0 / std::abs(d.z())});
+      const double pillar = std::abs(azimuth - 1.0) < 0.15 ? 4.0 + 2.0 * std::abs(azimuth - 1.0) : range;
+      range = std::min(range, pillar) + noise(rng);
+      pts.push_back(d * (60.0 - range));  // |p'| = 2R - |p|
+    }
+  return pts;
+}
+
 /// Shapes that stress the seed: a thin shell (most points are vertices), a ball (few are), a flat slab
-/// (the seed's inscribed ball is small), and a shell with a dense cluster near the origin.
+/// (the seed's inscribed ball is small), a shell with a dense cluster near the origin, and a flipped lidar
+/// sweep (the floor test under the seed skips most of its points).
 std::vector<Eigen::Vector3d> cloud(int shape, int n, std::mt19937& rng) {
+  if (shape == 4) return flipped_sweep(n, rng);
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Eigen::Vector3d> pts;
@@ -52,8 +76,8 @@ std::vector<Eigen::Vector3d> cloud(int shape, int n, std::mt19937& rng) {
 TEST(SeededHull, SameHullAsPlainQuickhullAndQhull) {
   std::mt19937 rng(5);
   ConvexHull3 scratch, seeded, plain;
-  for (int trial = 0; trial < 60; ++trial) {
-    const int shape = trial % 4, n = 150 + 83 * trial;
+  for (int trial = 0; trial < 75; ++trial) {
+    const int shape = trial % 5, n = 150 + 83 * trial;
     const std::vector<Eigen::Vector3d> pts = cloud(shape, n, rng);
     ASSERT_TRUE(seeded_hull(pts, 1e-9, scratch, seeded)) << "trial " << trial;
     ASSERT_TRUE(plain.compute(pts, 1e-9));
