@@ -55,33 +55,38 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 
 }  // namespace
 
+void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
+                                          std::size_t max_violators) {
+  ++out.counts.redundancy_passes;
+  double min_depth = std::numeric_limits<double>::infinity();
+  for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
+  if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
+  // Every point is verified against the kept planes below: the check need not hold dropped point planes.
+  std::string why;
+  const bool bounded =
+      remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes, &why);
+  out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
+  if (!bounded)
+    throw std::logic_error("polytope: redundancy removal found no bounded polytope (" + why + ")");
+  Planes box_faces;
+  for (const Plane& q : planes)
+    if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);
+  for (Plane& p : reduced_.kept) {
+    if (p.source.kind == PlaneSource::Kind::box) continue;
+    for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
+      if ((q.n - p.n).norm() < kSameAsBoxFace && std::abs(q.offset - p.offset) < kSameAsBoxFace) p = q;
+  }
+  double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
+  for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
+  find_violators(reduced_.kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
+                 bounding_radius + kBoundingRadiusSlack_m, max_violators);
+}
+
 Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& options, Polytope& out) {
   for (int pass = 0; pass < 16; ++pass) {
-    ++out.counts.redundancy_passes;
-    double min_depth = std::numeric_limits<double>::infinity();
-    for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
-    if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
-    // Every point is verified against the kept planes below: the check need not hold dropped point planes.
-    std::string why;
-    const bool bounded =
-        remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes, &why);
-    out.counts.qhull_hulls += aux_hull_.from_qhull() ? 1 : 0;
-    if (!bounded)
-      throw std::logic_error("polytope: redundancy removal found no bounded polytope (" + why + ")");
-    Planes box_faces;
-    for (const Plane& q : planes)
-      if (q.source.kind == PlaneSource::Kind::box) box_faces.push_back(q);
+    reduce_and_verify(planes, options, out);
     Planes& kept = reduced_.kept;
-    for (Plane& p : kept) {
-      if (p.source.kind == PlaneSource::Kind::box) continue;
-      for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
-        if ((q.n - p.n).norm() < kSameAsBoxFace && std::abs(q.offset - p.offset) < kSameAsBoxFace) p = q;
-    }
-    double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
-    for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
-    find_violators(kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
-                   bounding_radius + kBoundingRadiusSlack_m);
     if (violators_.empty()) return kept;
     out.counts.repaired_violations += violators_.size();
     out.counts.repair_planes += static_cast<std::size_t>(

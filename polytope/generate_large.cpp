@@ -30,17 +30,18 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
     for (int round = 0; round < 32; ++round) {
       planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
       for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
+      // The reduced planes are verified, so that a candidate without points inside needs no second pass.
       // Finding one violator past the budget is enough to know the round is over it.
       const std::size_t room_left = obstacle_budget - std::min(obstacle_budget, obstacles.size());
-      find_violators(planes, nullptr, local_, n_real_, options.verify_tolerance, violators_,
-                     std::numeric_limits<double>::infinity(), room_left + 1);
+      reduce_and_verify(planes, options, out, room_left + 1);
       if (violators_.empty()) break;
       over_budget = obstacles.size() + violators_.size() > obstacle_budget;
       if (over_budget) break;
       obstacles.insert(obstacles.end(), violators_.begin(), violators_.end());
     }
     if (over_budget) break;  // planes has points inside: not a candidate
-    current = reduce_verify_repair(planes, options, out);
+    // Points still inside after the last round are cut off by the repair.
+    current = violators_.empty() ? reduced_.kept : reduce_verify_repair(reduced_.kept, options, out);
     // A round that gains under 0.5 % ends the search.
     const bool progress = reduced_.volume_m3 > 1.005 * best.volume_m3;
     if (reduced_.volume_m3 > best.volume_m3) best = reduced_;

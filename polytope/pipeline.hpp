@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "polytope/convex_hull.hpp"
@@ -35,6 +36,10 @@ class PolytopeGenerator {
             Polytope& out);
   /// Sphere flip, hull of the flipped points, star-convex polytope (out.star_*).
   void star_polytope(const Options& options, Polytope& out);
+  /// One redundancy removal (reduced_, its planes matched to the box faces they coincide with) and the
+  /// verification of every point against the kept planes (violators_, the first `max_violators`).
+  void reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
+                         std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
   /// Large mode: from the paper result (and reduced_), separating planes around inscribed
