@@ -28,6 +28,10 @@ double ms_since(Clock::time_point t) {
 /// How far inside its (shrunk) polytope a seed is asked to be, metres: enough for the path to make
 /// progress from it, small against any robot or obstacle spacing. Less when the room is smaller.
 constexpr double kSeedDepth = 0.01;
+/// Large mode's rounds for a corridor polytope. A corridor's polytope has to hold its stretch of the path;
+/// more rounds move the ellipsoid towards the widest free space, away from the path, and the seeding then
+/// makes more polytopes for the same path (benchmark maps 1, 3 and 5: 5 rounds made 135 for 97 kept).
+constexpr int kCorridorLargeIterations = 3;
 
 std::string num(double v) {
   char text[40];
@@ -98,6 +102,7 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
   const Eigen::Vector3d seed = path_.point_at(s);
   Options options;
   options.mode = options_.mode;
+  options.large_iterations = kCorridorLargeIterations;
   options.star_cells = options_.star_cells;
   options.box.min = (seed - options_.box_half).cwiseMax(grid_.extent().min);
   options.box.max = (seed + options_.box_half).cwiseMin(grid_.extent().max);

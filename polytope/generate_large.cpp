@@ -13,11 +13,19 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
                                   Polytope& out) {
   ReducedPolytope best = reduced_;  // the paper result
   Planes current = paper;
+  Planes box;
+  for (int face = 0; face < 6; ++face) box.push_back(box_plane(options.box, query, face));
   // Obstacles: the star vertices that are input points (the point-free star polytope's boundary); points
-  // found inside a candidate join them, so the final polytope is checked against every point.
+  // found inside a candidate join them, so the final polytope is checked against every point. A point on a
+  // box face is kept out by that face and gets no plane of its own (as the bounds in IRIS and FIRI): the
+  // room's floor and ceiling points lie on its box, and the tangent planes through the floor samples
+  // nearest to the ellipsoid tilted through the floor (room, 5 rounds: 374.5 -> 382.5 m^3).
   std::vector<int> obstacles;
-  for (std::size_t j = 0; j < n_real_; ++j)
-    if (star_index_[j] >= 0) obstacles.push_back(static_cast<int>(j));
+  for (std::size_t j = 0; j < n_real_; ++j) {
+    bool on_box = false;
+    for (const Plane& face : box) on_box = on_box || face.signed_distance(local_[j]) >= 0.0;
+    if (star_index_[j] >= 0 && !on_box) obstacles.push_back(static_cast<int>(j));
+  }
   // Each obstacle costs a test against every separating plane, each violator one against every plane: on a
   // cloud whose points are nearly all obstacles (a densely sampled sphere, where the tangent planes at the
   // star vertices leave millions of points inside) the enlargement would grow without bound. Beyond this
@@ -29,7 +37,7 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
     bool over_budget = false;
     for (int round = 0; round < 32; ++round) {
       planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
-      for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
+      planes.insert(planes.end(), box.begin(), box.end());
       // The reduced planes are verified, so that a candidate without points inside needs no second pass.
       // Finding one violator past the budget is enough to know the round is over it.
       const std::size_t room_left = obstacle_budget - std::min(obstacle_budget, obstacles.size());

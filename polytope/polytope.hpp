@@ -67,7 +67,7 @@ struct Options {
   /// points in the box, where 32 is used.
   int star_cells = 0;
   Mode mode = Mode::paper;
-  int large_iterations = 3;  ///< large mode: ellipsoid-and-planes rounds
+  int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
 };
 

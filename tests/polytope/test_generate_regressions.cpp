@@ -232,9 +232,10 @@ std::vector<Eigen::Vector3d> read_xyz(const std::string& path) {
 TEST(Scenes, BenchmarkScenesAreFreeAndReachTheReferenceVolumes) {
   const std::string dir = std::string(TOPOMAP_SHARED_DIR) + "/bench/polytope/";
   if (!std::ifstream(dir + "sphere.xyz")) GTEST_SKIP() << "no benchmark scenes in " << dir;
-  // Volumes of the faithful re-implementation (paper mode) and of FIRI (large mode), from the README.
+  // Volumes of the faithful re-implementation (paper mode) and of FIRI (large mode), from the README: the
+  // larger of its two side-by-side runs (the room's FIRI figure was re-measured as 381.6 m^3).
   const std::vector<std::tuple<std::string, double, double>> scenes{
-      {"sphere", 1907.0, 1940.0}, {"cuboid", 645.0, 735.0}, {"cross", 445.0, 486.0}, {"room", 140.0, 290.0}};
+      {"sphere", 1907.0, 1940.4}, {"cuboid", 645.0, 735.0}, {"cross", 445.0, 486.5}, {"room", 140.0, 381.6}};
   for (const auto& [name, faithful, firi] : scenes) {
     const auto pts = read_xyz(dir + name + ".xyz");
     ASSERT_FALSE(pts.empty()) << name;
