@@ -17,12 +17,15 @@ namespace topomap::polytope {
 /// Dense clouds: above this many points in the box, the star polytope is built from the nearest point in
 /// each direction cell (a cube map of kDenseCells x kDenseCells cells per face, 2.8 degrees at a face's
 /// centre) instead of from every point. The hull of the flipped points costs far more per point than any
-/// other stage, and on a dense cloud most points are its vertices (every point of a sampled sphere, 1.8
-/// million of a 5-million-point room), so no filter that keeps every vertex could make it cheap. The
-/// guarantee does not rest on the star polytope: the verification checks every point of the box against
-/// the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense clouds").
-/// Options::star_cells asks for the same on any cloud.
-constexpr std::size_t kDenseCloudPoints = 400000;
+/// other stage, and where many points are near the query most of them are its vertices (a confined scan, a
+/// sampled sphere, 1.8 million of a 5-million-point room), so no filter that keeps every vertex could make
+/// it cheap. The guarantee does not rest on the star polytope: the verification checks every point of the
+/// box against the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense
+/// clouds"). 32768 is about 5 points per cell: measured below it (KITTI box-A crops, 22-28k points) the
+/// cells lose 4 % of the volume; above it (the crops with the ground, about 70k; confined scans of 58k)
+/// they give as much or more in a half to a quarter of the time. Options::star_cells asks for the cells
+/// on any cloud.
+constexpr std::size_t kDenseCloudPoints = 32768;
 constexpr int kDenseCells = 32;
 
 class PolytopeGenerator {

@@ -64,7 +64,7 @@ struct Options {
   /// not the points (a KITTI crop of 25,000 points: 32 gives 0.45 ms instead of 0.9 and 96 % of the
   /// volume). The guarantee is unchanged: every point is verified against the final planes and any found
   /// inside is cut off (docs/algorithm.md, "Dense clouds"). 0: every point, except above kDenseCloudPoints
-  /// points in the box, where 32 is used.
+  /// (32,768) points in the box, where 32 is used: a scan with the ground or a confined scan.
   int star_cells = 0;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds

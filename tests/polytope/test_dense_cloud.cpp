@@ -62,7 +62,9 @@ std::string describe(const Polytope& p) {
 
 TEST(DenseCloud, SphereOfHalfAMillionPointsIsPointFreeFromTheCellNearestPoints) {
   const double radius = 8.0;
-  const auto points = sphere_points(kDenseCloudPoints + 50000, radius, 7);
+  // Half a million points: dense enough for the cells' polytope to be inscribed in the sphere.
+  static_assert(kDenseCloudPoints < 450000, "the sphere must be above the dense-cloud threshold");
+  const auto points = sphere_points(450000, radius, 7);
   for (Mode mode : {Mode::paper, Mode::large}) {
     Options options;
     options.mode = mode;
@@ -80,7 +82,7 @@ TEST(DenseCloud, SphereOfHalfAMillionPointsIsPointFreeFromTheCellNearestPoints) 
 }
 
 TEST(DenseCloud, RoomWithThinPillarsIsPointFreeAndNoSmallerThanFromASparseSubset) {
-  const auto points = room_points(kDenseCloudPoints + 100000, 3);
+  const auto points = room_points(500000, 3);
   Options options;
   const Polytope dense = generate(points, Eigen::Vector3d::Zero(), options);
   const std::string what = describe(dense);
@@ -88,7 +90,7 @@ TEST(DenseCloud, RoomWithThinPillarsIsPointFreeAndNoSmallerThanFromASparseSubset
   EXPECT_LE(dense.counts.flipped_points, kMostHullInputs) << what;
   EXPECT_GT(dense.query_depth, 0.0) << what;
   // Below the threshold every point is flipped: the dense path is reached only above it.
-  const std::vector<Eigen::Vector3d> sparse(points.begin(), points.begin() + 100000);
+  const std::vector<Eigen::Vector3d> sparse(points.begin(), points.begin() + kDenseCloudPoints);
   const Polytope all = generate(sparse, Eigen::Vector3d::Zero(), options);
   EXPECT_EQ(all.counts.flipped_points, sparse.size() + all.box_points.size());
   EXPECT_EQ(points_strictly_inside(all, sparse), 0u);
