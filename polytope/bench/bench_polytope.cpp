@@ -3,9 +3,10 @@
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
 //                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
-//                  [--star-cells G] [--large-iterations K]
+//                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
-// --cloud runs one cloud file instead (default box, query at the origin) and prints its stage timings.
+// --cloud runs one cloud file instead (query at the origin; the default box, or --box's, metres) and prints
+// its stage timings.
 // --hull runs only that hull backend (default: both, one row each).
 // --scene runs only the scenes whose name starts with PREFIX ("kitti", "room").
 // --star-cells G builds the star polytope from the nearest point per direction cell (Options::star_cells).
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
   poly::Options options;
   bool ground = false, stages = false;
   std::string cloud, only;
+  poly::Box cloud_box;
   std::vector<poly::HullBackend> backends{poly::HullBackend::quickhull, poly::HullBackend::qhull};
   for (int i = 1; i < argc; ++i) {
     ground = ground || !std::strcmp(argv[i], "--ground");
@@ -134,6 +136,9 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
     if (!std::strcmp(argv[i], "--shared")) shared = argv[i + 1];
     if (!std::strcmp(argv[i], "--cloud")) cloud = argv[i + 1];
+    if (!std::strcmp(argv[i], "--box") && i + 6 < argc)
+      for (int k = 0; k < 3; ++k)
+        cloud_box.min[k] = std::atof(argv[i + 1 + k]), cloud_box.max[k] = std::atof(argv[i + 4 + k]);
     if (!std::strcmp(argv[i], "--scene")) only = argv[i + 1];
     if (!std::strcmp(argv[i], "--star-cells")) options.star_cells = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--large-iterations")) options.large_iterations = std::atoi(argv[i + 1]);
@@ -147,7 +152,7 @@ int main(int argc, char** argv) {
   if (cloud.empty())
     scenes = load_scenes(shared, ground);
   else
-    scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, {}});
+    scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, cloud_box});
   std::printf(
       "mode %s, radius factor %.2f, star cells %d, KITTI z in [%.1f, %.1f], %d runs per row, median "
       "times\n\n",
