@@ -51,14 +51,13 @@ Ellipsoid inertia_ellipsoid(const Planes& planes, const std::vector<Eigen::Vecto
 }
 
 Planes separating_planes(const Ellipsoid& ellipsoid, const std::vector<Eigen::Vector3d>& points_local,
-                         const std::vector<PointRef>& refs, const std::vector<int>& obstacles,
-                         double margin) {
+                         const std::vector<PointRef>& refs, const std::vector<int>& obstacles, double margin,
+                         Planes planes) {
   const Eigen::Matrix3d L_inv = ellipsoid.L.inverse();
   std::vector<std::pair<double, int>> by_distance;  // distance in the ellipsoid's unit-ball frame
   for (int j : obstacles)
     by_distance.emplace_back((L_inv * (points_local[j] - ellipsoid.centre)).squaredNorm(), j);
   std::sort(by_distance.begin(), by_distance.end());
-  Planes planes;
   for (const auto& [distance, j] : by_distance) {
     const Eigen::Vector3d& o = points_local[j];
     bool cut_off = false;

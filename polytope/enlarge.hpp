@@ -23,8 +23,10 @@ Ellipsoid inertia_ellipsoid(const Planes& planes, const std::vector<Eigen::Vecto
 /// Separating planes around the ellipsoid: repeatedly the obstacle nearest in the ellipsoid's metric gives
 /// the plane tangent to the grown ellipsoid through it, and every obstacle that plane cuts off is done
 /// (the separating step of IRIS and FIRI). A plane that would leave the query less than `margin` inside is
-/// replaced by the plane through the obstacle normal to the ray from the query.
+/// replaced by the plane through the obstacle normal to the ray from the query. Returns `planes` (obstacles
+/// they cut off need no plane of their own) with the new planes after them.
 Planes separating_planes(const Ellipsoid& ellipsoid, const std::vector<Eigen::Vector3d>& points_local,
-                         const std::vector<PointRef>& refs, const std::vector<int>& obstacles, double margin);
+                         const std::vector<PointRef>& refs, const std::vector<int>& obstacles, double margin,
+                         Planes planes = {});
 
 }  // namespace topomap::polytope

@@ -55,14 +55,14 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 
 }  // namespace
 
-void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
-                                          std::size_t max_violators) {
+double PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
   ++out.counts.redundancy_passes;
   double min_depth = std::numeric_limits<double>::infinity();
   for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
   if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
-  // Every point is verified against the kept planes below: the check need not hold dropped point planes.
+  // Every point is verified against the kept planes (reduce_and_verify, or large mode's check of its result):
+  // the check need not hold dropped point planes.
   std::string why;
   const bool bounded =
       remove_redundant(planes, centre, aux_hull_, reduced_, CheckScope::kKeptAndBoxPlanes, &why);
@@ -79,6 +79,12 @@ void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options
   }
   double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
   for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
+  return bounding_radius;
+}
+
+void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
+                                          std::size_t max_violators) {
+  const double bounding_radius = reduce(planes, out);
   find_violators(reduced_.kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
                  bounding_radius + kBoundingRadiusSlack_m, max_violators);
 }

@@ -31,32 +31,34 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
   // star vertices leave millions of points inside) the enlargement would grow without bound. Beyond this
   // many obstacles it stops and keeps the best verified polytope so far (the paper result at least).
   const std::size_t obstacle_budget = std::max<std::size_t>(8 * obstacles.size(), 100000);
+  bool best_checked = true;  // the paper result is verified
   for (int iteration = 0; iteration < options.large_iterations; ++iteration) {
     const Ellipsoid ellipsoid = inertia_ellipsoid(current, reduced_.vertices, reduced_.faces);
-    Planes planes;
-    bool over_budget = false;
-    for (int round = 0; round < 32; ++round) {
-      planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
-      planes.insert(planes.end(), box.begin(), box.end());
-      // The reduced planes are verified, so that a candidate without points inside needs no second pass.
-      // Finding one violator past the budget is enough to know the round is over it.
-      const std::size_t room_left = obstacle_budget - std::min(obstacle_budget, obstacles.size());
-      reduce_and_verify(planes, options, out, room_left + 1);
-      if (violators_.empty()) break;
-      over_budget = obstacles.size() + violators_.size() > obstacle_budget;
-      if (over_budget) break;
+    Planes planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
+    planes.insert(planes.end(), box.begin(), box.end());
+    // The reduced planes are verified. Finding one violator past the budget is enough to know the round is
+    // over it.
+    const std::size_t room_left = obstacle_budget - std::min(obstacle_budget, obstacles.size());
+    reduce_and_verify(planes, options, out, room_left + 1);
+    const bool checked = violators_.empty();
+    if (!checked) {
+      if (obstacles.size() + violators_.size() > obstacle_budget) break;  // not a candidate
+      // Planes through the points found inside, after the kept ones: the polytope only shrinks, so no other
+      // point comes inside and a second pass over every point is not needed for the next round; the result
+      // is verified at the end.
       obstacles.insert(obstacles.end(), violators_.begin(), violators_.end());
+      planes = separating_planes(ellipsoid, local_, refs_, violators_, options.margin, reduced_.kept);
+      reduce(planes, out);
     }
-    if (over_budget) break;  // planes has points inside: not a candidate
-    // Points still inside after the last round are cut off by the repair.
-    current = violators_.empty() ? reduced_.kept : reduce_verify_repair(reduced_.kept, options, out);
+    current = reduced_.kept;
     // A round that gains under 0.5 % ends the search.
     const bool progress = reduced_.volume_m3 > 1.005 * best.volume_m3;
-    if (reduced_.volume_m3 > best.volume_m3) best = reduced_;
+    if (reduced_.volume_m3 > best.volume_m3) best = reduced_, best_checked = checked;
     if (!progress) break;
   }
   reduced_ = best;
-  return best.kept;
+  // Every point against the result; anything inside (none, by construction) is cut off by the repair.
+  return best_checked ? best.kept : reduce_verify_repair(best.kept, options, out);
 }
 
 }  // namespace topomap::polytope

@@ -39,8 +39,11 @@ class PolytopeGenerator {
             Polytope& out);
   /// Sphere flip, hull of the flipped points, star-convex polytope (out.star_*).
   void star_polytope(const Options& options, Polytope& out);
-  /// One redundancy removal (reduced_, its planes matched to the box faces they coincide with) and the
-  /// verification of every point against the kept planes (violators_, the first `max_violators`).
+  /// One redundancy removal (reduced_, its planes matched to the box faces they coincide with); returns the
+  /// largest distance of a vertex from the query (metres).
+  double reduce(Planes& planes, Polytope& out);
+  /// reduce() and the verification of every point against the kept planes (violators_, the first
+  /// `max_violators`).
   void reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
                          std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
