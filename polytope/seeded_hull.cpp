@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <utility>
 
 #include "polytope/direction_cells.hpp"
@@ -105,6 +104,25 @@ struct Buffers {
   std::vector<std::pair<int, int>> outside;
 };
 
+/// Fills b.to_test with the points left to walk, returns their number: not a seed vertex already, not inside
+/// the seed's inscribed ball (squared radius `ball`), and with kFloorTest not under their cell's floor
+/// planes. Collected without a branch (which would mispredict for about every other point).
+template <bool kFloorTest>
+std::size_t collect_to_test(const std::vector<Eigen::Vector3d>& points, double ball, Buffers& b) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    b.to_test[count] = static_cast<int>(i);
+    int keep = static_cast<int>(!b.is_seed_vertex[i]) & static_cast<int>(b.squared_norm[i] >= ball);
+    if constexpr (kFloorTest) {
+      const Eigen::Vector4d& f0 = b.floor[2 * static_cast<std::size_t>(b.cell[i])];
+      const Eigen::Vector4d& f1 = b.floor[2 * static_cast<std::size_t>(b.cell[i]) + 1];
+      keep &= static_cast<int>(!(f0.head<3>().dot(points[i]) < f0[3] && f1.head<3>().dot(points[i]) < f1[3]));
+    }
+    count += static_cast<std::size_t>(keep);
+  }
+  return count;
+}
+
 /// The quickhull result, seeded when that helps.
 bool grow_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, ConvexHull3& scratch,
                ConvexHull3& hull) {
@@ -150,24 +168,10 @@ bool grow_hull(const std::vector<Eigen::Vector3d>& points, double tolerance, Con
   cell_guides(scratch, g, farthest, with_floor,
               kFloorSlackTolerances * tolerance + kFloorSlackRelative * inradius, start, floor, hit,
               hit_known);
-  // The points left to test: not a seed vertex already, not inside the seed's inscribed ball. Collected
-  // without a branch (which would mispredict for about every other point), then walked.
+  // The points left to test (collect_to_test), then walked.
   to_test.resize(static_cast<std::size_t>(n));
-  const auto collect = [&](auto floor_test) {
-    std::size_t count = 0;
-    for (int i = 0; i < n; ++i) {
-      to_test[count] = i;
-      bool keep = !is_seed_vertex[i] & (squared_norm[i] >= ball);
-      if constexpr (decltype(floor_test)::value) {
-        const Eigen::Vector4d& f0 = floor[2 * static_cast<std::size_t>(cell[i])];
-        const Eigen::Vector4d& f1 = floor[2 * static_cast<std::size_t>(cell[i]) + 1];
-        keep = keep & !(f0.head<3>().dot(points[i]) < f0[3] && f1.head<3>().dot(points[i]) < f1[3]);
-      }
-      count += static_cast<std::size_t>(keep);
-    }
-    return count;
-  };
-  const std::size_t n_test = with_floor ? collect(std::true_type{}) : collect(std::false_type{});
+  const std::size_t n_test = with_floor ? collect_to_test<true>(points, ball, buffers)
+                                        : collect_to_test<false>(points, ball, buffers);
   outside.clear();
   int previous_cell = -1, previous_facet = 0;
   for (std::size_t k = 0; k < n_test; ++k) {

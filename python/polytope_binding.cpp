@@ -150,7 +150,8 @@ void bind_polytope(py::module_& m) {
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
       "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
       "from the nearest point per direction cell, this many cells per cube face edge (faster on lidar "
-      "scans, every point still verified; 0: from every point). Raises ValueError for bad input (also a "
+      "scans, every point still verified; 0: from every point, 32 above 32,768 points in the box). Raises "
+      "ValueError for bad input (also a "
       "query outside the box or too close to a point).");
 }
 

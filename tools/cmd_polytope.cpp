@@ -222,7 +222,8 @@ const bool registered = topomap::tools::register_command(
            ->check(finite_in(0, lim::max_box_face_samples));
        sub.add_option("--star-cells", opt->star_cells,
                       "star polytope from the nearest point per direction cell, this many cells per cube "
-                      "face edge (every point still verified; 0: from every point)")
+                      "face edge (every point still verified; 0: from every point, 32 above 32,768 points in "
+                      "the box)")
            ->check(finite_in(0, lim::max_star_cells));
        sub.add_option("--mode", opt->mode, "paper or large");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
