@@ -37,6 +37,38 @@ void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_r
     if (i >= 0) kept.push_back(i);
   for (std::size_t i = n_real; i < local.size(); ++i) kept.push_back(static_cast<int>(i));
 }
+/// Large mode passes over every point once a round. Points in no spatial order (consecutive points farther
+/// apart, on average, than this fraction of the largest distance; a scan's consecutive points are
+/// centimetres apart) are put in cube-map cell order first: the room's large mode 5.4 -> 3.2 ms, the same
+/// polytope (docs/benchmarks.md). Paper mode passes over them a few times only, and gains nothing.
+constexpr double kIncoherentStep = 0.25;
+/// Cells per cube face edge of that order, and the fewest points for which it is worth its pass (3,600
+/// points in random order: no gain measured).
+constexpr int kOrderCells = 16;
+constexpr std::size_t kMinPointsToOrder = 10000;
+
+/// Reorders points[0, n) and refs[0, n) by cube-map cell, stably (a counting sort). Every later pass over the
+/// points (the hull's walks, the verification's previous-plane test, the cell selections) predicts its
+/// branches on neighbouring directions; on points in random order each of them mispredicts instead.
+void order_by_direction(std::vector<Eigen::Vector3d>& points, std::vector<PointRef>& refs, std::size_t n) {
+  thread_local std::vector<int> cell, start;
+  thread_local std::vector<Eigen::Vector3d> points_sorted;
+  thread_local std::vector<PointRef> refs_sorted;
+  cell.resize(n);
+  start.assign(static_cast<std::size_t>(6 * kOrderCells * kOrderCells) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++start[(cell[i] = cube_cell(points[i], kOrderCells)) + 1];
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  points_sorted.resize(n);
+  refs_sorted.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = start[cell[i]]++;
+    points_sorted[k] = points[i];
+    refs_sorted[k] = refs[i];
+  }
+  std::copy(points_sorted.begin(), points_sorted.end(), points.begin());
+  std::copy(refs_sorted.begin(), refs_sorted.end(), refs.begin());
+}
+
 }  // namespace
 
 void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& query,
@@ -48,6 +80,8 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
   const double clearance = std::max(options.margin, options.min_clearance);
   double nearest_squared = std::numeric_limits<double>::infinity(), farthest_squared = 0.0;
   std::size_t nearest_index = 0, kept = 0;
+  double step_squared = 0.0;  // sum of squared distances between consecutive points, m^2
+  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
     // One test for both: a NaN fails every comparison, an infinity is outside any finite box.
@@ -61,6 +95,8 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
     refs_[kept] = {PointRef::Kind::input, static_cast<std::uint32_t>(i)};
     ++kept;
     const double d2 = x.squaredNorm();
+    step_squared += (x - previous).squaredNorm();
+    previous = x;
     farthest_squared = std::max(farthest_squared, d2);
     if (d2 < nearest_squared) nearest_squared = d2, nearest_index = i;
   }
@@ -74,6 +110,9 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
     throw std::invalid_argument(msg.str());
   }
   n_real_ = local_.size();
+  if (options.mode == Mode::large && n_real_ >= kMinPointsToOrder &&
+      step_squared > kIncoherentStep * kIncoherentStep * farthest_squared * static_cast<double>(n_real_))
+    order_by_direction(local_, refs_, n_real_);
   out.box_points = box_surface_points(box, options.box_face_samples);
   for (std::size_t k = 0; k < out.box_points.size(); ++k) {
     local_.push_back(out.box_points[k] - query);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <random>
 
 #include "polytope/plane_rebuild.hpp"
 #include "polytope/polytope.hpp"
@@ -114,6 +117,65 @@ TEST(PlaneSources, RebuildPlaneRefusesADegenerateTriangleAndARayAtTheQuery) {
   placed.through = Eigen::Vector3d(0.5, 0.5, 0.5);
   EXPECT_EQ(rebuild_plane(placed, placed.through, 0.0, n, offset), RebuildStatus::ray_at_query);
   EXPECT_THROW(box_face_normal(6), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace topomap::polytope
+
+namespace topomap::polytope {
+namespace {
+
+/// 20,000 points on the walls, floor and ceiling of a 16 x 16 x 4 m room and on four pillars, in random
+/// order (consecutive points metres apart), query at the origin.
+std::vector<Eigen::Vector3d> shuffled_room(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = 8.0 * u(rng), b = 8.0 * u(rng), h = 2.0 * u(rng), t = M_PI * u(rng);
+    switch (i % 4) {
+      case 0:  // a wall
+        points.emplace_back(i % 8 ? 8.0 : -8.0, a, h);
+        break;
+      case 1:
+        points.emplace_back(a, i % 8 == 1 ? 8.0 : -8.0, h);
+        break;
+      case 2:  // floor or ceiling
+        points.emplace_back(a, b, i % 8 == 2 ? 2.0 : -2.0);
+        break;
+      default:  // a pillar of radius 0.4 m at (+-4, +-4)
+        points.emplace_back((i % 16 < 8 ? 4.0 : -4.0) + 0.4 * std::cos(t),
+                            (i % 32 < 16 ? 4.0 : -4.0) + 0.4 * std::sin(t), h);
+    }
+  }
+  std::shuffle(points.begin(), points.end(), rng);
+  return points;
+}
+
+// Large mode puts points in no spatial order into direction order first (polytope/generate_star.cpp): the
+// planes still refer to the right input points, nothing is inside, and the polytope is the one of the same
+// points given in a coherent order (by azimuth, which is left as it is).
+TEST(PlaneSources, ReorderedPointsKeepTheirReferencesAndThePolytope) {
+  for (unsigned seed : {1u, 2u}) {
+    const std::vector<Eigen::Vector3d> points = shuffled_room(seed);
+    Options options;
+    options.mode = Mode::large;
+    const Polytope poly = generate(points, Eigen::Vector3d::Zero(), options);
+    EXPECT_EQ(poly.count_strictly_inside(points, 1e-9), 0u) << "seed " << seed;
+    for (Eigen::Index i = 0; i < poly.b.size(); ++i) {
+      const auto [n, offset] =
+          rebuild(poly.plane_sources[static_cast<std::size_t>(i)], poly, points, options);
+      EXPECT_LT((n - poly.A.row(i).transpose()).norm(), 1e-6) << "seed " << seed << " plane " << i;
+      EXPECT_NEAR(offset, poly.b[i], 1e-6 * (1.0 + std::abs(poly.b[i]))) << "seed " << seed << " plane " << i;
+    }
+    std::vector<Eigen::Vector3d> by_azimuth = points;
+    std::sort(by_azimuth.begin(), by_azimuth.end(), [](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+      return std::atan2(p.y(), p.x()) < std::atan2(q.y(), q.x());
+    });
+    const Polytope coherent = generate(by_azimuth, Eigen::Vector3d::Zero(), options);
+    EXPECT_NEAR(poly.volume(), coherent.volume(), 1e-9 * coherent.volume()) << "seed " << seed;
+    EXPECT_EQ(poly.plane_count(), coherent.plane_count()) << "seed " << seed;
+  }
 }
 
 }  // namespace
