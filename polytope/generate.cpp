@@ -154,7 +154,7 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   Planes kept = reduce_verify_repair(std::move(planes), options, out);
   out.timings.reduce_verify_repair_ms = elapsed_ms(t);
   if (options.mode == Mode::large) {
-    kept = enlarge(kept, query, options, out);
+    kept = enlarge(query, options, out);
     out.timings.enlarge_ms = elapsed_ms(t);
   }
   finish(kept, query, out);

@@ -9,10 +9,8 @@
 
 namespace topomap::polytope {
 
-Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options,
-                                  Polytope& out) {
+Planes PolytopeGenerator::enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out) {
   ReducedPolytope best = reduced_;  // the paper result
-  Planes current = paper;
   Planes box;
   for (int face = 0; face < 6; ++face) box.push_back(box_plane(options.box, query, face));
   // Obstacles: the star vertices that are input points (the point-free star polytope's boundary); points
@@ -22,9 +20,10 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
   // nearest to the ellipsoid tilted through the floor (room, 5 rounds: 374.5 -> 382.5 m^3).
   std::vector<int> obstacles;
   for (std::size_t j = 0; j < n_real_; ++j) {
+    if (star_index_[j] < 0) continue;
     bool on_box = false;
     for (const Plane& face : box) on_box = on_box || face.signed_distance(local_[j]) >= 0.0;
-    if (star_index_[j] >= 0 && !on_box) obstacles.push_back(static_cast<int>(j));
+    if (!on_box) obstacles.push_back(static_cast<int>(j));
   }
   // Each obstacle costs a test against every separating plane, each violator one against every plane: on a
   // cloud whose points are nearly all obstacles (a densely sampled sphere, where the tangent planes at the
@@ -33,7 +32,8 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
   const std::size_t obstacle_budget = std::max<std::size_t>(8 * obstacles.size(), 100000);
   bool best_checked = true;  // the paper result is verified
   for (int iteration = 0; iteration < options.large_iterations; ++iteration) {
-    const Ellipsoid ellipsoid = inertia_ellipsoid(current, reduced_.vertices, reduced_.faces);
+    // Around the last candidate (reduced_; the paper result first).
+    const Ellipsoid ellipsoid = inertia_ellipsoid(reduced_.kept, reduced_.vertices, reduced_.faces);
     Planes planes = separating_planes(ellipsoid, local_, refs_, obstacles, options.margin);
     planes.insert(planes.end(), box.begin(), box.end());
     // The reduced planes are verified. Finding one violator past the budget is enough to know the round is
@@ -50,7 +50,6 @@ Planes PolytopeGenerator::enlarge(const Planes& paper, const Eigen::Vector3d& qu
       planes = separating_planes(ellipsoid, local_, refs_, violators_, options.margin, reduced_.kept);
       reduce(planes, out);
     }
-    current = reduced_.kept;
     // A round that gains under 0.5 % ends the search.
     const bool progress = reduced_.volume_m3 > 1.005 * best.volume_m3;
     if (reduced_.volume_m3 > best.volume_m3) best = reduced_, best_checked = checked;

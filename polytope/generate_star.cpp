@@ -37,6 +37,7 @@ void nearest_per_cell(const std::vector<Eigen::Vector3d>& local, std::size_t n_r
     if (i >= 0) kept.push_back(i);
   for (std::size_t i = n_real; i < local.size(); ++i) kept.push_back(static_cast<int>(i));
 }
+
 /// Large mode passes over every point once a round. Points in no spatial order (consecutive points farther
 /// apart, on average, than this fraction of the largest distance; a scan's consecutive points are
 /// centimetres apart) are put in cube-map cell order first: the room's large mode 5.4 -> 3.2 ms, the same
@@ -46,6 +47,14 @@ constexpr double kIncoherentStep = 0.25;
 /// points in random order: no gain measured).
 constexpr int kOrderCells = 16;
 constexpr std::size_t kMinPointsToOrder = 10000;
+
+/// Whether points[0, n) come in no spatial order: consecutive points farther apart on average than
+/// kIncoherentStep times sqrt(farthest_squared).
+bool in_no_order(const std::vector<Eigen::Vector3d>& points, std::size_t n, double farthest_squared) {
+  double step_squared = 0.0;  // sum of squared distances between consecutive points, m^2
+  for (std::size_t i = 1; i < n; ++i) step_squared += (points[i] - points[i - 1]).squaredNorm();
+  return step_squared > kIncoherentStep * kIncoherentStep * farthest_squared * static_cast<double>(n);
+}
 
 /// Reorders points[0, n) and refs[0, n) by cube-map cell, stably (a counting sort). Every later pass over the
 /// points (the hull's walks, the verification's previous-plane test, the cell selections) predicts its
@@ -80,8 +89,6 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
   const double clearance = std::max(options.margin, options.min_clearance);
   double nearest_squared = std::numeric_limits<double>::infinity(), farthest_squared = 0.0;
   std::size_t nearest_index = 0, kept = 0;
-  double step_squared = 0.0;  // sum of squared distances between consecutive points, m^2
-  Eigen::Vector3d previous = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d& p = points[i];
     // One test for both: a NaN fails every comparison, an infinity is outside any finite box.
@@ -95,8 +102,6 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
     refs_[kept] = {PointRef::Kind::input, static_cast<std::uint32_t>(i)};
     ++kept;
     const double d2 = x.squaredNorm();
-    step_squared += (x - previous).squaredNorm();
-    previous = x;
     farthest_squared = std::max(farthest_squared, d2);
     if (d2 < nearest_squared) nearest_squared = d2, nearest_index = i;
   }
@@ -111,7 +116,7 @@ void PolytopeGenerator::crop(const std::vector<Eigen::Vector3d>& points, const E
   }
   n_real_ = local_.size();
   if (options.mode == Mode::large && n_real_ >= kMinPointsToOrder &&
-      step_squared > kIncoherentStep * kIncoherentStep * farthest_squared * static_cast<double>(n_real_))
+      in_no_order(local_, n_real_, farthest_squared))
     order_by_direction(local_, refs_, n_real_);
   out.box_points = box_surface_points(box, options.box_face_samples);
   for (std::size_t k = 0; k < out.box_points.size(); ++k) {

@@ -48,9 +48,9 @@ class PolytopeGenerator {
                          std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
-  /// Large mode: from the paper result (and reduced_), separating planes around inscribed
+  /// Large mode: from the paper result (in reduced_), separating planes around inscribed
   /// ellipsoids; keeps the largest verified polytope (never smaller than the paper result).
-  Planes enlarge(const Planes& paper, const Eigen::Vector3d& query, const Options& options, Polytope& out);
+  Planes enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out);
   /// Fills A, b, vertices, faces, volume and depths in the input frame from `planes` and reduced_.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 
