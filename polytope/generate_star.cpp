@@ -133,12 +133,18 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   if (!(out.radius > 0.5 * farthest))
     throw std::invalid_argument("polytope: the flip radius must exceed half the largest distance in the box");
   const auto flip_start = Clock::now();
-  const int cells = options.star_cells > 0        ? options.star_cells
-                    : n_real_ > kDenseCloudPoints ? kDenseCells
-                                                  : 0;
-  const bool dense = cells > 0;
-  if (dense) {
+  const bool large = options.mode == Mode::large;
+  const int cells = options.star_cells > 0                                    ? options.star_cells
+                    : n_real_ > (large ? kDenseCloudPoints : kPaperCellsFrom) ? kDenseCells
+                                                                              : 0;
+  bool dense = false;
+  if (cells > 0) {
     nearest_per_cell(local_, n_real_, cells, cell_nearest_, hull_input_);
+    const std::size_t kept = hull_input_.size() - (local_.size() - n_real_);  // box points are all kept
+    dense = options.star_cells > 0 || large || kept <= kPaperCellsKept * static_cast<double>(n_real_);
+  }
+  out.counts.star_cells = dense ? cells : 0;
+  if (dense) {
     selected_.resize(hull_input_.size());
     for (std::size_t k = 0; k < hull_input_.size(); ++k) selected_[k] = local_[hull_input_[k]];
   }

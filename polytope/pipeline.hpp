@@ -14,19 +14,28 @@
 
 namespace topomap::polytope {
 
-/// Dense clouds: above this many points in the box, the star polytope is built from the nearest point in
-/// each direction cell (a cube map of kDenseCells x kDenseCells cells per face, 2.8 degrees at a face's
-/// centre) instead of from every point. The hull of the flipped points costs far more per point than any
-/// other stage, and where many points are near the query most of them are its vertices (a confined scan, a
-/// sampled sphere, 1.8 million of a 5-million-point room), so no filter that keeps every vertex could make
-/// it cheap. The guarantee does not rest on the star polytope: the verification checks every point of the
-/// box against the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense
+/// Dense clouds: in large mode, above this many points in the box, the star polytope is built from the
+/// nearest point in each direction cell (a cube map of kDenseCells x kDenseCells cells per face, 2.8 degrees
+/// at a face's centre) instead of from every point. The hull of the flipped points costs far more per point
+/// than any other stage, and where many points are near the query most of them are its vertices (a confined
+/// scan, a sampled sphere, 1.8 million of a 5-million-point room), so no filter that keeps every vertex could
+/// make it cheap. The guarantee does not rest on the star polytope: the verification checks every point of
+/// the box against the final planes and the repair cuts off any that is inside (docs/algorithm.md, "Dense
 /// clouds"). 32768 is about 5 points per cell: measured below it (KITTI box-A crops, 22-28k points) the
 /// cells lose 4 % of the volume; above it (the crops with the ground, about 70k; confined scans of 58k)
 /// they give as much or more in a half to a quarter of the time. Options::star_cells asks for the cells
 /// on any cloud.
 constexpr std::size_t kDenseCloudPoints = 32768;
 constexpr int kDenseCells = 32;
+/// Paper mode, the fast one, takes the cells from fewer points: whenever they keep at most kPaperCellsKept
+/// of the points in the box, tried from kPaperCellsFrom points. Measured on KITTI box-A crops and on the
+/// same crops thinned to a half, a third and a quarter (5,500-27,500 points): 0.3-0.6 times the time of
+/// every point, for 96-100 % of the volume (docs/benchmarks.md, "Issue 16, round 4"). Large mode keeps every
+/// point up to kDenseCloudPoints: its rounds start from the paper polytope, and the room lost 1 m^3 of its
+/// 382.5 from the cells' start. A sparse cloud spread over every direction (3,600 points in 6,144 cells)
+/// keeps nearly every point in the cells and gains nothing: every point is flipped there.
+constexpr std::size_t kPaperCellsFrom = 4096;
+constexpr double kPaperCellsKept = 0.5;
 
 class PolytopeGenerator {
  public:

@@ -63,8 +63,10 @@ struct Options {
   /// of a cube map about the query, instead of from every point in the box: the hull then costs the cells,
   /// not the points (a KITTI crop of 25,000 points: 32 gives 0.45 ms instead of 0.9 and 96 % of the
   /// volume). The guarantee is unchanged: every point is verified against the final planes and any found
-  /// inside is cut off (docs/algorithm.md, "Dense clouds"). 0: every point, except above kDenseCloudPoints
-  /// (32,768) points in the box, where 32 is used: a scan with the ground or a confined scan.
+  /// inside is cut off (docs/algorithm.md, "Dense clouds"). 0: chosen by mode (Counts::star_cells says
+  /// which was used): paper mode takes 32 cells from kPaperCellsFrom (4,096) points in the box whenever
+  /// they keep at most half of the points (a lidar scan; not a sparse cloud spread over every direction);
+  /// large mode takes 32 above kDenseCloudPoints (32,768) points, and every point below.
   int star_cells = 0;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
@@ -114,7 +116,8 @@ struct Counts {
   std::size_t input_points = 0;
   std::size_t dropped_nonfinite = 0;  ///< NaN or Inf coordinate, ignored
   std::size_t outside_box = 0;        ///< cropped away (they cannot be inside: the box bounds the result)
-  std::size_t flipped_points = 0;     ///< points in the box plus box virtual points
+  std::size_t flipped_points = 0;     ///< points in the box (or their cells' nearest) plus box virtual points
+  int star_cells = 0;  ///< cells per cube-face edge the star polytope was built from; 0: from every point
   std::size_t star_vertices = 0;
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair

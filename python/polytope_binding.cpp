@@ -68,6 +68,7 @@ py::dict counts_of(const poly::Counts& c) {
   d["outside_box"] = c.outside_box;
   d["flipped_points"] = c.flipped_points;
   d["star_vertices"] = c.star_vertices;
+  d["star_cells"] = c.star_cells;
   d["repaired_violations"] = c.repaired_violations;
   d["repair_planes"] = c.repair_planes;
   d["qhull_hulls"] = c.qhull_hulls;
@@ -150,7 +151,8 @@ void bind_polytope(py::module_& m) {
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
       "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
       "from the nearest point per direction cell, this many cells per cube face edge (faster on lidar "
-      "scans, every point still verified; 0: from every point, 32 above 32,768 points in the box). Raises "
+      "scans, every point still verified; 0: by mode, paper 32 from 4,096 points in the box when the "
+      "cells keep at most half of them, large 32 above 32,768; counts['star_cells'] says). Raises "
       "ValueError for bad input (also a "
       "query outside the box or too close to a point).");
 }

@@ -122,6 +122,8 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"planes", p.plane_count()},
           {"vertices", p.vertices.size()},
           {"star_vertices", p.counts.star_vertices},
+          {"star_cells", p.counts.star_cells},
+          {"radius_factor", o.radius_factor},
           {"points_inside", points_inside(p, points)},
           {"query_inside", query_slack >= o.margin && query_slack > 0.0},
           {"query_depth", query_slack},
@@ -220,10 +222,11 @@ const bool registered = topomap::tools::register_command(
            ->check(finite_in(0.5, lim::max_radius_factor));
        sub.add_option("--box-samples", opt->box_samples, "virtual points per box edge between corners")
            ->check(finite_in(0, lim::max_box_face_samples));
-       sub.add_option("--star-cells", opt->star_cells,
-                      "star polytope from the nearest point per direction cell, this many cells per cube "
-                      "face edge (every point still verified; 0: from every point, 32 above 32,768 points in "
-                      "the box)")
+       sub.add_option(
+              "--star-cells", opt->star_cells,
+              "star polytope from the nearest point per direction cell, this many cells per cube "
+              "face edge (every point still verified; 0: by mode, paper 32 from 4,096 points in the box "
+              "when the cells keep at most half, large 32 above 32,768; --json's star_cells says)")
            ->check(finite_in(0, lim::max_star_cells));
        sub.add_option("--mode", opt->mode, "paper or large");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");

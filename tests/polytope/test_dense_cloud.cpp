@@ -1,7 +1,9 @@
-// Dense clouds (issue 12, "a 5-million-point cloud takes 84 s"): above kDenseCloudPoints points in the box,
-// the star polytope is built from the nearest point per direction cell; every point is still verified.
+// Dense clouds (issue 12, "a 5-million-point cloud takes 84 s"): the star polytope is built from the nearest
+// point per direction cell, in large mode above kDenseCloudPoints points in the box, in paper mode from
+// kPaperCellsFrom points whenever the cells keep at most half of them; every point is still verified.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -84,15 +86,18 @@ TEST(DenseCloud, SphereOfHalfAMillionPointsIsPointFreeFromTheCellNearestPoints) 
 TEST(DenseCloud, RoomWithThinPillarsIsPointFreeAndNoSmallerThanFromASparseSubset) {
   const auto points = room_points(500000, 3);
   Options options;
+  options.mode = Mode::large;  // its threshold is a count of points; paper mode's, what the cells keep
   const Polytope dense = generate(points, Eigen::Vector3d::Zero(), options);
   const std::string what = describe(dense);
   EXPECT_EQ(points_strictly_inside(dense, points), 0u) << what;
   EXPECT_LE(dense.counts.flipped_points, kMostHullInputs) << what;
   EXPECT_GT(dense.query_depth, 0.0) << what;
+  EXPECT_EQ(dense.counts.star_cells, kDenseCells) << what;
   // Below the threshold every point is flipped: the dense path is reached only above it.
   const std::vector<Eigen::Vector3d> sparse(points.begin(), points.begin() + kDenseCloudPoints);
   const Polytope all = generate(sparse, Eigen::Vector3d::Zero(), options);
   EXPECT_EQ(all.counts.flipped_points, sparse.size() + all.box_points.size());
+  EXPECT_EQ(all.counts.star_cells, 0);
   EXPECT_EQ(points_strictly_inside(all, sparse), 0u);
   // Both are bounded by the same room and pillars: the dense result is not a sliver of it.
   EXPECT_GT(dense.volume(), 0.8 * all.volume()) << what << " against " << describe(all);
@@ -124,6 +129,7 @@ TEST(StarCells, EveryCellSizeGivesAPointFreePolytopeOnRandomCases) {
 TEST(StarCells, ARoomBelowTheDenseThresholdKeepsMostOfItsVolume) {
   const auto points = room_points(30000, 5);
   Options options;
+  options.mode = Mode::large;  // below kDenseCloudPoints: every point unless asked
   const Polytope all = generate(points, Eigen::Vector3d::Zero(), options);
   options.star_cells = kDenseCells;
   const Polytope cells = generate(points, Eigen::Vector3d::Zero(), options);
@@ -132,6 +138,53 @@ TEST(StarCells, ARoomBelowTheDenseThresholdKeepsMostOfItsVolume) {
   EXPECT_LE(cells.counts.flipped_points, kMostHullInputs) << what;
   EXPECT_EQ(points_strictly_inside(cells, points), 0u) << what;
   EXPECT_GT(cells.volume(), 0.8 * all.volume()) << what;
+}
+
+/// n points of a lidar-like scan: walls of a 12 m x 8 m room around the query seen in a band of
+/// elevations (-15 to +15 degrees), so that they fill about a quarter of the cube map's directions.
+std::vector<Eigen::Vector3d> band_points(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> azimuth(-kPi, kPi), elevation(-0.26, 0.26);
+  std::vector<Eigen::Vector3d> points(n);
+  for (auto& p : points) {
+    const double a = azimuth(rng), e = elevation(rng);
+    const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    const double to_wall = std::min(6.0 / std::abs(d.x()), 4.0 / std::abs(d.y()));  // walls at x=+-6, y=+-4
+    p = to_wall * d;
+  }
+  return points;
+}
+
+// Paper mode takes the cells whenever they keep at most half of the points (a scan: most of its points
+// share directions), from kPaperCellsFrom points on; a cloud spread over every direction keeps nearly every
+// point in the cells, and every point is flipped. Large mode flips every point up to kDenseCloudPoints.
+TEST(StarCells, PaperModeTakesTheCellsWhereTheyKeepAtMostHalfOfThePoints) {
+  struct Case {
+    std::string name;
+    std::vector<Eigen::Vector3d> points;
+    Mode mode;
+    bool cells;
+  };
+  const std::vector<Case> cases = {
+      {"scan of 8000, paper", band_points(8000, 1), Mode::paper, true},
+      {"scan of 8000, large", band_points(8000, 1), Mode::large, false},
+      {"scan below kPaperCellsFrom, paper", band_points(kPaperCellsFrom, 2), Mode::paper, false},
+      {"sphere of 5000, paper", sphere_points(5000, 2.5, 3), Mode::paper, false},
+  };
+  for (const Case& c : cases) {
+    Options options;
+    options.box.min = Eigen::Vector3d(-8, -8, -3), options.box.max = Eigen::Vector3d(8, 8, 3);
+    options.mode = c.mode;
+    const Polytope p = generate(c.points, Eigen::Vector3d::Zero(), options);
+    const std::string what = c.name + ": " + describe(p);
+    EXPECT_EQ(p.counts.star_cells, c.cells ? kDenseCells : 0) << what;
+    if (c.cells)
+      EXPECT_LE(p.counts.flipped_points - p.box_points.size(), c.points.size() / 2) << what;
+    else
+      EXPECT_EQ(p.counts.flipped_points, c.points.size() + p.box_points.size()) << what;
+    EXPECT_EQ(points_strictly_inside(p, c.points), 0u) << what;
+    EXPECT_TRUE(p.contains(Eigen::Vector3d::Zero())) << what;
+  }
 }
 
 TEST(CountStrictlyInside, AgreesWithTheTestOfEveryPlaneOnRandomCases) {

@@ -73,6 +73,8 @@ TEST(PolytopeCommand, JsonHasTheIssuesKeysAndNothingInside) {
   const nlohmann::json r = nlohmann::json::parse(out);
   for (const char* key : {"volume", "planes", "points_inside", "query_inside", "median_ms"})
     EXPECT_TRUE(r.contains(key)) << key;
+  EXPECT_EQ(r["radius_factor"].get<double>(), 1.5);  // the defaults the polytope was made with
+  EXPECT_EQ(r["star_cells"].get<int>(), 0) << "a small cloud: every point";
   EXPECT_GT(r["volume"].get<double>(), 4.0 / 3.0 * 3.14159 * 8.0 * 0.5);
   EXPECT_EQ(r["points_inside"].get<int>(), 0);
   EXPECT_TRUE(r["query_inside"].get<bool>());

@@ -45,6 +45,7 @@ def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
     expected = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--json")
     p = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8)
     assert p.planes == expected["planes"]
+    assert p.counts["star_cells"] == expected["star_cells"] == 8
     assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
     assert expected["points_inside"] == 0
     assert not (points @ p.A.T < p.b - 1e-9).all(axis=1).any()
