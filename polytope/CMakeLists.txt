@@ -32,6 +32,7 @@ add_library(topomap_polytope STATIC
   polytope.cpp
   qhull_hull.cpp
   redundancy.cpp
+  relax.cpp
   seeded_hull.cpp
   sphere_flip.cpp
   verify_repair.cpp)

@@ -51,6 +51,7 @@ void add_stages(const Timings& t, Timings& sum) {
   sum.hull_ms += t.hull_ms;
   sum.convexify_ms += t.convexify_ms;
   sum.reduce_verify_repair_ms += t.reduce_verify_repair_ms;
+  sum.relax_ms += t.relax_ms;
   sum.enlarge_ms += t.enlarge_ms;
   sum.finish_ms += t.finish_ms;
   sum.total_ms += t.total_ms;

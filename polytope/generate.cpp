@@ -12,6 +12,7 @@
 #include "polytope/pipeline.hpp"
 #include "polytope/qhull_hull.hpp"
 #include "polytope/redundancy.hpp"
+#include "polytope/relax.hpp"
 #include "polytope/sphere_flip.hpp"
 #include "polytope/verify_repair.hpp"
 
@@ -102,6 +103,26 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
   throw std::logic_error("polytope: verify-and-repair did not converge");
 }
 
+Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,
+                                Polytope& out) {
+  Planes planes = kept;
+  // The box bounds whatever moves out (the redundancy removal dropped the box faces that others hid).
+  for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
+  // The star polytope's own input: on dense clouds the nearest point per cell, each standing for the points
+  // behind it (the verification below checks them all); the box points are not obstacles.
+  relax_points_.clear();
+  if (out.counts.star_cells > 0) {
+    for (int i : hull_input_)
+      if (static_cast<std::size_t>(i) < n_real_) relax_points_.push_back(i);
+  } else {
+    for (std::size_t i = 0; i < n_real_; ++i) relax_points_.push_back(static_cast<int>(i));
+  }
+  const int moved = relax_planes(planes, local_, refs_, relax_points_, options.verify_tolerance);
+  if (moved == 0) return kept;  // reduced_ still holds kept's polytope
+  out.counts.relaxed_planes += static_cast<std::size_t>(moved);
+  return reduce_verify_repair(std::move(planes), options, out);
+}
+
 void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out) {
   const auto m = static_cast<Eigen::Index>(planes.size());
   out.query = query;
@@ -153,6 +174,10 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.convexify_ms = elapsed_ms(t);
   Planes kept = reduce_verify_repair(std::move(planes), options, out);
   out.timings.reduce_verify_repair_ms = elapsed_ms(t);
+  if (options.relax && options.mode == Mode::paper) {
+    kept = relax(std::move(kept), query, options, out);
+    out.timings.relax_ms = elapsed_ms(t);
+  }
   if (options.mode == Mode::large) {
     kept = enlarge(query, options, out);
     out.timings.enlarge_ms = elapsed_ms(t);

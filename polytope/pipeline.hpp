@@ -57,6 +57,9 @@ class PolytopeGenerator {
                          std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
+  /// Options::relax: the kept planes (reduced_'s) moved back out where other planes keep their points out,
+  /// then reduced and verified again; `kept` itself, reduced_ unchanged, when none moves.
+  Planes relax(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
   /// Large mode: from the paper result (in reduced_), separating planes around inscribed
   /// ellipsoids; keeps the largest verified polytope (never smaller than the paper result).
   Planes enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out);
@@ -70,6 +73,7 @@ class PolytopeGenerator {
   std::vector<int> cell_nearest_;          ///< dense clouds: per direction cell, its nearest point
   std::vector<int> hull_input_;            ///< dense clouds: the indices into local_ that are flipped
   std::vector<Eigen::Vector3d> selected_;  ///< dense clouds: local_ at hull_input_
+  std::vector<int> relax_points_;          ///< the input points relax() moves planes to
   std::vector<Eigen::Vector3d> flipped_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;

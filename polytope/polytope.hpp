@@ -68,6 +68,11 @@ struct Options {
   /// they keep at most half of the points (a lidar scan; not a sparse cloud spread over every direction);
   /// large mode takes 32 above kDenseCloudPoints (32,768) points, and every point below.
   int star_cells = 0;
+  /// Paper mode: after the convexification, each plane is moved back out as far as the nearest point no
+  /// other plane keeps out (docs/algorithm.md, "Relaxation"); every point is verified after it. Off by
+  /// default for now: the room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452, for 0.06-0.13 ms a crop
+  /// and 0.2-1.2 ms on the synthetic scenes (docs/benchmarks.md, issue 16 round 4). Large mode ignores it.
+  bool relax = false;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
@@ -107,8 +112,9 @@ struct Timings {
   double hull_ms = 0;  ///< hull of the flipped points, star polytope
   double convexify_ms = 0;
   double reduce_verify_repair_ms = 0;  ///< redundancy removal, verification against every point, repair
-  double enlarge_ms = 0;               ///< large mode only
-  double finish_ms = 0;                ///< A, b, vertices, faces, volume, Chebyshev ball in the input frame
+  double relax_ms = 0;    ///< planes moved back out, then their redundancy removal, verification and repair
+  double enlarge_ms = 0;  ///< large mode only
+  double finish_ms = 0;   ///< A, b, vertices, faces, volume, Chebyshev ball in the input frame
   double total_ms = 0;
 };
 
@@ -121,6 +127,7 @@ struct Counts {
   std::size_t star_vertices = 0;
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair
+  std::size_t relaxed_planes = 0;       ///< planes moved back out or dropped by the relaxation
   std::size_t redundancy_passes = 0;
   std::size_t qhull_hulls =
       0;  ///< hulls recomputed by qhull: the quickhull's failed its check (near-coplanar)

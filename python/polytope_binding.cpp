@@ -71,6 +71,7 @@ py::dict counts_of(const poly::Counts& c) {
   d["star_cells"] = c.star_cells;
   d["repaired_violations"] = c.repaired_violations;
   d["repair_planes"] = c.repair_planes;
+  d["relaxed_planes"] = c.relaxed_planes;
   d["qhull_hulls"] = c.qhull_hulls;
   return d;
 }
@@ -83,6 +84,7 @@ py::dict timings_of(const poly::Timings& t) {
   d["convexify"] = t.convexify_ms;
   d["reduce_verify_repair"] = t.reduce_verify_repair_ms;
   d["finish"] = t.finish_ms;
+  d["relax"] = t.relax_ms;
   d["enlarge"] = t.enlarge_ms;
   d["total"] = t.total_ms;
   return d;

@@ -1,4 +1,5 @@
-// `topomap polytope --cloud FILE [--query X Y Z] [--box ...] [--margin M] [--mode paper|large] [--repeat N]
+// `topomap polytope --cloud FILE [--query X Y Z] [--box ...] [--margin M] [--mode paper|large] [--relax]
+// [--repeat N]
 // [--json] [--ply OUT]`: the largest point-free convex polytope around a query point in one cloud. A cloud
 // that observed too little around the query (polytope::why_unobserved) is an error, never a box-sized
 // "free" polytope from no data.
@@ -38,6 +39,7 @@ struct Options {
   int box_samples = poly::Options{}.box_face_samples;
   int star_cells = poly::Options{}.star_cells;
   std::string mode = "paper";
+  bool relax = poly::Options{}.relax;
   std::string hull = "quickhull";
   int repeat = 1;
   std::size_t min_points = poly::ObservationRule{}.min_points;
@@ -80,6 +82,7 @@ poly::Options polytope_options(const Options& o) {
   options.radius_factor = o.radius_factor;
   options.box_face_samples = o.box_samples;
   options.star_cells = o.star_cells;
+  options.relax = o.relax;
   options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
@@ -132,6 +135,8 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"radius", p.radius},
           {"repaired_violations", p.counts.repaired_violations},
           {"repair_planes", p.counts.repair_planes},
+          {"relaxed_planes", p.counts.relaxed_planes},
+          {"relax", o.relax},
           {"qhull_hulls", p.counts.qhull_hulls},
           {"polytope", geometry(p)},
           {"repeat", o.repeat},
@@ -229,6 +234,9 @@ const bool registered = topomap::tools::register_command(
               "when the cells keep at most half, large 32 above 32,768; --json's star_cells says)")
            ->check(finite_in(0, lim::max_star_cells));
        sub.add_option("--mode", opt->mode, "paper or large");
+       sub.add_flag("--relax", opt->relax,
+                    "paper mode: move each plane back out to the nearest point no other plane keeps out "
+                    "(larger polytopes, every point still verified)");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
            ->check(finite_in(1, 1000));

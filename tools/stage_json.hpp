@@ -19,6 +19,7 @@ inline nlohmann::json polytope_stage_ms(const polytope::Timings& t) {
           {"hull", t.hull_ms},
           {"convexify", t.convexify_ms},
           {"reduce_verify_repair", t.reduce_verify_repair_ms},
+          {"relax", t.relax_ms},
           {"enlarge", t.enlarge_ms},
           {"finish", t.finish_ms},
           {"total", t.total_ms}};

@@ -3,13 +3,14 @@
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
 //                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
-//                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX]
+//                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX] [--relax]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 // --cloud runs one cloud file instead (query at the origin; the default box, or --box's, metres) and prints
 // its stage timings.
 // --hull runs only that hull backend (default: both, one row each).
 // --scene runs only the scenes whose name starts with PREFIX ("kitti", "room").
 // --star-cells G builds the star polytope from the nearest point per direction cell (Options::star_cells).
+// --relax moves paper mode's planes back out where other planes keep their points out (Options::relax).
 // --stages prints, below each row, each stage's median wall time (Polytope::timings) over the N runs.
 #include <time.h>
 
@@ -78,10 +79,11 @@ void print_stages(const std::vector<poly::Timings>& runs) {
   };
   std::printf(
       "  stages, median wall ms: crop %.3f, flip %.3f, hull %.3f, convexify %.3f, reduce_verify_repair %.3f, "
-      "enlarge %.3f, finish %.3f, total %.3f\n",
+      "relax %.3f, enlarge %.3f, finish %.3f, total %.3f\n",
       stage(&poly::Timings::crop_ms), stage(&poly::Timings::flip_ms), stage(&poly::Timings::hull_ms),
       stage(&poly::Timings::convexify_ms), stage(&poly::Timings::reduce_verify_repair_ms),
-      stage(&poly::Timings::enlarge_ms), stage(&poly::Timings::finish_ms), stage(&poly::Timings::total_ms));
+      stage(&poly::Timings::relax_ms), stage(&poly::Timings::enlarge_ms), stage(&poly::Timings::finish_ms),
+      stage(&poly::Timings::total_ms));
 }
 
 void run(const Scene& scene, poly::Options options, int repeat,
@@ -111,9 +113,9 @@ void run(const Scene& scene, poly::Options options, int repeat,
     if (scene.name.rfind("file ", 0) == 0)
       std::printf(
           "stages ms (last run): crop %.1f, flip %.1f, hull %.1f, convexify %.1f, reduce_verify_repair %.1f, "
-          "enlarge %.1f, finish %.1f, total %.1f; flipped points %zu\n",
-          t.crop_ms, t.flip_ms, t.hull_ms, t.convexify_ms, t.reduce_verify_repair_ms, t.enlarge_ms,
-          t.finish_ms, t.total_ms, result.counts.flipped_points);
+          "relax %.1f, enlarge %.1f, finish %.1f, total %.1f; flipped points %zu\n",
+          t.crop_ms, t.flip_ms, t.hull_ms, t.convexify_ms, t.reduce_verify_repair_ms, t.relax_ms,
+          t.enlarge_ms, t.finish_ms, t.total_ms, result.counts.flipped_points);
   }
 }
 
@@ -130,6 +132,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     ground = ground || !std::strcmp(argv[i], "--ground");
     stages = stages || !std::strcmp(argv[i], "--stages");
+    if (!std::strcmp(argv[i], "--relax")) options.relax = true;
   }
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
@@ -154,10 +157,11 @@ int main(int argc, char** argv) {
   else
     scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, cloud_box});
   std::printf(
-      "mode %s, radius factor %.2f, star cells %d, KITTI z in [%.1f, %.1f], %d runs per row, median "
+      "mode %s, radius factor %.2f, star cells %d, relax %s, KITTI z in [%.1f, %.1f], %d runs per row, "
+      "median "
       "times\n\n",
       options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor, options.star_cells,
-      ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
+      options.relax ? "on" : "off", ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
   std::printf(
       "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
       "cpu ms |\n");

@@ -23,3 +23,4 @@ topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp
 topomap_add_test(test_halfspace_intersection SOURCES test_halfspace_intersection.cpp LIBS topomap_polytope CGAL::CGAL)
 topomap_add_test(test_halfspace_cylinder SOURCES test_halfspace_cylinder.cpp LIBS topomap_polytope)
 topomap_add_test(test_convexify SOURCES test_convexify.cpp LIBS topomap_polytope topomap_io)
+topomap_add_test(test_relax SOURCES test_relax.cpp random_clouds.cpp LIBS topomap_polytope)

@@ -1,0 +1,131 @@
+// The relaxation (polytope/relax.hpp, Options::relax): planes moved back out where other planes keep their
+// points out; every point stays outside some plane, the polytope only grows, the guarantees hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "guarantees.hpp"
+#include "polytope/box.hpp"
+#include "polytope/polytope.hpp"
+#include "polytope/relax.hpp"
+#include "random_clouds.hpp"
+
+namespace topomap::polytope {
+namespace {
+
+Plane plane(const Eigen::Vector3d& n, double offset) {
+  Plane p;
+  p.n = n, p.offset = offset;
+  p.source.kind = PlaneSource::Kind::facet;
+  return p;
+}
+
+// Two planes that share a point: the nearer one moves out to the point it alone keeps out; the point they
+// both kept out is then the other's alone and bounds how far that one moves. A plane no point needs goes.
+TEST(RelaxPlanes, EachPlaneMovesToThePointItAloneKeepsOut) {
+  Box box;
+  box.min = Eigen::Vector3d::Constant(-2.0), box.max = Eigen::Vector3d::Constant(2.0);
+  Planes planes;
+  for (int face = 0; face < 6; ++face) planes.push_back(box_plane(box, Eigen::Vector3d::Zero(), face));
+  planes.push_back(plane(Eigen::Vector3d::UnitX(), 0.5));  // 6: x <= 0.5
+  planes.push_back(plane(Eigen::Vector3d::UnitY(), 1.0));  // 7: y <= 1
+  planes.push_back(plane(Eigen::Vector3d::UnitZ(), 0.3));  // 8: z <= 0.3, keeps nothing out alone
+  const std::vector<Eigen::Vector3d> points = {{0.5, 1.5, 0.0}, {1.5, 0.0, 0.0}, {0.5, 1.5, 0.5}};
+  std::vector<PointRef> refs;
+  for (std::uint32_t i = 0; i < points.size(); ++i) refs.push_back({PointRef::Kind::input, i});
+  const std::vector<int> all = {0, 1, 2};
+  EXPECT_EQ(relax_planes(planes, points, refs, all, 1e-9), 3);
+  ASSERT_EQ(planes.size(), 8u) << "z <= 0.3 is dropped: its only point is kept out by y <= 1 too";
+  EXPECT_DOUBLE_EQ(planes[6].offset, 1.5);
+  EXPECT_EQ(planes[6].source.offset_ref.index, 1u);
+  EXPECT_DOUBLE_EQ(planes[7].offset, 1.5);  // then the first point is kept out by it alone
+  EXPECT_EQ(planes[7].source.offset_ref.index, 0u);
+  for (const Eigen::Vector3d& x : points) {
+    bool kept_out = false;
+    for (const Plane& p : planes) kept_out = kept_out || p.signed_distance(x) >= -1e-9;
+    EXPECT_TRUE(kept_out) << x.transpose();
+  }
+}
+
+TEST(RelaxPlanes, APointInsideMovesNothing) {
+  Planes planes = {plane(Eigen::Vector3d::UnitX(), 1.0), plane(-Eigen::Vector3d::UnitX(), 1.0)};
+  const std::vector<Eigen::Vector3d> points = {{0.0, 0.0, 0.0}, {2.0, 0.0, 0.0}};
+  const std::vector<PointRef> refs(2);
+  EXPECT_EQ(relax_planes(planes, points, refs, {0, 1}, 1e-9), 0);
+  EXPECT_DOUBLE_EQ(planes[0].offset, 1.0);
+}
+
+// On the property cases: the guarantees hold, the polytope holds the unrelaxed one's volume or more, and
+// relaxing does grow some of them.
+TEST(Relax, PaperPolytopesKeepEveryGuaranteeAndOnlyGrow) {
+  int cases = 0, grown = 0;
+  for (unsigned seed = 0; seed < 120; ++seed) {
+    const testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    ++cases;
+    Options options = c.options;
+    options.mode = Mode::paper;
+    const Polytope pushed = generate(c.points, c.query, options);
+    options.relax = true;
+    const Polytope relaxed = generate(c.points, c.query, options);
+    const std::string what = c.shape + " seed " + std::to_string(seed);
+    expect_guarantees(relaxed, c, what);
+    if (relaxed.counts.repaired_violations == pushed.counts.repaired_violations) {
+      EXPECT_GE(relaxed.volume(), pushed.volume() * (1.0 - 1e-9)) << what;
+    }
+    grown += relaxed.volume() > pushed.volume() * (1.0 + 1e-6) ? 1 : 0;
+  }
+  EXPECT_GT(cases, 60);
+  EXPECT_GT(grown, 5);
+}
+
+// The case that motivates it: a pillar beside the query, seen from floor to ceiling. Its foot, below the
+// star hull's floor facets' cones' edge, pushes the floor plane up to it; the planes pushed to the pillar's
+// face keep it out already, and the floor goes back down.
+TEST(Relax, APillarsFootNoLongerRaisesTheFloor) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = u(rng), b = u(rng);
+    switch (i % 5) {
+      case 0:
+        points.emplace_back(-6 + 12 * a, -6 + 12 * b, -1.0);
+        break;  // floor
+      case 1:
+        points.emplace_back(-6 + 12 * a, -6 + 12 * b, 1.0);
+        break;  // ceiling
+      case 2:
+        points.emplace_back(a < 0.5 ? -6.0 : 6.0, -6 + 12 * b, -1 + 2 * u(rng));
+        break;
+      case 3:
+        points.emplace_back(-6 + 12 * b, a < 0.5 ? -6.0 : 6.0, -1 + 2 * u(rng));
+        break;
+      default:  // a pillar of radius 0.2 m at (2, 0.5)
+        points.emplace_back(2.0 + 0.2 * std::cos(6.283185307 * a), 0.5 + 0.2 * std::sin(6.283185307 * a),
+                            -1 + 2 * b);
+    }
+  }
+  Options options;
+  options.box.min = Eigen::Vector3d(-7, -7, -1.5), options.box.max = Eigen::Vector3d(7, 7, 1.5);
+  options.star_cells = 0;
+  const Polytope pushed = generate(points, Eigen::Vector3d::Zero(), options);
+  options.relax = true;
+  const Polytope relaxed = generate(points, Eigen::Vector3d::Zero(), options);
+  EXPECT_EQ(points_strictly_inside(relaxed, points), 0u);
+  EXPECT_GT(relaxed.counts.relaxed_planes, 0u);
+  std::printf("pillar room: pushed %.1f m^3, relaxed %.1f m^3\n", pushed.volume(), relaxed.volume());
+  EXPECT_GT(relaxed.volume(), 1.1 * pushed.volume())
+      << "pushed " << pushed.volume() << " m^3, relaxed " << relaxed.volume() << " m^3";
+  // The relaxed polytope's lowest vertex is on the floor, below the pillar's foot's push.
+  double lowest = 0.0;
+  for (const Eigen::Vector3d& v : relaxed.vertices) lowest = std::min(lowest, v.z());
+  EXPECT_LT(lowest, -0.99);
+}
+
+}  // namespace
+}  // namespace topomap::polytope
