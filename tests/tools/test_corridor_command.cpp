@@ -82,7 +82,7 @@ TEST_F(CorridorCommand, JsonHasTheIssuesKeysAndOutReadsBack) {
        {"index", "crop", "generate", "generate_stages", "reduce", "shrink", "overlap", "check", "total"})
     EXPECT_TRUE(stages.contains(key)) << key;
   for (const char* key :
-       {"crop", "flip", "hull", "convexify", "reduce_verify_repair", "enlarge", "finish", "total"})
+       {"crop", "flip", "hull", "convexify", "reduce_verify_repair", "relax", "enlarge", "finish", "total"})
     EXPECT_GE(stages["generate_stages"].value(key, -1.0), 0.0) << key;
 
   const nlohmann::json doc = nlohmann::json::parse(topomap::testing::read_all(out));
