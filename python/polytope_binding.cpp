@@ -1,6 +1,6 @@
-// topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0): polytope::generate on a
-// NumPy array. The points are copied once (into the std::vector generate() takes); the result's arrays are
-// read-only views of the C++ result, which the returned topomap.Polytope owns.
+// topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0, relax=False):
+// polytope::generate on a NumPy array. The points are copied once (into the std::vector generate() takes);
+// the result's arrays are read-only views of the C++ result, which the returned topomap.Polytope owns.
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -38,7 +38,8 @@ poly::Box box_from(const py::handle& value) {
   return box;
 }
 
-poly::Options options_from(const py::handle& box, double margin, const std::string& mode, int star_cells) {
+poly::Options options_from(const py::handle& box, double margin, const std::string& mode, int star_cells,
+                           bool relax) {
   poly::Options options;
   options.box = box_from(box);
   if (!std::isfinite(margin) || margin < 0.0) {
@@ -51,6 +52,7 @@ poly::Options options_from(const py::handle& box, double margin, const std::stri
   }
   options.mode = mode == "large" ? poly::Mode::large : poly::Mode::paper;
   options.star_cells = star_cells;  // its range is generate()'s own check (polytope::validate_options)
+  options.relax = relax;
   return options;
 }
 
@@ -140,21 +142,23 @@ void bind_polytope(py::module_& m) {
   m.def(
       "polytope",
       [](const py::handle& points, const py::handle& query, const py::handle& box, double margin,
-         const std::string& mode, int star_cells) {
-        const poly::Options options = options_from(box, margin, mode, star_cells);
+         const std::string& mode, int star_cells, bool relax) {
+        const poly::Options options = options_from(box, margin, mode, star_cells, relax);
         const Eigen::Vector3d q = finite_point(query, "query");
         const std::vector<Eigen::Vector3d> cloud = points_from_array(points, "points");
         py::gil_scoped_release unlocked;  // generate() touches no Python object
         return poly::generate(cloud, q, options);
       },
       py::arg("points"), py::arg("query"), py::arg("box") = py::none(), py::arg("margin") = 0.0,
-      py::arg("mode") = "paper", py::arg("star_cells") = 0,
+      py::arg("mode") = "paper", py::arg("star_cells") = 0, py::arg("relax") = false,
       "The largest convex polytope around `query` free of `points` ((N, 3) float64, metres; rows with NaN "
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
       "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
       "from the nearest point per direction cell, this many cells per cube face edge (faster on lidar "
       "scans, every point still verified; 0: by mode, paper 32 from 4,096 points in the box when the "
-      "cells keep at most half of them, large 32 above 32,768; counts['star_cells'] says). Raises "
+      "cells keep at most half of them, large 32 above 32,768; counts['star_cells'] says); relax: paper "
+      "mode's planes moved back out to the nearest point no other plane keeps out (larger; "
+      "counts['relaxed_planes']). Raises "
       "ValueError for bad input (also a "
       "query outside the box or too close to a point).");
 }

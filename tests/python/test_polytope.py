@@ -46,6 +46,13 @@ def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
     p = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8)
     assert p.planes == expected["planes"]
     assert p.counts["star_cells"] == expected["star_cells"] == 8
+    relaxed = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8, relax=True)
+    expected_relaxed = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--relax", "--json")
+    assert relaxed.planes == expected_relaxed["planes"]
+    assert relaxed.volume == pytest.approx(expected_relaxed["volume"], rel=VOLUME_RTOL)
+    assert relaxed.counts["relaxed_planes"] == expected_relaxed["relaxed_planes"]
+    assert relaxed.volume >= p.volume * (1 - 1e-9)
+    assert not (points @ relaxed.A.T < relaxed.b - 1e-9).all(axis=1).any()
     assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
     assert expected["points_inside"] == 0
     assert not (points @ p.A.T < p.b - 1e-9).all(axis=1).any()
