@@ -96,7 +96,9 @@ int relax_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_loca
   int moved = 0;
   for (int j : order) {
     Plane& p = planes[j];
-    if (p.source.kind == PlaneSource::Kind::box || !(cap[j] > p.offset)) continue;
+    // A move within the tolerance is rounding (a binding point on the plane, 1e-10 m off it at 1e6 m): it
+    // would recount the plane's points on a decision of that size.
+    if (p.source.kind == PlaneSource::Kind::box || !(cap[j] > p.offset + tolerance)) continue;
     ++moved;
     p.offset = cap[j];  // +infinity: no point needs the plane, and it is dropped below
     arrays.offset[j] = cap[j];

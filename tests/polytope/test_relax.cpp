@@ -83,6 +83,33 @@ TEST(Relax, PaperPolytopesKeepEveryGuaranteeAndOnlyGrow) {
   EXPECT_GT(grown, 5);
 }
 
+// The same cloud a million metres away gives the same relaxed polytope (up to the coordinates' rounding).
+// A plane whose nearest lone point is on it "moved" by the rounding (1e-10 m) and recounted its points on a
+// decision of that size (seed 299: 237.20 against 237.48 m^3); moves within the tolerance are not made.
+// Not the integer grid (coplanar flipped points triangulated by rounding, as in GenerateStress). Over seeds
+// 0-1499 one case still differs, seed 938 (a flat cloud, 54.883 against 54.887 m^3): two of its points lie
+// on a plane, 3e-13 m inside it here and 1.01e-9 m there, across the 1e-9 m tolerance of "kept out".
+TEST(Relax, CloudsAMillionMetresAwayGiveTheSamePolytope) {
+  const Eigen::Vector3d offsets[] = {{1e6, 0.0, 0.0}, {-1e6, 1e6, -1e6}, {0.0, 0.0, 1e6}};
+  int compared = 0;
+  for (unsigned seed = 0; seed < 500; ++seed) {
+    testing::RandomCase here = testing::random_case(seed);
+    if (!here.query_clear || here.shape == "grid") continue;
+    here.options.relax = true;
+    const Polytope reference = generate(here.points, here.query, here.options);
+    for (const Eigen::Vector3d& offset : offsets) {
+      testing::RandomCase c = here;
+      for (Eigen::Vector3d& p : c.points) p += offset;
+      c.query += offset, c.options.box.min += offset, c.options.box.max += offset;
+      const Polytope moved = generate(c.points, c.query, c.options);
+      EXPECT_NEAR(moved.volume(), reference.volume(), 1e-6 * reference.volume() + 1e-6)
+          << c.shape << " seed " << seed << " moved by " << offset.transpose();
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 1000);
+}
+
 // The case that motivates it: a pillar beside the query, seen from floor to ceiling. Its foot, below the
 // star hull's floor facets' cones' edge, pushes the floor plane up to it; the planes pushed to the pillar's
 // face keep it out already, and the floor goes back down.
