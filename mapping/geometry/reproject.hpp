@@ -2,6 +2,7 @@
 /// \file
 /// Deforming the whole map to a new set of keyframe poses (after a pose-graph solve).
 
+#include <string>
 #include <vector>
 
 #include "io/kitti_files.hpp"
@@ -19,6 +20,11 @@ struct ReprojectStats {
   /// anchor keyframe only: such a polytope moves rigidly with its keyframe and stays free.
   std::size_t polytopes_violated = 0, points_inside = 0;
   std::vector<PolytopeId> violated;  ///< to repair (polytope_factory.hpp: regenerate_polytope)
+  /// Polytopes whose planes, rebuilt from their points, bound no region under the new poses (also counted
+  /// in polytopes_violated and listed in violated), with the rebuild's error per polytope. Each keeps its
+  /// previous geometry moved with its anchor keyframe until it is regenerated.
+  std::size_t polytopes_unbuilt = 0;
+  std::vector<std::string> unbuilt_reasons;
   /// Per polytope (indexed as map.polytopes): a bound on how far any point of its bounding box moved, m
   /// (the largest over the keyframes it draws on of |R - I|_F |x|max + |t|, D = (R, t) the keyframe's
   /// world-frame move). 0 exactly when none of its keyframes moved.

@@ -118,6 +118,7 @@ nlohmann::json run_metrics(const TopoMap& map, const MappingStats& stats, const 
   metrics["odometry_scale_seconds"] = stats.scale_seconds;
   metrics["polytope_failures"] = stats.polytope_failures;
   metrics["deformation_points_inside"] = stats.deformation_points_inside;
+  metrics["deformation_polytopes_unbuilt"] = stats.deformation_polytopes_unbuilt;
   metrics["polytopes_repaired"] = stats.polytopes_repaired;
   metrics["connectivity_pairs_tested"] = stats.connectivity_pairs_tested;
   metrics["skipped"] = stats.skipped;

@@ -305,6 +305,10 @@ void KeyframeManager::solve_and_deform() {
   for (const auto& kf : map_.keyframes) poses.push_back(graph_->pose(kf.id));
   const ReprojectStats deform = reproject(map_, poses);
   stats_.deformation_points_inside += deform.points_inside;
+  stats_.deformation_polytopes_unbuilt += deform.polytopes_unbuilt;
+  if (log_)
+    for (const std::string& reason : deform.unbuilt_reasons)
+      log_(reason + " after the deformation; regenerating it");
   // Polytopes to test for overlaps again: new ones, regenerated ones, and those that moved more than the
   // threshold since their last test.
   std::vector<bool> changed(map_.polytopes.size(), true);

@@ -37,7 +37,9 @@ struct MappingStats {
   std::size_t polytope_failures = 0;          ///< keyframes dropped because generation failed
   std::size_t keyframes_unobserved = 0;       ///< keyframes dropped because the scan observed too little
   std::size_t deformation_points_inside = 0;  ///< see ReprojectStats, before repair
-  std::size_t polytopes_repaired = 0;         ///< regenerated after a deformation left points inside
+  /// See ReprojectStats: polytopes whose rebuilt planes bounded no region (regenerated).
+  std::size_t deformation_polytopes_unbuilt = 0;
+  std::size_t polytopes_repaired = 0;  ///< regenerated after a deformation left points inside
   /// Overlap LPs solved by the connectivity updates after solves (pairs of unmoved polytopes are kept).
   std::size_t connectivity_pairs_tested = 0;
   /// Given odometry's calibration (mapping/pipeline/odometry_scale.hpp) at the end: the factor applied to

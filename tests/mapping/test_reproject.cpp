@@ -117,6 +117,43 @@ TEST(Reproject, TheDisplacementBoundsHowFarEachPolytopeMovedAndIsZeroWhenItDidNo
   }
 }
 
+TEST(Reproject, APolytopeWhosePlanesBoundNothingAfterTheMoveKeepsItsGeometryAndIsListedForRegeneration) {
+  TopoMap map = testing::small_map();
+  MapPolytope& p = map.polytopes[1];
+  const KeyframeId other = map.polytopes[0].anchor;
+  ASSERT_NE(other, p.anchor);
+  // A floor plane through a point of another keyframe, 5 m below polytope 1's query: it bounds nothing
+  // once that keyframe moves 100 m up (the floor then lies above the box's top).
+  Keyframe& kf = map.keyframes[other];
+  const Eigen::Vector3d floor_world =
+      map.keyframes[p.anchor].T_world_keyframe * (p.query_local - Eigen::Vector3d(0, 0, 5));
+  kf.points_local.push_back(kf.T_world_keyframe.inverse() * floor_world);
+  PlaneRef floor;
+  floor.kind = PlaneRef::Kind::axis;
+  floor.box_face = 4;
+  floor.offset_ref = PointRef{other, static_cast<std::uint32_t>(kf.points_local.size() - 1)};
+  p.planes.push_back(floor);
+  p.source_keyframes.push_back(other);
+  rebuild_polytope(map, p, PoseSet::optimised);
+  const MapPolytope before = p;
+  io::Poses poses;
+  for (const Keyframe& k : map.keyframes) poses.push_back(k.T_world_keyframe);
+  poses[other].translation().z() += 100.0;
+  ReprojectStats stats;
+  ASSERT_NO_THROW(stats = reproject(map, poses));
+  EXPECT_EQ(stats.polytopes_unbuilt, 1u);
+  ASSERT_EQ(stats.unbuilt_reasons.size(), 1u);
+  EXPECT_NE(stats.unbuilt_reasons[0].find("polytope 1"), std::string::npos) << stats.unbuilt_reasons[0];
+  ASSERT_EQ(stats.violated.size(), 1u);
+  EXPECT_EQ(stats.violated[0], p.id);
+  EXPECT_EQ(stats.polytopes_violated, 1u);
+  // Its anchor did not move: its geometry is as before, consistent, not half rebuilt.
+  EXPECT_EQ(p.A_world, before.A_world);
+  EXPECT_EQ(p.b_world, before.b_world);
+  testing::expect_same_vectors(p.vertices_world, before.vertices_world);
+  EXPECT_EQ(p.volume_m3, before.volume_m3);
+}
+
 TEST(Reproject, AWrongNumberOfPosesIsRefused) {
   TopoMap map = testing::small_map();
   io::Poses poses(map.keyframes.size() + 1, Eigen::Isometry3d::Identity());
