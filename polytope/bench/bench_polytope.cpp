@@ -3,14 +3,16 @@
 // wall-clock and thread-CPU time over N runs, for each hull backend. Prints a Markdown table.
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
 //                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
-//                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX] [--relax]
+//                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX]
+//                  [--relax | --no-relax]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 // --cloud runs one cloud file instead (query at the origin; the default box, or --box's, metres) and prints
 // its stage timings.
 // --hull runs only that hull backend (default: both, one row each).
 // --scene runs only the scenes whose name starts with PREFIX ("kitti", "room").
 // --star-cells G builds the star polytope from the nearest point per direction cell (Options::star_cells).
-// --relax moves paper mode's planes back out where other planes keep their points out (Options::relax).
+// --relax moves paper mode's planes back out where other planes keep their points out (Options::relax);
+// --no-relax leaves them (whichever Options' default is).
 // --stages prints, below each row, each stage's median wall time (Polytope::timings) over the N runs.
 #include <time.h>
 
@@ -133,6 +135,7 @@ int main(int argc, char** argv) {
     ground = ground || !std::strcmp(argv[i], "--ground");
     stages = stages || !std::strcmp(argv[i], "--stages");
     if (!std::strcmp(argv[i], "--relax")) options.relax = true;
+    if (!std::strcmp(argv[i], "--no-relax")) options.relax = false;
   }
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "polytope/deepest_point.hpp"
@@ -38,16 +39,23 @@ Options build_options() {
 }
 
 TEST(HalfspaceCylinder, TheBuildTestsRoomTakesTheFloatingPointPath) {
-  const Options options = build_options();
-  for (double shift : {0.0, 0.2, 0.4}) {
-    const std::size_t before = exact_fallback_count();
-    const auto start = std::chrono::steady_clock::now();
-    const Polytope p = generate(room_scan(shift), Eigen::Vector3d::Zero(), options);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_EQ(exact_fallback_count() - before, 0u) << "shift " << shift << " m";
-    EXPECT_GT(p.A.rows(), 1000) << "shift " << shift << " m";
-    EXPECT_GT(p.volume_m3, 0.9 * 3.14159 * 36.0 * 2.8) << "the room's free space, shift " << shift << " m";
-    EXPECT_LT(seconds, 5.0) << "shift " << shift << " m (the exact fallback took 6-17 s)";
+  // Relaxed (the default) and not: without the relaxation the polytope keeps over 1000 nearly coplanar
+  // planes, with it over 500 (it drops the planes that keep no point out alone).
+  for (bool relax : {true, false}) {
+    Options options = build_options();
+    options.relax = relax;
+    const std::size_t min_planes = relax ? 500 : 1000;
+    for (double shift : {0.0, 0.2, 0.4}) {
+      const std::string what = "shift " + std::to_string(shift) + " m, relax " + std::to_string(relax);
+      const std::size_t before = exact_fallback_count();
+      const auto start = std::chrono::steady_clock::now();
+      const Polytope p = generate(room_scan(shift), Eigen::Vector3d::Zero(), options);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      EXPECT_EQ(exact_fallback_count() - before, 0u) << what;
+      EXPECT_GT(static_cast<std::size_t>(p.A.rows()), min_planes) << what;
+      EXPECT_GT(p.volume_m3, 0.9 * 3.14159 * 36.0 * 2.8) << "the room's free space, " << what;
+      EXPECT_LT(seconds, 5.0) << what << " (the exact fallback took 6-17 s)";
+    }
   }
 }
 
