@@ -16,7 +16,6 @@ add_library(topomap_polytope STATIC
   corridor_grid.cpp
   corridor_path.cpp
   corridor_piece.cpp
-  corridor_reduce.cpp
   deepest_point.cpp
   deepest_point_moves.cpp
   enlarge.cpp

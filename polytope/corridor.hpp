@@ -36,10 +36,11 @@ struct CorridorOptions {
   /// Consecutive polytopes overlap at least this deep when possible (deepest point of the intersection,
   /// metres); a pair that cannot is kept only with a positive depth, else the corridor is an error.
   double min_overlap_depth = 0.05;
-  /// Paper mode: drop the planes no point needs alone and push the others out to the nearest point they
-  /// alone keep out, on each polytope as generated (polytope/corridor_reduce.hpp): fewer planes, more
-  /// volume, the same point-free test. Off, and in large mode: polytope::generate's planes as they are.
-  bool reduce_planes = true;
+  /// Options::relax of every polytope (paper mode): each plane moved back out as far as the nearest point
+  /// that it alone keeps out, the planes that keep no point out alone dropped. On the benchmark's forests
+  /// about a third of the planes and 1.4 times the volume per polytope (docs/benchmarks.md). Large mode
+  /// ignores it: each of its planes is the separating plane of a point of its own.
+  bool relax = true;
   /// Options::star_cells of every polytope: the star polytope from the nearest point per direction cell,
   /// this many cells per cube face edge (0: from every point). A local box holds a few thousand points, and
   /// 12 (864 cells) keeps the volume per polytope of every point on the benchmark's forests (13.51 against
@@ -65,7 +66,6 @@ struct CorridorTimings {
   double crop_ms = 0.0;       ///< cropping the local boxes from it
   double generate_ms = 0.0;   ///< polytope::generate, shrinking, exits, overlaps (the next five within it)
   Timings stages;             ///< polytope::generate's own stages, summed
-  double reduce_ms = 0.0;     ///< dropping and pushing planes (CorridorOptions::reduce_planes)
   double shrink_ms = 0.0;     ///< moving the planes in by the margin (and its redundancy removal)
   double overlap_ms = 0.0;    ///< the deepest-point LPs of consecutive candidates while choosing seeds
   double check_ms = 0.0;      ///< the independent coverage check (and repairs), the final overlap LPs

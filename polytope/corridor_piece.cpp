@@ -11,7 +11,6 @@
 #include <utility>
 
 #include "polytope/box.hpp"
-#include "polytope/corridor_reduce.hpp"
 #include "polytope/deepest_point.hpp"
 #include "polytope/redundancy.hpp"
 
@@ -105,6 +104,7 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
   options.mode = options_.mode;
   options.large_iterations = kCorridorLargeIterations;
   options.star_cells = options_.star_cells;
+  options.relax = options_.relax;
   options.box.min = (seed - options_.box_half).cwiseMax(grid_.extent().min);
   options.box.max = (seed + options_.box_half).cwiseMin(grid_.extent().max);
   auto t = Clock::now();
@@ -134,14 +134,6 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
     return false;
   }
   add_stages(piece.polytope.timings, timings_.stages);
-  if (options_.reduce_planes && options_.mode == Mode::paper) {
-    // Before the margin: the reduction works on the point-free polytope; shrinking the result keeps the
-    // margin's guarantee. Not in large mode: each of its planes is already the separating plane of a
-    // point of its own (on the five benchmark maps the reduction changed none of them).
-    const auto reduce_start = Clock::now();
-    reduce_planes(piece.polytope, local_, options.box, hull_);
-    timings_.reduce_ms += ms_since(reduce_start);
-  }
   bool ok = true;
   if (margin > 0.0) {
     const auto shrink_start = Clock::now();

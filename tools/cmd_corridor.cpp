@@ -177,7 +177,6 @@ int run(const Options& o) {
                               {"crop", t.crop_ms},
                               {"generate", t.generate_ms},
                               {"generate_stages", topomap::tools::polytope_stage_ms(t.stages)},
-                              {"reduce", t.reduce_ms},
                               {"shrink", t.shrink_ms},
                               {"overlap", t.overlap_ms},
                               {"check", t.check_ms},

@@ -2,10 +2,11 @@
 // polytope::corridor on the five maps of ../shared/bench/corridor in paper and large mode, interleaved,
 // against DecompUtil's corridors in reference/ (volume per polytope computed here from their halfspaces).
 //
-//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages] [--no-reduce]
+//   bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] [--stages] [--no-relax]
 //                  [--star-cells G]
 //
-// --no-reduce: polytope::generate's planes as they are (CorridorOptions::reduce_planes off), for comparing.
+// --no-relax: each polytope's planes as the paper's convexification leaves them (CorridorOptions::relax off),
+// for comparing.
 // --star-cells: CorridorOptions::star_cells (default 12; 0: every point of each local box flipped).
 //
 // --stages also prints where the time goes: the median over the runs of each stage (wall ms, summed over
@@ -94,9 +95,9 @@ const char* const kStageNames[kStages] = {"index+path check",
                                           "gen: hull",
                                           "gen: convexify",
                                           "gen: redund+verify",
+                                          "gen: relax",
                                           "gen: enlarge",
                                           "gen: finish",
-                                          "drop+push planes",
                                           "shrink by margin",
                                           "seed overlap LPs",
                                           "seed tests, exits, rest",
@@ -105,8 +106,8 @@ const char* const kStageNames[kStages] = {"index+path check",
 std::vector<double> stages_of(const poly::CorridorTimings& t) {
   const poly::Timings& g = t.stages;
   // What no stage timer covers: the seeding tests, exits along the path, generate's call overhead.
-  const double rest = t.total_ms - t.index_ms - t.crop_ms - g.total_ms - t.reduce_ms - t.shrink_ms -
-                      t.overlap_ms - t.check_ms;
+  const double rest =
+      t.total_ms - t.index_ms - t.crop_ms - g.total_ms - t.shrink_ms - t.overlap_ms - t.check_ms;
   return {t.index_ms,
           t.crop_ms,
           g.crop_ms,
@@ -114,9 +115,9 @@ std::vector<double> stages_of(const poly::CorridorTimings& t) {
           g.hull_ms,
           g.convexify_ms,
           g.reduce_verify_repair_ms,
+          g.relax_ms,
           g.enlarge_ms,
           g.finish_ms,
-          t.reduce_ms,
           t.shrink_ms,
           t.overlap_ms,
           rest,
@@ -142,14 +143,14 @@ int main(int argc, char** argv) {
       stages = true;
     } else if (a == "--star-cells" && i + 1 < argc) {
       base.star_cells = std::atoi(argv[++i]);
-    } else if (a == "--no-reduce") {
-      base.reduce_planes = false;
+    } else if (a == "--no-relax") {
+      base.relax = false;
     } else if (a == "--box-half" && i + 3 < argc) {
       for (int k = 0; k < 3; ++k) base.box_half[k] = std::atof(argv[++i]);
     } else {
       std::fprintf(stderr,
                    "usage: bench_corridor [--dir DIR] [--repeat N] [--box-half X Y Z] [--margin M] "
-                   "[--stages] [--no-reduce] [--star-cells G]\n");
+                   "[--stages] [--no-relax] [--star-cells G]\n");
       return 2;
     }
   }
@@ -157,7 +158,7 @@ int main(int argc, char** argv) {
       "box half (%g, %g, %g) m, margin %g m, planes %s, star cells %d, median of %d runs, modes "
       "interleaved\n",
       base.box_half.x(), base.box_half.y(), base.box_half.z(), base.margin,
-      base.reduce_planes ? "dropped and pushed" : "as generated", base.star_cells, repeat);
+      base.relax ? "relaxed" : "as convexified", base.star_cells, repeat);
   std::printf(
       "| map | mode | polytopes | planes | wall ms / CPU ms (crop ms) | path covered | min overlap m | "
       "points inside "

@@ -17,8 +17,8 @@ topomap_add_test(test_deepest_point SOURCES test_deepest_point.cpp LIBS topomap_
 topomap_add_test(test_corridor SOURCES test_corridor.cpp LIBS topomap_polytope)
 # The seeding test, and the seeding on the shared corridor benchmark maps (skipped when ../shared is absent).
 topomap_add_test(test_corridor_seeding SOURCES test_corridor_seeding.cpp LIBS topomap_polytope topomap_io)
-# The plane reduction on hand-made scenes, and on the benchmark maps (skipped when ../shared is absent).
-topomap_add_test(test_corridor_reduce SOURCES test_corridor_reduce.cpp LIBS topomap_polytope topomap_io)
+# The corridor's polytopes relaxed, on a room and on the benchmark maps (skipped when ../shared is absent).
+topomap_add_test(test_corridor_relax SOURCES test_corridor_relax.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_dense_cloud SOURCES test_dense_cloud.cpp random_clouds.cpp LIBS topomap_polytope)
 topomap_add_test(test_halfspace_intersection SOURCES test_halfspace_intersection.cpp LIBS topomap_polytope CGAL::CGAL)
 topomap_add_test(test_halfspace_cylinder SOURCES test_halfspace_cylinder.cpp LIBS topomap_polytope)

@@ -79,8 +79,9 @@ TEST_F(CorridorCommand, JsonHasTheIssuesKeysAndOutReadsBack) {
   // `topomap polytope --json` gives them.
   const nlohmann::json& stages = r["stage_ms"];
   for (const char* key :
-       {"index", "crop", "generate", "generate_stages", "reduce", "shrink", "overlap", "check", "total"})
+       {"index", "crop", "generate", "generate_stages", "shrink", "overlap", "check", "total"})
     EXPECT_TRUE(stages.contains(key)) << key;
+  EXPECT_GT(stages["generate_stages"].value("relax", 0.0), 0.0) << "the corridor relaxes its polytopes";
   for (const char* key :
        {"crop", "flip", "hull", "convexify", "reduce_verify_repair", "relax", "enlarge", "finish", "total"})
     EXPECT_GE(stages["generate_stages"].value(key, -1.0), 0.0) << key;

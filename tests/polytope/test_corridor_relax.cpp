@@ -1,15 +1,17 @@
-// The corridor's plane reduction (polytope/corridor_reduce.hpp): dropping the planes no point needs alone
-// and pushing the others out keeps every point out (brute force, 1e-9 m), keeps whatever the polytope held
-// (it only grows), and on the benchmark maps removes most paper-mode planes while the volume grows.
+// The corridor's polytopes relaxed (CorridorOptions::relax, Options::relax: each plane moved back out to
+// the nearest point it alone keeps out, the planes no point needs alone dropped): every point stays out
+// (brute force, 1e-9 m), whatever the polytope held stays inside (it only grows), and on the benchmark maps
+// most paper-mode planes go while the volume per polytope grows. The relaxation's own cases: test_relax.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "io/cloud_file.hpp"
 #include "polytope/corridor.hpp"
-#include "polytope/corridor_reduce.hpp"
+#include "polytope/polytope.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace {
@@ -47,7 +49,7 @@ std::vector<Vector3d> room() {
   return p;
 }
 
-TEST(CorridorReduce, FewerPlanesNoPointInsideAndThePolytopeOnlyGrows) {
+TEST(CorridorRelax, FewerPlanesNoPointInsideAndThePolytopeOnlyGrows) {
   const std::vector<Vector3d> cloud = room();
   for (const Vector3d& seed : {Vector3d(3.0, 2.0, 1.5), Vector3d(2.9, 1.9, 0.8), Vector3d(3.2, 2.3, 2.0)}) {
     poly::Options options;
@@ -57,15 +59,14 @@ TEST(CorridorReduce, FewerPlanesNoPointInsideAndThePolytopeOnlyGrows) {
     for (const Vector3d& x : cloud)
       if ((x.array() >= options.box.min.array()).all() && (x.array() <= options.box.max.array()).all())
         in_box.push_back(x);
+    options.relax = false;
     const poly::Polytope before = poly::generate(in_box, seed, options);
     ASSERT_EQ(strictly_inside(before, cloud), 0u);
-    poly::Polytope after = before;
-    poly::ConvexHull3 hull;
-    poly::detail::ReductionStats stats;
-    ASSERT_TRUE(poly::detail::reduce_planes(after, in_box, options.box, hull, &stats));
+    options.relax = true;
+    const poly::Polytope after = poly::generate(in_box, seed, options);
+    EXPECT_GT(after.counts.relaxed_planes, 0u);
+    ASSERT_EQ(after.counts.repaired_violations, before.counts.repaired_violations) << "no repair took back";
     EXPECT_LT(after.plane_count(), before.plane_count());
-    EXPECT_EQ(stats.planes_before, static_cast<int>(before.plane_count()));
-    EXPECT_EQ(stats.planes_after, static_cast<int>(after.plane_count()));
     EXPECT_EQ(strictly_inside(after, cloud), 0u) << "every point of the cloud, not only those in the box";
     for (const Vector3d& v : before.vertices) EXPECT_TRUE(after.contains(v, 1e-9)) << "it only grows";
     EXPECT_GE(after.volume(), before.volume() - 1e-9);
@@ -85,71 +86,7 @@ TEST(CorridorReduce, FewerPlanesNoPointInsideAndThePolytopeOnlyGrows) {
   }
 }
 
-/// The box [0, 4]^3 as a polytope with the box's plane sources, and extra planes x <= d (facet sources).
-poly::Polytope box_with(const std::vector<std::pair<Vector3d, double>>& extra, poly::Box& box) {
-  box.min = Vector3d::Zero();
-  box.max = Vector3d::Constant(4.0);
-  poly::Polytope p;
-  p.query = Vector3d(0.5, 2.0, 2.0);
-  const auto m = static_cast<Eigen::Index>(6 + extra.size());
-  p.A.setZero(m, 3);
-  p.b.resize(m);
-  for (int f = 0; f < 6; ++f) {
-    p.A(f, f / 2) = f % 2 ? 1.0 : -1.0;
-    p.b[f] = f % 2 ? 4.0 : 0.0;
-    poly::PlaneSource s;
-    s.box_face = f;
-    p.plane_sources.push_back(s);
-  }
-  for (std::size_t k = 0; k < extra.size(); ++k) {
-    p.A.row(static_cast<Eigen::Index>(6 + k)) = extra[k].first.normalized().transpose();
-    p.b[static_cast<Eigen::Index>(6 + k)] = extra[k].second;
-    poly::PlaneSource s;
-    s.kind = poly::PlaneSource::Kind::facet;
-    p.plane_sources.push_back(s);
-  }
-  return p;
-}
-
-TEST(CorridorReduce, DropsAPlaneAnotherCoversAndPushesTheOtherToItsPoint) {
-  // Two planes, x <= 1 and a slightly tilted one, both keep out the one point (3, 2, 2): one is dropped,
-  // the other pushed out until it touches the point. Nothing else is in the box.
-  poly::Box box;
-  const Vector3d tilted = Vector3d(1.0, 0.05, 0.0).normalized();
-  poly::Polytope p = box_with({{Vector3d::UnitX(), 1.0}, {tilted, tilted.dot(Vector3d(1.2, 2.0, 2.0))}}, box);
-  const std::vector<Vector3d> points = {{3.0, 2.0, 2.0}};
-  poly::ConvexHull3 hull;
-  poly::detail::ReductionStats stats;
-  ASSERT_TRUE(poly::detail::reduce_planes(p, points, box, hull, &stats));
-  EXPECT_EQ(stats.dropped, 1);
-  EXPECT_EQ(stats.pushed, 1);
-  EXPECT_EQ(p.plane_count(), 6u);  // five box faces and the pushed plane
-  EXPECT_EQ(strictly_inside(p, points), 0u);
-  // The plane left touches the point exactly: it lies on it.
-  double nearest = 1e300;
-  for (Eigen::Index r = 0; r < p.A.rows(); ++r)
-    nearest = std::min(nearest, std::abs(p.A.row(r).dot(points[0]) - p.b[r]));
-  EXPECT_LT(nearest, 1e-12);
-  EXPECT_GT(p.volume(), 4.0 * 4.0 * 2.9);  // x <= ~3 instead of x <= 1
-}
-
-TEST(CorridorReduce, RefusesAPolytopeWithAPointInsideAndLeavesItUnchanged) {
-  poly::Box box;
-  poly::Polytope p = box_with({{Vector3d::UnitX(), 3.0}}, box);
-  const std::vector<Vector3d> points = {{2.0, 2.0, 2.0}, {3.5, 1.0, 1.0}};  // the first strictly inside
-  const poly::Polytope before = p;
-  poly::ConvexHull3 hull;
-  EXPECT_FALSE(poly::detail::reduce_planes(p, points, box, hull));
-  EXPECT_EQ(p.A, before.A);
-  EXPECT_EQ(p.b, before.b);
-  // With nothing to drop or push (the plane touches its only point), also false and unchanged.
-  poly::Polytope tight = box_with({{Vector3d::UnitX(), 3.5}}, box);
-  const poly::Polytope tight_before = tight;
-  EXPECT_FALSE(poly::detail::reduce_planes(tight, {{3.5, 1.0, 1.0}}, box, hull));
-  EXPECT_EQ(tight.b, tight_before.b);
-}
-
-TEST(CorridorReduce, BenchmarkMapsFewerPlanesMoreVolumeInPaperMode) {
+TEST(CorridorRelax, BenchmarkMapsFewerPlanesMoreVolumeInPaperMode) {
   TOPOMAP_REQUIRE_SHARED(dir, "bench/corridor");
   std::size_t planes[2] = {0, 0}, pieces[2] = {0, 0};
   double volume[2] = {0.0, 0.0};
@@ -157,18 +94,20 @@ TEST(CorridorReduce, BenchmarkMapsFewerPlanesMoreVolumeInPaperMode) {
     const std::string m = std::to_string(map);
     const std::vector<Vector3d> cloud = topomap::io::read_xyz(dir + "/maps/map_" + m + ".xyz").points;
     const std::vector<Vector3d> path = topomap::io::read_xyz(dir + "/paths/map_" + m + ".txt").points;
-    for (const int reduce : {0, 1}) {
+    for (const int relax : {0, 1}) {
       poly::CorridorOptions options;  // paper mode, box (2, 2, 1), margin 0
-      options.reduce_planes = reduce == 1;
+      options.relax = relax == 1;
       const poly::Corridor c = poly::corridor(cloud, path, options);
       ASSERT_TRUE(c.path_covered);
       EXPECT_GT(c.min_overlap_depth, 0.0);
-      planes[reduce] += c.planes;
-      pieces[reduce] += c.pieces.size();
-      volume[reduce] += c.volume_m3;
+      planes[relax] += c.planes;
+      pieces[relax] += c.pieces.size();
+      volume[relax] += c.volume_m3;
     }
   }
-  // Measured: 2432 planes as generated, 1159 reduced; 10.0 and 12.6 m^3 per polytope.
+  // Measured: 2540 planes as convexified, 862 relaxed; 11.77 and 13.39 m^3 per polytope.
+  std::printf("planes %zu -> %zu, m^3 per polytope %.2f -> %.2f\n", planes[0], planes[1],
+              volume[0] / static_cast<double>(pieces[0]), volume[1] / static_cast<double>(pieces[1]));
   EXPECT_LT(static_cast<double>(planes[1]), 0.6 * static_cast<double>(planes[0]));
   EXPECT_GT(volume[1] / static_cast<double>(pieces[1]), 1.1 * volume[0] / static_cast<double>(pieces[0]));
 }
