@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,13 @@ constexpr double kSameAsBoxFace = 1e-9;
 constexpr double kBoundingRadiusSlack_m = 1e-6;
 /// Hull tolerance (metres, query frame) of the convexification's hull of the star polytope's vertices.
 constexpr double kConvexifyHullTolerance_m = 1e-9;
+/// Rounds of the relaxation, each against the points found inside after the last; the last takes every point.
+constexpr int kRelaxRounds = 8;
+/// The relaxation counts a point as kept out by a plane within this many verification tolerances: a point
+/// on a plane (a flat cloud's coplanar points) is 3e-13 m inside it at the origin and 1.01e-9 m inside it
+/// 1e6 m away, where the coordinates' rounding moves it (GenerateStress, seed 938). Counted out either way,
+/// it decides the same moves; the verification's repair then moves a plane by at most this much.
+constexpr double kRelaxToleranceFactor = 10.0;
 
 using Clock = std::chrono::steady_clock;
 
@@ -105,22 +113,42 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
 
 Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,
                                 Polytope& out) {
-  Planes planes = kept;
+  Planes start = kept;
   // The box bounds whatever moves out (the redundancy removal dropped the box faces that others hid).
-  for (int face = 0; face < 6; ++face) planes.push_back(box_plane(options.box, query, face));
-  // The star polytope's own input: on dense clouds the nearest point per cell, each standing for the points
-  // behind it (the verification below checks them all); the box points are not obstacles.
-  relax_points_.clear();
-  if (out.counts.star_cells > 0) {
-    for (int i : hull_input_)
-      if (static_cast<std::size_t>(i) < n_real_) relax_points_.push_back(i);
-  } else {
-    for (std::size_t i = 0; i < n_real_; ++i) relax_points_.push_back(static_cast<int>(i));
+  for (int face = 0; face < 6; ++face) start.push_back(box_plane(options.box, query, face));
+  // The planes move against the star polytope's input vertices first (the box points are not obstacles):
+  // the points behind them matter only where a moved plane passes in front of them. The verification finds
+  // those; they join the points and the relaxation starts again from `start`, until nothing is inside. The
+  // last round takes every point.
+  relax_points_ = star_points_;
+  for (int round = 0; round < kRelaxRounds; ++round) {
+    if (round + 1 == kRelaxRounds) {
+      relax_points_.resize(n_real_);
+      std::iota(relax_points_.begin(), relax_points_.end(), 0);
+    }
+    Planes planes = start;
+    const int moved =
+        relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
+    if (moved == 0) return round == 0 ? kept : reduce_verify_repair(std::move(kept), options, out);
+    reduce_and_verify(planes, options, out);
+    ++out.counts.relax_rounds;
+    if (violators_.empty()) {
+      out.counts.relaxed_planes += static_cast<std::size_t>(moved);
+      return reduced_.kept;
+    }
+    // Points the relaxation counted as outside, within its tolerance, and the verification finds inside
+    // need no other round: the repair moves a plane by at most that tolerance.
+    relax_in_.assign(n_real_, 0);
+    for (int i : relax_points_) relax_in_[static_cast<std::size_t>(i)] = 1;
+    bool any_new = false;
+    for (int i : violators_) any_new = any_new || !relax_in_[static_cast<std::size_t>(i)];
+    if (!any_new) {
+      out.counts.relaxed_planes += static_cast<std::size_t>(moved);
+      return reduce_verify_repair(std::move(planes), options, out);
+    }
+    relax_points_.insert(relax_points_.end(), violators_.begin(), violators_.end());
   }
-  const int moved = relax_planes(planes, local_, refs_, relax_points_, options.verify_tolerance);
-  if (moved == 0) return kept;  // reduced_ still holds kept's polytope
-  out.counts.relaxed_planes += static_cast<std::size_t>(moved);
-  return reduce_verify_repair(std::move(planes), options, out);
+  throw std::logic_error("polytope: the relaxation against every point left a point inside");
 }
 
 void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out) {
@@ -174,12 +202,16 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.convexify_ms = elapsed_ms(t);
   Planes kept = reduce_verify_repair(std::move(planes), options, out);
   out.timings.reduce_verify_repair_ms = elapsed_ms(t);
-  if (options.relax && options.mode == Mode::paper) {
+  const bool large = options.mode == Mode::large;
+  ReducedPolytope convexified, relaxed;
+  if (options.relax) {
+    if (large) convexified = reduced_;
     kept = relax(std::move(kept), query, options, out);
+    if (large) relaxed = std::move(reduced_), reduced_ = std::move(convexified);
     out.timings.relax_ms = elapsed_ms(t);
   }
-  if (options.mode == Mode::large) {
-    kept = enlarge(query, options, out);
+  if (large) {
+    kept = enlarge(query, options, out, options.relax ? &relaxed : nullptr);
     out.timings.enlarge_ms = elapsed_ms(t);
   }
   finish(kept, query, out);

@@ -9,7 +9,8 @@
 
 namespace topomap::polytope {
 
-Planes PolytopeGenerator::enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out) {
+Planes PolytopeGenerator::enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out,
+                                  const ReducedPolytope* relaxed) {
   ReducedPolytope best = reduced_;  // the paper result
   Planes box;
   for (int face = 0; face < 6; ++face) box.push_back(box_plane(options.box, query, face));
@@ -54,6 +55,12 @@ Planes PolytopeGenerator::enlarge(const Eigen::Vector3d& query, const Options& o
     const bool progress = reduced_.volume_m3 > 1.005 * best.volume_m3;
     if (reduced_.volume_m3 > best.volume_m3) best = reduced_, best_checked = checked;
     if (!progress) break;
+  }
+  // The relaxed paper polytope, when larger, is the result: the rounds start from the paper polytope as
+  // convexified, not relaxed (from the relaxed one they gave the cross 486.5 instead of 488.5 m^3).
+  if (relaxed != nullptr && relaxed->volume_m3 > best.volume_m3) {
+    reduced_ = *relaxed;
+    return relaxed->kept;
   }
   reduced_ = best;
   // Every point against the result; anything inside (none, by construction) is cut off by the repair.

@@ -163,6 +163,7 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
   // Hull vertices, by index, are the star polytope's vertices; its triangles are the hull's.
   star_index_.assign(local_.size(), -1);
   star_local_.clear();
+  star_points_.clear();
   out.star_vertices.clear();
   out.star_triangles.clear();
   for (auto triangle : triangles_) {
@@ -171,6 +172,7 @@ void PolytopeGenerator::star_polytope(const Options& options, Polytope& out) {
       if (star_index_[v] < 0) {
         star_index_[v] = static_cast<int>(star_local_.size());
         star_local_.push_back(local_[v]);
+        if (static_cast<std::size_t>(v) < n_real_) star_points_.push_back(v);
         out.star_vertices.push_back(refs_[v]);
       }
       v = star_index_[v];

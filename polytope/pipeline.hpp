@@ -60,9 +60,11 @@ class PolytopeGenerator {
   /// Options::relax: the kept planes (reduced_'s) moved back out where other planes keep their points out,
   /// then reduced and verified again; `kept` itself, reduced_ unchanged, when none moves.
   Planes relax(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
-  /// Large mode: from the paper result (in reduced_), separating planes around inscribed
-  /// ellipsoids; keeps the largest verified polytope (never smaller than the paper result).
-  Planes enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out);
+  /// Large mode: from the paper result as convexified (in reduced_), separating planes around inscribed
+  /// ellipsoids; keeps the largest verified polytope, never smaller than the paper result, nor than
+  /// `relaxed` (the paper result relaxed, verified) when given.
+  Planes enlarge(const Eigen::Vector3d& query, const Options& options, Polytope& out,
+                 const ReducedPolytope* relaxed = nullptr);
   /// Fills A, b, vertices, faces, volume and depths in the input frame from `planes` and reduced_.
   void finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out);
 
@@ -73,7 +75,9 @@ class PolytopeGenerator {
   std::vector<int> cell_nearest_;          ///< dense clouds: per direction cell, its nearest point
   std::vector<int> hull_input_;            ///< dense clouds: the indices into local_ that are flipped
   std::vector<Eigen::Vector3d> selected_;  ///< dense clouds: local_ at hull_input_
+  std::vector<int> star_points_;           ///< the star polytope's input vertices, indices into local_
   std::vector<int> relax_points_;          ///< the input points relax() moves planes to
+  std::vector<char> relax_in_;             ///< per input point, whether it is in relax_points_
   std::vector<Eigen::Vector3d> flipped_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<int> star_index_;

@@ -72,7 +72,7 @@ struct Options {
   /// other plane keeps out (docs/algorithm.md, "Relaxation"); every point is verified after it. Off by
   /// default for now: the room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452, for 0.06-0.13 ms a crop
   /// and 0.2-1.2 ms on the synthetic scenes (docs/benchmarks.md, issue 16 round 4). Large mode ignores it.
-  bool relax = false;
+  bool relax = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
@@ -128,6 +128,7 @@ struct Counts {
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair
   std::size_t relaxed_planes = 0;       ///< planes moved back out or dropped by the relaxation
+  std::size_t relax_rounds = 0;         ///< relaxations verified (each after the last let points inside)
   std::size_t redundancy_passes = 0;
   std::size_t qhull_hulls =
       0;  ///< hulls recomputed by qhull: the quickhull's failed its check (near-coplanar)

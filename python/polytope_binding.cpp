@@ -1,4 +1,4 @@
-// topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0, relax=False):
+// topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0, relax=True):
 // polytope::generate on a NumPy array. The points are copied once (into the std::vector generate() takes);
 // the result's arrays are read-only views of the C++ result, which the returned topomap.Polytope owns.
 #include <cmath>
@@ -74,6 +74,7 @@ py::dict counts_of(const poly::Counts& c) {
   d["repaired_violations"] = c.repaired_violations;
   d["repair_planes"] = c.repair_planes;
   d["relaxed_planes"] = c.relaxed_planes;
+  d["relax_rounds"] = c.relax_rounds;
   d["qhull_hulls"] = c.qhull_hulls;
   return d;
 }
@@ -150,15 +151,15 @@ void bind_polytope(py::module_& m) {
         return poly::generate(cloud, q, options);
       },
       py::arg("points"), py::arg("query"), py::arg("box") = py::none(), py::arg("margin") = 0.0,
-      py::arg("mode") = "paper", py::arg("star_cells") = 0, py::arg("relax") = false,
+      py::arg("mode") = "paper", py::arg("star_cells") = 0, py::arg("relax") = true,
       "The largest convex polytope around `query` free of `points` ((N, 3) float64, metres; rows with NaN "
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
       "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
       "from the nearest point per direction cell, this many cells per cube face edge (faster on lidar "
       "scans, every point still verified; 0: by mode, paper 32 from 4,096 points in the box when the "
-      "cells keep at most half of them, large 32 above 32,768; counts['star_cells'] says); relax: paper "
-      "mode's planes moved back out to the nearest point no other plane keeps out (larger; "
-      "counts['relaxed_planes']). Raises "
+      "cells keep at most half of them, large 32 above 32,768; counts['star_cells'] says); relax: the "
+      "planes moved back out to the nearest point no other plane keeps out (the default; larger; "
+      "counts['relaxed_planes']; False: the paper's planes as they are). Raises "
       "ValueError for bad input (also a "
       "query outside the box or too close to a point).");
 }

@@ -136,6 +136,7 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"repaired_violations", p.counts.repaired_violations},
           {"repair_planes", p.counts.repair_planes},
           {"relaxed_planes", p.counts.relaxed_planes},
+          {"relax_rounds", p.counts.relax_rounds},
           {"relax", o.relax},
           {"qhull_hulls", p.counts.qhull_hulls},
           {"polytope", geometry(p)},
@@ -234,9 +235,10 @@ const bool registered = topomap::tools::register_command(
               "when the cells keep at most half, large 32 above 32,768; --json's star_cells says)")
            ->check(finite_in(0, lim::max_star_cells));
        sub.add_option("--mode", opt->mode, "paper or large");
-       sub.add_flag("--relax", opt->relax,
-                    "paper mode: move each plane back out to the nearest point no other plane keeps out "
-                    "(larger polytopes, every point still verified)");
+       sub.add_flag(
+           "--relax,!--no-relax", opt->relax,
+           "move each plane back out to the nearest point no other plane keeps out (the default; "
+           "larger polytopes, every point still verified); --no-relax: the paper's planes as they are");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
            ->check(finite_in(1, 1000));

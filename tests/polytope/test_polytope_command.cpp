@@ -75,13 +75,14 @@ TEST(PolytopeCommand, JsonHasTheIssuesKeysAndNothingInside) {
     EXPECT_TRUE(r.contains(key)) << key;
   EXPECT_EQ(r["radius_factor"].get<double>(), 1.5);  // the defaults the polytope was made with
   EXPECT_EQ(r["star_cells"].get<int>(), 0) << "a small cloud: every point";
-  EXPECT_FALSE(r["relax"].get<bool>());
-  std::string relaxed_out;
-  ASSERT_EQ(run("--cloud " + cloud.string() + " --margin 0.1 --relax --json", relaxed_out, err), 0) << err;
-  const nlohmann::json relaxed = nlohmann::json::parse(relaxed_out);
-  EXPECT_TRUE(relaxed["relax"].get<bool>());
-  EXPECT_EQ(relaxed["points_inside"].get<int>(), 0);
-  EXPECT_GE(relaxed["volume"].get<double>(), r["volume"].get<double>() * (1.0 - 1e-9));
+  EXPECT_TRUE(r["relax"].get<bool>()) << "relaxed by default";
+  std::string pushed_out;
+  ASSERT_EQ(run("--cloud " + cloud.string() + " --margin 0.1 --no-relax --json", pushed_out, err), 0) << err;
+  const nlohmann::json pushed = nlohmann::json::parse(pushed_out);
+  EXPECT_FALSE(pushed["relax"].get<bool>());
+  EXPECT_EQ(pushed["relaxed_planes"].get<int>(), 0);
+  EXPECT_EQ(pushed["points_inside"].get<int>(), 0);
+  EXPECT_GE(r["volume"].get<double>(), pushed["volume"].get<double>() * (1.0 - 1e-9));
   EXPECT_GT(r["volume"].get<double>(), 4.0 / 3.0 * 3.14159 * 8.0 * 0.5);
   EXPECT_EQ(r["points_inside"].get<int>(), 0);
   EXPECT_TRUE(r["query_inside"].get<bool>());

@@ -69,6 +69,7 @@ TEST(Relax, PaperPolytopesKeepEveryGuaranteeAndOnlyGrow) {
     ++cases;
     Options options = c.options;
     options.mode = Mode::paper;
+    options.relax = false;
     const Polytope pushed = generate(c.points, c.query, options);
     options.relax = true;
     const Polytope relaxed = generate(c.points, c.query, options);
@@ -140,6 +141,7 @@ TEST(Relax, APillarsFootNoLongerRaisesTheFloor) {
   Options options;
   options.box.min = Eigen::Vector3d(-7, -7, -1.5), options.box.max = Eigen::Vector3d(7, 7, 1.5);
   options.star_cells = 0;
+  options.relax = false;
   const Polytope pushed = generate(points, Eigen::Vector3d::Zero(), options);
   options.relax = true;
   const Polytope relaxed = generate(points, Eigen::Vector3d::Zero(), options);

@@ -42,15 +42,17 @@ def test_same_polytope_as_the_program(tmp_path, cli, mode, margin):
 def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
     points = hollow_cloud(n=6000)
     cloud = write_xyz(tmp_path / "cloud.xyz", points)
-    expected = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--json")
-    p = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8)
+    expected = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--no-relax", "--json")
+    p = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8, relax=False)
     assert p.planes == expected["planes"]
     assert p.counts["star_cells"] == expected["star_cells"] == 8
-    relaxed = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8, relax=True)
-    expected_relaxed = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--relax", "--json")
+    assert p.counts["relaxed_planes"] == 0
+    relaxed = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8)  # relaxed by default
+    expected_relaxed = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--json")
     assert relaxed.planes == expected_relaxed["planes"]
     assert relaxed.volume == pytest.approx(expected_relaxed["volume"], rel=VOLUME_RTOL)
     assert relaxed.counts["relaxed_planes"] == expected_relaxed["relaxed_planes"]
+    assert relaxed.counts["relax_rounds"] == expected_relaxed["relax_rounds"] >= 1
     assert relaxed.volume >= p.volume * (1 - 1e-9)
     assert not (points @ relaxed.A.T < relaxed.b - 1e-9).all(axis=1).any()
     assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
