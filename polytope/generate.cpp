@@ -111,6 +111,19 @@ Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& opt
   throw std::logic_error("polytope: verify-and-repair did not converge");
 }
 
+bool PolytopeGenerator::add_new_relax_points() {
+  relax_in_.assign(n_real_, 0);
+  for (int i : relax_points_) relax_in_[static_cast<std::size_t>(i)] = 1;
+  bool any_new = false;
+  for (int i : violators_) {
+    if (static_cast<std::size_t>(i) >= n_real_ || relax_in_[static_cast<std::size_t>(i)]) continue;
+    relax_in_[static_cast<std::size_t>(i)] = 1;
+    relax_points_.push_back(i);
+    any_new = true;
+  }
+  return any_new;
+}
+
 Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,
                                 Polytope& out) {
   Planes start = kept;
@@ -119,8 +132,15 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
   // The planes move against the star polytope's input vertices first (the box points are not obstacles):
   // the points behind them matter only where a moved plane passes in front of them. The verification finds
   // those; they join the points and the relaxation starts again from `start`, until nothing is inside. The
-  // last round takes every point.
-  relax_points_ = star_points_;
+  // last round takes every point. On dense clouds: against the cells' nearest points, each standing for the
+  // points behind it, which the verification and repair then take care of.
+  relax_points_.clear();
+  if (out.counts.star_cells > 0) {
+    for (int i : hull_input_)
+      if (static_cast<std::size_t>(i) < n_real_) relax_points_.push_back(i);
+  } else {
+    relax_points_ = star_points_;
+  }
   for (int round = 0; round < kRelaxRounds; ++round) {
     if (round + 1 == kRelaxRounds) {
       relax_points_.resize(n_real_);
@@ -130,23 +150,20 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
     const int moved =
         relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
     if (moved == 0) return round == 0 ? kept : reduce_verify_repair(std::move(kept), options, out);
-    reduce_and_verify(planes, options, out);
     ++out.counts.relax_rounds;
+    reduce_and_verify(planes, options, out);
     if (violators_.empty()) {
       out.counts.relaxed_planes += static_cast<std::size_t>(moved);
       return reduced_.kept;
     }
     // Points the relaxation counted as outside, within its tolerance, and the verification finds inside
-    // need no other round: the repair moves a plane by at most that tolerance.
-    relax_in_.assign(n_real_, 0);
-    for (int i : relax_points_) relax_in_[static_cast<std::size_t>(i)] = 1;
-    bool any_new = false;
-    for (int i : violators_) any_new = any_new || !relax_in_[static_cast<std::size_t>(i)];
-    if (!any_new) {
+    // need no other round: the repair moves a plane by at most that tolerance. On dense clouds the points
+    // behind the cells' nearest are repaired too: another round costs a pass over every point and gained
+    // nothing (the confined lanes: 1-2 more rounds, 0.7-1.1 % less volume).
+    if (out.counts.star_cells > 0 || !add_new_relax_points()) {
       out.counts.relaxed_planes += static_cast<std::size_t>(moved);
       return reduce_verify_repair(std::move(planes), options, out);
     }
-    relax_points_.insert(relax_points_.end(), violators_.begin(), violators_.end());
   }
   throw std::logic_error("polytope: the relaxation against every point left a point inside");
 }

@@ -60,6 +60,8 @@ class PolytopeGenerator {
   /// Options::relax: the kept planes (reduced_'s) moved back out where other planes keep their points out,
   /// then reduced and verified again; `kept` itself, reduced_ unchanged, when none moves.
   Planes relax(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
+  /// Adds the violators not yet among relax_points_ to them; false when there is none.
+  bool add_new_relax_points();
   /// Large mode: from the paper result as convexified (in reduced_), separating planes around inscribed
   /// ellipsoids; keeps the largest verified polytope, never smaller than the paper result, nor than
   /// `relaxed` (the paper result relaxed, verified) when given.
