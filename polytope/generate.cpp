@@ -99,14 +99,19 @@ void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options
 }
 
 Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& options, Polytope& out) {
-  for (int pass = 0; pass < 16; ++pass) {
-    reduce_and_verify(planes, options, out);
-    Planes& kept = reduced_.kept;
-    if (violators_.empty()) return kept;
+  reduce_and_verify(planes, options, out);
+  return repair_until_free(options, out);
+}
+
+Planes PolytopeGenerator::repair_until_free(const Options& options, Polytope& out) {
+  for (int pass = 1; pass <= 16; ++pass) {
+    if (violators_.empty()) return reduced_.kept;
+    if (pass == 16) break;
+    Planes planes = reduced_.kept;
     out.counts.repaired_violations += violators_.size();
     out.counts.repair_planes += static_cast<std::size_t>(
-        repair(kept, local_, refs_, violators_, options.margin, options.verify_tolerance));
-    planes = kept;
+        repair(planes, local_, refs_, violators_, options.margin, options.verify_tolerance));
+    reduce_and_verify(planes, options, out);
   }
   throw std::logic_error("polytope: verify-and-repair did not converge");
 }
@@ -162,7 +167,7 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
     // nothing (the confined lanes: 1-2 more rounds, 0.7-1.1 % less volume).
     if (out.counts.star_cells > 0 || !add_new_relax_points()) {
       out.counts.relaxed_planes += static_cast<std::size_t>(moved);
-      return reduce_verify_repair(std::move(planes), options, out);
+      return repair_until_free(options, out);
     }
   }
   throw std::logic_error("polytope: the relaxation against every point left a point inside");

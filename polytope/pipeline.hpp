@@ -57,6 +57,9 @@ class PolytopeGenerator {
                          std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
   Planes reduce_verify_repair(Planes planes, const Options& options, Polytope& out);
+  /// The repair of violators_ and the redundancy removal and verification after it, until nothing is inside
+  /// (reduced_ and violators_ hold a reduction and its verification); returns the kept planes.
+  Planes repair_until_free(const Options& options, Polytope& out);
   /// Options::relax: the kept planes (reduced_'s) moved back out where other planes keep their points out,
   /// then reduced and verified again; `kept` itself, reduced_ unchanged, when none moves.
   Planes relax(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);

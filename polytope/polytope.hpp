@@ -68,10 +68,11 @@ struct Options {
   /// they keep at most half of the points (a lidar scan; not a sparse cloud spread over every direction);
   /// large mode takes 32 above kDenseCloudPoints (32,768) points, and every point below.
   int star_cells = 0;
-  /// Paper mode: after the convexification, each plane is moved back out as far as the nearest point no
-  /// other plane keeps out (docs/algorithm.md, "Relaxation"); every point is verified after it. Off by
-  /// default for now: the room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452, for 0.06-0.13 ms a crop
-  /// and 0.2-1.2 ms on the synthetic scenes (docs/benchmarks.md, issue 16 round 4). Large mode ignores it.
+  /// After the convexification, each plane is moved back out as far as the nearest point no other plane
+  /// keeps out (docs/algorithm.md, step 7b "Relaxation"); every point is verified after it. Paper mode: the
+  /// room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452 in 0.48 ms instead of 0.37 (docs/benchmarks.md,
+  /// issue 16 round 5). Large mode starts its rounds from the polytope as convexified and keeps the relaxed
+  /// one when that is larger, so that it never ends below paper mode's result. false: the paper's planes.
   bool relax = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
