@@ -70,7 +70,7 @@ struct Options {
   int star_cells = 0;
   /// After the convexification, each plane is moved back out as far as the nearest point no other plane
   /// keeps out (docs/algorithm.md, step 7b "Relaxation"); every point is verified after it. Paper mode: the
-  /// room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452 in 0.48 ms instead of 0.37 (docs/benchmarks.md,
+  /// room 158 -> 256 m^3, the KITTI box-A crops 368 -> 452 in 0.42 ms instead of 0.35 (docs/benchmarks.md,
   /// issue 16 round 5). Large mode starts its rounds from the polytope as convexified and keeps the relaxed
   /// one when that is larger, so that it never ends below paper mode's result. false: the paper's planes.
   bool relax = true;
