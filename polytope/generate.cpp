@@ -129,8 +129,8 @@ bool PolytopeGenerator::add_new_relax_points() {
   return any_new;
 }
 
-Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,
-                                Polytope& out) {
+Planes PolytopeGenerator::relax_start(const Planes& kept, const Eigen::Vector3d& query,
+                                      const Options& options, const Polytope& out) {
   Planes start = kept;
   // The box bounds whatever moves out (the redundancy removal dropped the box faces that others hid).
   for (int face = 0; face < 6; ++face) start.push_back(box_plane(options.box, query, face));
@@ -146,31 +146,86 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
   } else {
     relax_points_ = star_points_;
   }
+  return start;
+}
+
+int PolytopeGenerator::relax_round(const Planes& start, const Options& options, Polytope& out) {
+  Planes planes = start;
+  const int moved =
+      relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
+  if (moved == 0) return 0;
+  ++out.counts.relax_rounds;
+  reduce(planes, out);
+  return moved;
+}
+
+void PolytopeGenerator::verify_reduced(const Options& options) {
+  double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
+  for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
+  find_violators(reduced_.kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
+                 bounding_radius + kBoundingRadiusSlack_m);
+}
+
+Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,
+                                Polytope& out) {
+  const Planes start = relax_start(kept, query, options, out);
   for (int round = 0; round < kRelaxRounds; ++round) {
     if (round + 1 == kRelaxRounds) {
       relax_points_.resize(n_real_);
       std::iota(relax_points_.begin(), relax_points_.end(), 0);
     }
-    Planes planes = start;
-    const int moved =
-        relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
+    const int moved = relax_round(start, options, out);
     if (moved == 0) return round == 0 ? kept : reduce_verify_repair(std::move(kept), options, out);
-    ++out.counts.relax_rounds;
-    reduce_and_verify(planes, options, out);
-    if (violators_.empty()) {
-      out.counts.relaxed_planes += static_cast<std::size_t>(moved);
-      return reduced_.kept;
-    }
+    verify_reduced(options);
+    const bool last = violators_.empty() || out.counts.star_cells > 0 || !add_new_relax_points();
+    if (!last) continue;
+    out.counts.relaxed_planes += static_cast<std::size_t>(moved);
+    if (violators_.empty()) return reduced_.kept;
     // Points the relaxation counted as outside, within its tolerance, and the verification finds inside
     // need no other round: the repair moves a plane by at most that tolerance. On dense clouds the points
     // behind the cells' nearest are repaired too: another round costs a pass over every point and gained
     // nothing (the confined lanes: 1-2 more rounds, 0.7-1.1 % less volume).
-    if (out.counts.star_cells > 0 || !add_new_relax_points()) {
-      out.counts.relaxed_planes += static_cast<std::size_t>(moved);
-      return repair_until_free(options, out);
-    }
+    return repair_until_free(options, out);
   }
   throw std::logic_error("polytope: the relaxation against every point left a point inside");
+}
+
+Planes PolytopeGenerator::relax_and_enlarge(Planes kept, const Eigen::Vector3d& query, const Options& options,
+                                            Polytope& out) {
+  auto t = Clock::now();
+  ReducedPolytope convexified = reduced_, relaxed;
+  if (out.counts.star_cells == 0) {  // the relaxed polytope, verified, is a candidate
+    relax(kept, query, options, out);
+    relaxed = std::move(reduced_);
+    reduced_ = std::move(convexified);
+    out.timings.relax_ms = elapsed_ms(t);
+    Planes result = enlarge(query, options, out, &relaxed);
+    out.timings.enlarge_ms = elapsed_ms(t);
+    return result;
+  }
+  // On dense clouds the relaxed polytope is its one round repaired, and the repair only shrinks: the round's
+  // volume bounds it, and it need be verified only when that exceeds the rounds' result (a pass over every
+  // point and the repairs, 0.3-1.7 ms on the 58k-point confined lanes, where it never did).
+  const Planes start = relax_start(kept, query, options, out);
+  const int moved_planes = relax_round(start, options, out);
+  const bool moved = moved_planes > 0;
+  out.counts.relaxed_planes += static_cast<std::size_t>(moved_planes);
+  if (moved) relaxed = std::move(reduced_);
+  reduced_ = std::move(convexified);
+  out.timings.relax_ms = elapsed_ms(t);
+  Planes result = enlarge(query, options, out);
+  out.timings.enlarge_ms = elapsed_ms(t);
+  if (!moved || relaxed.volume_m3 <= reduced_.volume_m3) return result;
+  ReducedPolytope best = std::move(reduced_);
+  reduced_ = std::move(relaxed);
+  verify_reduced(options);
+  Planes repaired = repair_until_free(options, out);
+  if (reduced_.volume_m3 > best.volume_m3)
+    result = std::move(repaired);
+  else
+    reduced_ = std::move(best);
+  out.timings.relax_ms += elapsed_ms(t);
+  return result;
 }
 
 void PolytopeGenerator::finish(const Planes& planes, const Eigen::Vector3d& query, Polytope& out) {
@@ -224,17 +279,15 @@ Polytope PolytopeGenerator::run(const std::vector<Eigen::Vector3d>& points, cons
   out.timings.convexify_ms = elapsed_ms(t);
   Planes kept = reduce_verify_repair(std::move(planes), options, out);
   out.timings.reduce_verify_repair_ms = elapsed_ms(t);
-  const bool large = options.mode == Mode::large;
-  ReducedPolytope convexified, relaxed;
-  if (options.relax) {
-    if (large) convexified = reduced_;
-    kept = relax(std::move(kept), query, options, out);
-    if (large) relaxed = std::move(reduced_), reduced_ = std::move(convexified);
-    out.timings.relax_ms = elapsed_ms(t);
-  }
-  if (large) {
-    kept = enlarge(query, options, out, options.relax ? &relaxed : nullptr);
+  if (options.mode == Mode::large && options.relax) {
+    kept = relax_and_enlarge(std::move(kept), query, options, out);
+    t = Clock::now();
+  } else if (options.mode == Mode::large) {
+    kept = enlarge(query, options, out);
     out.timings.enlarge_ms = elapsed_ms(t);
+  } else if (options.relax) {
+    kept = relax(std::move(kept), query, options, out);
+    out.timings.relax_ms = elapsed_ms(t);
   }
   finish(kept, query, out);
   out.timings.finish_ms = elapsed_ms(t);

@@ -63,6 +63,17 @@ class PolytopeGenerator {
   /// Options::relax: the kept planes (reduced_'s) moved back out where other planes keep their points out,
   /// then reduced and verified again; `kept` itself, reduced_ unchanged, when none moves.
   Planes relax(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
+  /// The relaxation's starting planes (`kept` and the box faces); fills relax_points_ for its first round.
+  Planes relax_start(const Planes& kept, const Eigen::Vector3d& query, const Options& options,
+                     const Polytope& out);
+  /// One relaxation of `start` against relax_points_, reduced into reduced_ (not verified); returns the
+  /// planes moved, 0 (reduced_ unchanged) when none moved.
+  int relax_round(const Planes& start, const Options& options, Polytope& out);
+  /// The verification of reduced_ against every point (violators_).
+  void verify_reduced(const Options& options);
+  /// Large mode with Options::relax: enlarge() from the convexified polytope (reduced_), and the relaxed
+  /// one when that is larger; fills the relax and enlarge timings.
+  Planes relax_and_enlarge(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
   /// Adds the violators not yet among relax_points_ to them; false when there is none.
   bool add_new_relax_points();
   /// Large mode: from the paper result as convexified (in reduced_), separating planes around inscribed
