@@ -44,6 +44,30 @@ TEST(GenerateProperties, LargeModeKeepsEveryGuaranteeAndNeverShrinks) {
   }
 }
 
+// With star cells in both modes, large mode takes the relaxed polytope's shortcut (verified only when its
+// unrepaired volume exceeds the rounds' result): it still never ends below the relaxed paper polytope.
+TEST(GenerateProperties, LargeModeOnStarCellsNeverEndsBelowTheRelaxedPaperPolytope) {
+  int relaxed_won = 0, cases = 0;
+  for (unsigned seed = 0; seed < 600; ++seed) {
+    testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    c.options.star_cells = 8;
+    const std::string what = "seed " + std::to_string(seed) + " (" + c.shape + ", star cells 8)";
+    const Polytope paper = generate(c.points, c.query, c.options);
+    ASSERT_EQ(paper.counts.star_cells, 8u) << what;
+    c.options.mode = Mode::large;
+    Polytope large;
+    ASSERT_NO_THROW(large = generate(c.points, c.query, c.options)) << what;
+    expect_guarantees(large, c, what);
+    EXPECT_GE(large.volume(), paper.volume() * (1.0 - 1e-12)) << what;
+    relaxed_won += std::abs(large.volume() - paper.volume()) <= 1e-9 * paper.volume() ? 1 : 0;
+    ++cases;
+    if (::testing::Test::HasFailure()) break;
+  }
+  std::printf("%d cases, the relaxed paper polytope was large mode's result in %d\n", cases, relaxed_won);
+  EXPECT_GT(relaxed_won, 0) << "the shortcut's other branch was not reached";
+}
+
 TEST(GenerateProperties, SameInputGivesTheSameOutput) {
   for (unsigned seed = 0; seed < 300; ++seed) {
     const testing::RandomCase c = testing::random_case(seed);
