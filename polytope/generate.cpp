@@ -64,7 +64,7 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 
 }  // namespace
 
-double PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
+void PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
   ++out.counts.redundancy_passes;
   double min_depth = std::numeric_limits<double>::infinity();
   for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
@@ -86,16 +86,12 @@ double PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
     for (const Plane& q : box_faces)  // a plane that coincides with a box face is that face
       if ((q.n - p.n).norm() < kSameAsBoxFace && std::abs(q.offset - p.offset) < kSameAsBoxFace) p = q;
   }
-  double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
-  for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
-  return bounding_radius;
 }
 
 void PolytopeGenerator::reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
                                           std::size_t max_violators) {
-  const double bounding_radius = reduce(planes, out);
-  find_violators(reduced_.kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
-                 bounding_radius + kBoundingRadiusSlack_m, max_violators);
+  reduce(planes, out);
+  verify_reduced(options, max_violators);
 }
 
 Planes PolytopeGenerator::reduce_verify_repair(Planes planes, const Options& options, Polytope& out) {
@@ -159,11 +155,11 @@ int PolytopeGenerator::relax_round(const Planes& start, const Options& options, 
   return moved;
 }
 
-void PolytopeGenerator::verify_reduced(const Options& options) {
+void PolytopeGenerator::verify_reduced(const Options& options, std::size_t max_violators) {
   double bounding_radius = 0.0;  // the polytope is the hull of its vertices: nothing beyond is inside
   for (const Eigen::Vector3d& v : reduced_.vertices) bounding_radius = std::max(bounding_radius, v.norm());
   find_violators(reduced_.kept, &reduced_.faces, local_, n_real_, options.verify_tolerance, violators_,
-                 bounding_radius + kBoundingRadiusSlack_m);
+                 bounding_radius + kBoundingRadiusSlack_m, max_violators);
 }
 
 Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const Options& options,

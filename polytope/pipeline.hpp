@@ -48,11 +48,9 @@ class PolytopeGenerator {
             Polytope& out);
   /// Sphere flip, hull of the flipped points, star-convex polytope (out.star_*).
   void star_polytope(const Options& options, Polytope& out);
-  /// One redundancy removal (reduced_, its planes matched to the box faces they coincide with); returns the
-  /// largest distance of a vertex from the query (metres).
-  double reduce(Planes& planes, Polytope& out);
-  /// reduce() and the verification of every point against the kept planes (violators_, the first
-  /// `max_violators`).
+  /// One redundancy removal (reduced_, its planes matched to the box faces they coincide with).
+  void reduce(Planes& planes, Polytope& out);
+  /// reduce() and verify_reduced().
   void reduce_and_verify(Planes& planes, const Options& options, Polytope& out,
                          std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Redundancy removal, verification against the points and repair, until nothing is inside.
@@ -69,8 +67,10 @@ class PolytopeGenerator {
   /// One relaxation of `start` against relax_points_, reduced into reduced_ (not verified); returns the
   /// planes moved, 0 (reduced_ unchanged) when none moved.
   int relax_round(const Planes& start, const Options& options, Polytope& out);
-  /// The verification of reduced_ against every point (violators_).
-  void verify_reduced(const Options& options);
+  /// The verification of every point against reduced_'s planes (violators_, the first `max_violators`);
+  /// points beyond reduced_'s farthest vertex are outside without a test.
+  void verify_reduced(const Options& options,
+                      std::size_t max_violators = std::numeric_limits<std::size_t>::max());
   /// Large mode with Options::relax: enlarge() from the convexified polytope (reduced_), and the relaxed
   /// one when that is larger; fills the relax and enlarge timings.
   Planes relax_and_enlarge(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "polytope/plane_rebuild.hpp"
 
@@ -106,9 +107,13 @@ void halfspaces_world(const TopoMap& map, const MapPolytope& polytope, PoseSet p
 }
 
 HalfspaceMesh rebuild_polytope(const TopoMap& map, MapPolytope& polytope, PoseSet poses) {
-  halfspaces_world(map, polytope, poses, polytope.A_world, polytope.b_world);
-  HalfspaceMesh mesh = mesh_of_halfspaces(polytope.A_world, polytope.b_world);
+  Eigen::MatrixX3d A;
+  Eigen::VectorXd b;
+  halfspaces_world(map, polytope, poses, A, b);
+  HalfspaceMesh mesh = mesh_of_halfspaces(A, b);
   if (!mesh.ok) throw std::runtime_error("polytope " + std::to_string(polytope.id) + ": " + mesh.problem);
+  polytope.A_world = std::move(A);
+  polytope.b_world = std::move(b);
   polytope.vertices_world = mesh.vertices;
   polytope.interior_world = mesh.interior;
   polytope.interior_depth = mesh.depth;

@@ -38,7 +38,8 @@ void halfspaces_world(const TopoMap& map, const MapPolytope& polytope, PoseSet p
 
 /// Recomputes the derived fields of `polytope` (A_world, b_world, vertices_world, interior_world,
 /// interior_depth, volume_m3, aabb_min/max) from its references under `poses`, and returns its mesh.
-/// Throws std::runtime_error naming the polytope when the rebuilt halfspaces are empty or unbounded.
+/// Throws std::runtime_error naming the polytope when the rebuilt halfspaces are empty or unbounded, or a
+/// plane cannot be rebuilt; `polytope` is then unchanged.
 HalfspaceMesh rebuild_polytope(const TopoMap& map, MapPolytope& polytope, PoseSet poses);
 
 /// True when some keyframe's odometry pose differs from its optimised pose by more than

@@ -84,16 +84,13 @@ ReprojectStats reproject(TopoMap& map, const io::Poses& T_world_keyframe) {
       ++stats.polytopes_moved_rigidly;
       continue;
     }
-    const Eigen::MatrixX3d A_before = polytope.A_world;
-    const Eigen::VectorXd b_before = polytope.b_world;
     try {
       rebuild_polytope(map, polytope, PoseSet::optimised);
     } catch (const std::runtime_error& e) {
       // Its keyframes moved so far apart that the planes rebuilt from their points bound no region (a
       // facet's three points on keyframes that moved apart can turn its normal): it keeps its last
-      // geometry, moved with its anchor, and is listed for regeneration like one with points inside.
-      polytope.A_world = A_before;
-      polytope.b_world = b_before;
+      // geometry (rebuild_polytope leaves it), moved with its anchor, and is listed for regeneration like
+      // one with points inside.
       move_rigidly(polytope, move.at(polytope.anchor));
       ++stats.polytopes_unbuilt;
       stats.unbuilt_reasons.push_back(e.what());
