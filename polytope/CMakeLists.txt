@@ -32,6 +32,7 @@ add_library(topomap_polytope STATIC
   qhull_hull.cpp
   redundancy.cpp
   relax.cpp
+  turn.cpp
   seeded_hull.cpp
   sphere_flip.cpp
   verify_repair.cpp)

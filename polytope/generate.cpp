@@ -15,6 +15,7 @@
 #include "polytope/redundancy.hpp"
 #include "polytope/relax.hpp"
 #include "polytope/sphere_flip.hpp"
+#include "polytope/turn.hpp"
 #include "polytope/verify_repair.hpp"
 
 namespace topomap::polytope {
@@ -34,9 +35,15 @@ constexpr double kConvexifyHullTolerance_m = 1e-9;
 constexpr int kRelaxRounds = 8;
 /// The relaxation counts a point as kept out by a plane within this many verification tolerances: a point
 /// on a plane (a flat cloud's coplanar points) is 3e-13 m inside it at the origin and 1.01e-9 m inside it
-/// 1e6 m away, where the coordinates' rounding moves it (GenerateStress, seed 938). Counted out either way,
-/// it decides the same moves; the verification's repair then moves a plane by at most this much.
-constexpr double kRelaxToleranceFactor = 10.0;
+/// 1e6 m away, where the coordinates' rounding moves it (GenerateStress, seed 938); a plane through a flat
+/// cloud's binding point there is tilted by that rounding, and the cloud's points 10 m along it come up to
+/// 1.02e-8 m inside (soak seeds 11288, 21602: 10 tolerances gave 354.97 against 348.28 m^3 and 311.05
+/// against 308.64). Counted out either way, it decides the same moves; the verification's repair then moves
+/// a plane by at most this much, and a point found inside by at most this much starts no other round.
+constexpr double kRelaxToleranceFactor = 100.0;
+/// The turning evaluates one halfspace intersection per plane: above this many planes it is skipped (the
+/// sphere's 67: 4.1 ms instead of 0.76).
+constexpr std::size_t kMaxTurnPlanes = 32;
 
 using Clock = std::chrono::steady_clock;
 
@@ -64,12 +71,20 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 
 }  // namespace
 
-void PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
-  ++out.counts.redundancy_passes;
+namespace {
+
+/// The point the redundancy removal works about: the query, unless it is too close to a plane.
+Eigen::Vector3d reduction_centre(const Planes& planes) {
   double min_depth = std::numeric_limits<double>::infinity();
   for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
-  if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
+  return min_depth < kMinCentreDepth_m ? chebyshev_ball(planes).centre : Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
+void PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
+  ++out.counts.redundancy_passes;
+  const Eigen::Vector3d centre = reduction_centre(planes);
   // Every point is verified against the kept planes (reduce_and_verify, or large mode's check of its result):
   // the check need not hold dropped point planes.
   std::string why;
@@ -112,12 +127,16 @@ Planes PolytopeGenerator::repair_until_free(const Options& options, Polytope& ou
   throw std::logic_error("polytope: verify-and-repair did not converge");
 }
 
-bool PolytopeGenerator::add_new_relax_points() {
+bool PolytopeGenerator::add_new_relax_points(double shallow) {
   relax_in_.assign(n_real_, 0);
   for (int i : relax_points_) relax_in_[static_cast<std::size_t>(i)] = 1;
   bool any_new = false;
   for (int i : violators_) {
     if (static_cast<std::size_t>(i) >= n_real_ || relax_in_[static_cast<std::size_t>(i)]) continue;
+    double depth = std::numeric_limits<double>::infinity();  // how far inside, metres
+    for (const Plane& p : reduced_.kept)
+      depth = std::min(depth, -p.signed_distance(local_[static_cast<std::size_t>(i)]));
+    if (depth <= shallow) continue;
     relax_in_[static_cast<std::size_t>(i)] = 1;
     relax_points_.push_back(i);
     any_new = true;
@@ -147,12 +166,37 @@ Planes PolytopeGenerator::relax_start(const Planes& kept, const Eigen::Vector3d&
 
 int PolytopeGenerator::relax_round(const Planes& start, const Options& options, Polytope& out) {
   Planes planes = start;
+  turned_ = 0;
   const int moved =
       relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
   if (moved == 0) return 0;
   ++out.counts.relax_rounds;
   reduce(planes, out);
+  if (options.turn && reduced_.kept.size() <= kMaxTurnPlanes) turn_round(start, options, out);
   return moved;
+}
+
+void PolytopeGenerator::turn_round(const Planes& start, const Options& options, Polytope& out) {
+  const double tolerance = kRelaxToleranceFactor * options.verify_tolerance;
+  Planes planes = reduced_.kept;
+  // The box bounds what turns (the redundancy removal dropped the faces that others hid); start ends with it.
+  for (auto box = start.end() - 6; box != start.end(); ++box) {
+    const bool kept = std::any_of(planes.begin(), planes.end(), [&](const Plane& p) {
+      return p.source.kind == PlaneSource::Kind::box && p.source.box_face == box->source.box_face;
+    });
+    if (!kept) planes.push_back(*box);
+  }
+  ReducedPolytope trial;
+  auto volume = [&](const Planes& candidate) {
+    const bool bounded = remove_redundant(candidate, reduction_centre(candidate), aux_hull_, trial,
+                                          CheckScope::kKeptAndBoxPlanes);
+    return bounded ? trial.volume_m3 : 0.0;
+  };
+  turned_ = turn_planes(planes, local_, refs_, relax_points_, tolerance, options.margin, volume,
+                        reduced_.volume_m3);
+  if (turned_ == 0) return;
+  relax_planes(planes, local_, refs_, relax_points_, tolerance);
+  reduce(planes, out);
 }
 
 void PolytopeGenerator::verify_reduced(const Options& options, std::size_t max_violators) {
@@ -173,9 +217,11 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
     const int moved = relax_round(start, options, out);
     if (moved == 0) return round == 0 ? kept : reduce_verify_repair(std::move(kept), options, out);
     verify_reduced(options);
-    const bool last = violators_.empty() || out.counts.star_cells > 0 || !add_new_relax_points();
+    const bool last = violators_.empty() || out.counts.star_cells > 0 ||
+                      !add_new_relax_points(kRelaxToleranceFactor * options.verify_tolerance);
     if (!last) continue;
     out.counts.relaxed_planes += static_cast<std::size_t>(moved);
+    out.counts.turned_planes += static_cast<std::size_t>(turned_);
     if (violators_.empty()) return reduced_.kept;
     // Points the relaxation counted as outside, within its tolerance, and the verification finds inside
     // need no other round: the repair moves a plane by at most that tolerance. On dense clouds the points
@@ -206,6 +252,7 @@ Planes PolytopeGenerator::relax_and_enlarge(Planes kept, const Eigen::Vector3d& 
   const int moved_planes = relax_round(start, options, out);
   const bool moved = moved_planes > 0;
   out.counts.relaxed_planes += static_cast<std::size_t>(moved_planes);
+  out.counts.turned_planes += static_cast<std::size_t>(turned_);
   if (moved) relaxed = std::move(reduced_);
   reduced_ = std::move(convexified);
   out.timings.relax_ms = elapsed_ms(t);

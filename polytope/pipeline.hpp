@@ -67,6 +67,9 @@ class PolytopeGenerator {
   /// One relaxation of `start` against relax_points_, reduced into reduced_ (not verified); returns the
   /// planes moved, 0 (reduced_ unchanged) when none moved.
   int relax_round(const Planes& start, const Options& options, Polytope& out);
+  /// Options::turn: reduced_'s planes turned (turn.hpp), each turn kept when it grows the polytope, moved out
+  /// again and reduced into reduced_ (not verified); sets turned_ (0: reduced_ unchanged).
+  void turn_round(const Planes& start, const Options& options, Polytope& out);
   /// The verification of every point against reduced_'s planes (violators_, the first `max_violators`);
   /// points beyond reduced_'s farthest vertex are outside without a test.
   void verify_reduced(const Options& options,
@@ -74,8 +77,9 @@ class PolytopeGenerator {
   /// Large mode with Options::relax: enlarge() from the convexified polytope (reduced_), and the relaxed
   /// one when that is larger; fills the relax and enlarge timings.
   Planes relax_and_enlarge(Planes kept, const Eigen::Vector3d& query, const Options& options, Polytope& out);
-  /// Adds the violators not yet among relax_points_ to them; false when there is none.
-  bool add_new_relax_points();
+  /// Adds the violators not yet among relax_points_ and more than `shallow` (metres) inside to them; false
+  /// when there is none.
+  bool add_new_relax_points(double shallow);
   /// Large mode: from the paper result as convexified (in reduced_), separating planes around inscribed
   /// ellipsoids; keeps the largest verified polytope, never smaller than the paper result, nor than
   /// `relaxed` (the paper result relaxed, verified) when given.
@@ -93,6 +97,7 @@ class PolytopeGenerator {
   std::vector<Eigen::Vector3d> selected_;  ///< dense clouds: local_ at hull_input_
   std::vector<int> star_points_;           ///< the star polytope's input vertices, indices into local_
   std::vector<int> relax_points_;          ///< the input points relax() moves planes to
+  int turned_ = 0;                         ///< planes turned in the last relax_round
   std::vector<char> relax_in_;             ///< per input point, whether it is in relax_points_
   std::vector<Eigen::Vector3d> flipped_;
   std::vector<std::array<int, 3>> triangles_;

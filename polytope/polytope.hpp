@@ -74,6 +74,12 @@ struct Options {
   /// issue 16 round 5). Large mode starts its rounds from the polytope as convexified and keeps the relaxed
   /// one when that is larger, so that it never ends below paper mode's result. false: the paper's planes.
   bool relax = true;
+  /// With relax: in each round of the relaxation, each plane is also turned to face the points it alone keeps
+  /// out (the plane through the point of their hull nearest the query), a turn kept when it grows the
+  /// polytope (docs/algorithm.md, step 7c "Turning"). Unlike the moves, a turn cuts part of the polytope
+  /// before it, so the result need not contain the unrelaxed one. Skipped above 32 planes (one halfspace
+  /// intersection per plane). The room 256 -> 302 m^3, the cross 463 -> 494 (docs/benchmarks.md, round 6).
+  bool turn = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
@@ -129,6 +135,7 @@ struct Counts {
   std::size_t repaired_violations = 0;  ///< points found strictly inside before repair
   std::size_t repair_planes = 0;        ///< planes added by the repair
   std::size_t relaxed_planes = 0;       ///< planes moved back out or dropped by the relaxation
+  std::size_t turned_planes = 0;        ///< planes turned or dropped by the turning (Options::turn)
   std::size_t relax_rounds = 0;         ///< relaxations verified (each after the last let points inside)
   std::size_t redundancy_passes = 0;
   std::size_t qhull_hulls =

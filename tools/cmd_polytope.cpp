@@ -40,6 +40,7 @@ struct Options {
   int star_cells = poly::Options{}.star_cells;
   std::string mode = "paper";
   bool relax = poly::Options{}.relax;
+  bool turn = poly::Options{}.turn;
   std::string hull = "quickhull";
   int repeat = 1;
   std::size_t min_points = poly::ObservationRule{}.min_points;
@@ -83,6 +84,7 @@ poly::Options polytope_options(const Options& o) {
   options.box_face_samples = o.box_samples;
   options.star_cells = o.star_cells;
   options.relax = o.relax;
+  options.turn = o.turn;
   options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
@@ -136,8 +138,10 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"repaired_violations", p.counts.repaired_violations},
           {"repair_planes", p.counts.repair_planes},
           {"relaxed_planes", p.counts.relaxed_planes},
+          {"turned_planes", p.counts.turned_planes},
           {"relax_rounds", p.counts.relax_rounds},
           {"relax", o.relax},
+          {"turn", o.turn},
           {"qhull_hulls", p.counts.qhull_hulls},
           {"polytope", geometry(p)},
           {"repeat", o.repeat},
@@ -239,6 +243,9 @@ const bool registered = topomap::tools::register_command(
            "--relax,!--no-relax", opt->relax,
            "move each plane back out to the nearest point no other plane keeps out (the default; "
            "larger polytopes, every point still verified); --no-relax: the paper's planes as they are");
+       sub.add_flag("--turn,!--no-turn", opt->turn,
+                    "with the relaxation, turn each plane to face the points it alone keeps out when that "
+                    "grows the polytope (the default); --no-turn: move planes only");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
            ->check(finite_in(1, 1000));

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "guarantees.hpp"
@@ -109,6 +110,27 @@ TEST(Relax, CloudsAMillionMetresAwayGiveTheSamePolytope) {
     }
   }
   EXPECT_GT(compared, 1000);
+}
+
+// Soak seeds 11288 and 21602 (flat clouds) moved 1e6 m: the rounding tilts a plane through a binding point,
+// and the cloud's points 10 m along it come 1e-9 to 1.02e-8 m inside. With a tolerance of 1e-8 m, in 11288
+// one of them started another round against more points (348.28 against 354.97 m^3), in 21602 the moves
+// themselves differed (308.64 against 311.05). The relaxation's tolerance is now 1e-7 m.
+TEST(Relax, AFlatCloudsRoundingDecidesNoMoveAndNoRound) {
+  const std::pair<unsigned, Eigen::Vector3d> cases[] = {{11288u, {1e6, 0.0, 0.0}},
+                                                        {21602u, {-1e6, 1e6, -1e6}}};
+  for (const auto& [seed, offset] : cases) {
+    testing::RandomCase c = testing::random_case(seed);
+    ASSERT_TRUE(c.query_clear);
+    ASSERT_EQ(c.shape, "planes");
+    const Polytope reference = generate(c.points, c.query, c.options);
+    for (Eigen::Vector3d& p : c.points) p += offset;
+    c.query += offset, c.options.box.min += offset, c.options.box.max += offset;
+    const Polytope moved = generate(c.points, c.query, c.options);
+    EXPECT_EQ(moved.counts.relax_rounds, reference.counts.relax_rounds) << "seed " << seed;
+    EXPECT_NEAR(moved.volume(), reference.volume(), 1e-6 * reference.volume()) << "seed " << seed;
+    expect_guarantees(moved, c, "seed " + std::to_string(seed) + " moved 1e6 m");
+  }
 }
 
 // The case that motivates it: a pillar beside the query, seen from floor to ceiling. Its foot, below the
