@@ -186,14 +186,7 @@ void PolytopeGenerator::turn_round(const Planes& start, const Options& options, 
     });
     if (!kept) planes.push_back(*box);
   }
-  ReducedPolytope trial;
-  auto volume = [&](const Planes& candidate) {
-    const bool bounded = remove_redundant(candidate, reduction_centre(candidate), aux_hull_, trial,
-                                          CheckScope::kKeptAndBoxPlanes);
-    return bounded ? trial.volume_m3 : 0.0;
-  };
-  turned_ = turn_planes(planes, local_, refs_, relax_points_, tolerance, options.margin, volume,
-                        reduced_.volume_m3);
+  turned_ = turn_planes(planes, local_, refs_, relax_points_, tolerance, options.margin);
   if (turned_ == 0) return;
   relax_planes(planes, local_, refs_, relax_points_, tolerance);
   reduce(planes, out);

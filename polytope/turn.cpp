@@ -1,5 +1,7 @@
 #include "polytope/turn.hpp"
 
+#include "polytope/clip_volume.hpp"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <cstdint>
@@ -89,8 +91,7 @@ Eigen::Vector3d nearest_point_of_hull(const std::vector<Eigen::Vector3d>& points
 
 int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local,
                 const std::vector<PointRef>& refs, const std::vector<int>& subset, double tolerance,
-                double min_offset, const std::function<double(const Planes&)>& volume,
-                double current_volume) {
+                double min_offset) {
   const std::size_t m = planes.size(), count = subset.size();
   auto point = [&](std::size_t k) -> const Eigen::Vector3d& {
     return points_local[static_cast<std::size_t>(subset[k])];
@@ -111,6 +112,9 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return planes[a].offset < planes[b].offset; });
+  thread_local PlaneSwapVolume volumes;
+  if (!volumes.assign(planes)) return 0;  // a box face missing: nothing bounds what turns
+  double volume = volumes.volume_m3();    // m^3, what the gains are compared with
   thread_local std::vector<Eigen::Vector3d> alone;
   thread_local std::vector<std::size_t> alone_k;
   int turned = 0;
@@ -138,20 +142,16 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
       next.source.fixed_normal = next.n;
       next.source.offset_ref = refs[static_cast<std::size_t>(subset[alone_k[binding]])];
       next.source.offset_at_margin = false;
-      {
-        Planes with;
-        for (const Plane& q : planes)
-          if (q.offset < kInfinity) with.push_back(&q == &p ? next : q);
-        const double v = volume(with);
-        if (!(v > current_volume * (1.0 + kMinTurnGain))) continue;
-        current_volume = v;
-      }
+      const double gain = volumes.gain_m3(static_cast<std::size_t>(j), next);
+      if (!(gain > kMinTurnGain * volume)) continue;
+      volume += gain;
     }
     for (std::size_t k = 0; k < count; ++k)
       covers[k] = static_cast<std::uint16_t>(covers[k] - (keeps_out(p, point(k)) ? 1 : 0) +
                                              (keeps_out(next, point(k)) ? 1 : 0));
     p = next;
     ++turned;
+    volumes.replace(static_cast<std::size_t>(j), next);
   }
   std::size_t n_kept = 0;
   for (std::size_t i = 0; i < m; ++i)

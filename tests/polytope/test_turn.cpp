@@ -105,7 +105,7 @@ double volume_of(const Planes& planes) {
 TEST(TurnPlanes, ATiltedPlaneTurnsToFaceThePointsItAloneKeepsOut) {
   Scene s = tilted_plane_scene();
   const double before = volume_of(s.planes);
-  ASSERT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0, volume_of, before), 1);
+  ASSERT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0), 1);
   const Plane& turned = s.planes[6];
   EXPECT_NEAR((turned.n - Vector3d::UnitX()).norm(), 0.0, 1e-9) << turned.n.transpose();
   EXPECT_NEAR(turned.offset, 3.0, 1e-9);
@@ -120,21 +120,37 @@ TEST(TurnPlanes, ATiltedPlaneTurnsToFaceThePointsItAloneKeepsOut) {
   }
 }
 
-TEST(TurnPlanes, ATurnThatDoesNotGrowThePolytopeIsNotMade) {
+// x <= 3 alone keeps out (3, 3, 0): its farthest plane is x + y <= 6, but x <= 3.2 (with x <= 3, keeping out
+// (3.2, 0, 0)) bounds what that gains (the slab 3 < x < 3.2 below y = 6 - x, 15.8 m^3) below what it cuts
+// (x + y > 6 for x < 3, 20 m^3 in the 10 m box): not turned. x <= 3.2 is then needed by no point, and goes.
+TEST(TurnPlanes, ATurnThatShrinksThePolytopeIsNotMade) {
+  Scene s;
+  Box box;
+  box.min = Vector3d::Constant(-5.0), box.max = Vector3d::Constant(5.0);
+  for (int face = 0; face < 6; ++face) s.planes.push_back(box_plane(box, Vector3d::Zero(), face));
+  s.planes.push_back(facet_plane(Vector3d::UnitX(), 3.0));
+  s.planes.push_back(facet_plane(Vector3d::UnitX(), 3.2));
+  s.points = {{3.0, 3.0, 0.0}, {3.2, 0.0, 0.0}};
+  s.refs = {{PointRef::Kind::input, 0}, {PointRef::Kind::input, 1}};
+  s.all = {0, 1};
+  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0), 1);
+  ASSERT_EQ(s.planes.size(), 7u);
+  EXPECT_EQ(s.planes[6].n, Vector3d::UnitX());
+  EXPECT_EQ(s.planes[6].offset, 3.0);
+  EXPECT_EQ(s.planes[6].source.kind, PlaneSource::Kind::facet);
+}
+
+TEST(TurnPlanes, NoTurnWithinTheMarginNorWithAPointInside) {
   Scene s = tilted_plane_scene();
   const Planes before = s.planes;
-  const double volume = volume_of(s.planes);
-  auto no_gain = [&](const Planes&) { return volume * (1.0 + 1e-12); };  // below the 1e-9 fraction
-  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0, no_gain, volume), 0);
-  ASSERT_EQ(s.planes.size(), before.size());
-  EXPECT_EQ(s.planes[6].n, before[6].n);
-  EXPECT_EQ(s.planes[6].offset, before[6].offset);
-  // Nor one that would bring the plane within the margin of the query, nor with a point inside.
-  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 3.5, volume_of, volume), 0);
+  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 3.5), 0) << "x <= 3 is within 3.5 m";
   s.points.emplace_back(0.0, 0.0, 0.0);
   s.refs.push_back({PointRef::Kind::input, static_cast<std::uint32_t>(s.points.size() - 1)});
   s.all.push_back(static_cast<int>(s.points.size() - 1));
-  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0, volume_of, volume), 0);
+  EXPECT_EQ(turn_planes(s.planes, s.points, s.refs, s.all, 1e-8, 0.0), 0);
+  ASSERT_EQ(s.planes.size(), before.size());
+  EXPECT_EQ(s.planes[6].n, before[6].n);
+  EXPECT_EQ(s.planes[6].offset, before[6].offset);
 }
 
 // On the property cases: the guarantees hold with turning, it grows some polytopes and shrinks none.

@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// Volumes of a box cut by planes, by clipping its faces: a cheap measure for the turning's comparisons.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "polytope/plane.hpp"
+
+namespace topomap::polytope {
+
+/// A convex polyhedron as its faces: per face its plane's offset and its vertices in order around it, in flat
+/// buffers (`count` vertices from `begin` in `pool`).
+struct ClipPolyhedron {
+  struct Face {
+    double offset;  ///< n.x on the face, metres (the normal is not kept: the volume needs only the offset)
+    std::size_t begin, count;
+  };
+  std::vector<Face> faces;
+  std::vector<Eigen::Vector3d> pool;
+};
+
+/// Volumes of the polytope of a set of planes, and how it changes when one plane is replaced, by clipping
+/// (Sutherland-Hodgman per face, each cut closed by the polygon of its new vertices; vertices within 1e-12 m
+/// of a plane are on it). The planes are in the query frame with the origin inside them all, and the six box
+/// faces (PlaneSource::Kind::box, one per face) among them: the box is the starting polyhedron. No
+/// redundancy removal, faces or check (halfspace_intersection.hpp does those): the turning compares
+/// candidates with it, and the polytope it chooses is reduced and verified as any other.
+class PlaneSwapVolume {
+ public:
+  /// Takes `planes`; false when a box face is missing.
+  bool assign(const Planes& planes);
+  /// The polytope's volume, m^3 (clips the box by every plane).
+  double volume_m3() const;
+  /// How much the volume grows (m^3, negative when it shrinks) when planes[i] is replaced by `replacement`
+  /// (an offset of +infinity drops it): the region beyond plane i that the replacement and the others
+  /// bound, less the region of the polytope beyond the replacement. Both are clipped from the box beyond a
+  /// plane, so most planes leave them untouched: no clip of the whole polytope.
+  double gain_m3(std::size_t i, const Plane& replacement) const;
+  /// Replaces planes[i] (after a gain_m3 that was taken).
+  void replace(std::size_t i, const Plane& replacement) { planes_[i] = replacement; }
+
+ private:
+  Planes planes_;
+  std::vector<std::size_t> order_;  ///< planes_ by offset, nearest first (as assigned)
+  ClipPolyhedron box_;
+};
+
+}  // namespace topomap::polytope
