@@ -136,7 +136,7 @@ double PlaneSwapVolume::volume_m3() const {
   return volume(poly);
 }
 
-double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement) const {
+double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement, double at_least) const {
   if (box_.faces.empty()) return 0.0;
   thread_local ClipPolyhedron region, scratch;
   // The volume of the box beyond {n.x <= offset} (n, offset: `away`), inside `inside` and every plane but
@@ -150,10 +150,9 @@ double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement) const {
         clip_in_place(region, planes_[j].n, planes_[j].offset, scratch);
     return region.faces.size() >= 4 ? volume(region) : 0.0;
   };
-  const double gained = beyond(planes_[i], replacement, i);  // beyond plane i, inside the rest
-  const double lost =
-      beyond(replacement, planes_[i], planes_.size());  // beyond the replacement, in the polytope
-  return gained - lost;
+  const double gained = beyond(planes_[i], replacement, i);         // beyond plane i, inside the rest
+  if (!(gained > at_least)) return gained;                          // the gain is at most that
+  return gained - beyond(replacement, planes_[i], planes_.size());  // less what leaves the polytope
 }
 
 }  // namespace topomap::polytope

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "polytope/plane.hpp"
@@ -36,8 +37,10 @@ class PlaneSwapVolume {
   /// How much the volume grows (m^3, negative when it shrinks) when planes[i] is replaced by `replacement`
   /// (an offset of +infinity drops it): the region beyond plane i that the replacement and the others
   /// bound, less the region of the polytope beyond the replacement. Both are clipped from the box beyond a
-  /// plane, so most planes leave them untouched: no clip of the whole polytope.
-  double gain_m3(std::size_t i, const Plane& replacement) const;
+  /// plane, so most planes leave them untouched: no clip of the whole polytope. When the region gained is
+  /// at most `at_least` (m^3), returns that region's volume, an upper bound of the gain, without the loss.
+  double gain_m3(std::size_t i, const Plane& replacement,
+                 double at_least = -std::numeric_limits<double>::infinity()) const;
   /// Replaces planes[i] (after a gain_m3 that was taken).
   void replace(std::size_t i, const Plane& replacement) { planes_[i] = replacement; }
 

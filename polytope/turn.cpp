@@ -142,7 +142,7 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
       next.source.fixed_normal = next.n;
       next.source.offset_ref = refs[static_cast<std::size_t>(subset[alone_k[binding]])];
       next.source.offset_at_margin = false;
-      const double gain = volumes.gain_m3(static_cast<std::size_t>(j), next);
+      const double gain = volumes.gain_m3(static_cast<std::size_t>(j), next, kMinTurnGain * volume);
       if (!(gain > kMinTurnGain * volume)) continue;
       volume += gain;
     }

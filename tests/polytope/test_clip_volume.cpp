@@ -51,6 +51,10 @@ TEST(PlaneSwapVolume, VolumesAndGainsAreTheIntersections) {
     if (!(turned.offset > 0.0)) continue;
     EXPECT_NEAR(volumes.gain_m3(i, turned), intersection_volume(replaced) - intersection_volume(planes), 1e-9)
         << "trial " << trial;
+    // Below a threshold the region gained alone is returned: at least the gain.
+    EXPECT_GE(volumes.gain_m3(i, turned, 1e9),
+              intersection_volume(replaced) - intersection_volume(planes) - 1e-9)
+        << "trial " << trial;
     Plane dropped = planes[i];
     dropped.offset = std::numeric_limits<double>::infinity();
     Planes without = planes;
