@@ -41,8 +41,9 @@ constexpr int kRelaxRounds = 8;
 /// against 308.64). Counted out either way, it decides the same moves; the verification's repair then moves
 /// a plane by at most this much, and a point found inside by at most this much starts no other round.
 constexpr double kRelaxToleranceFactor = 100.0;
-/// The turning evaluates one halfspace intersection per plane: above this many planes it is skipped (the
-/// sphere's 67: 4.1 ms instead of 0.76).
+/// The turning clips a region per plane by every other plane, so its cost grows as the planes squared: above
+/// this many it is skipped (the sphere's 70 planes: 2.1 ms instead of 0.68, for 1944.8 instead of 1914.2
+/// m^3).
 constexpr std::size_t kMaxTurnPlanes = 32;
 
 using Clock = std::chrono::steady_clock;

@@ -77,8 +77,8 @@ struct Options {
   /// With relax: in each round of the relaxation, each plane is also turned to face the points it alone keeps
   /// out (the plane through the point of their hull nearest the query), a turn kept when it grows the
   /// polytope (docs/algorithm.md, step 7c "Turning"). Unlike the moves, a turn cuts part of the polytope
-  /// before it, so the result need not contain the unrelaxed one. Skipped above 32 planes (one halfspace
-  /// intersection per plane). The room 256 -> 302 m^3, the cross 463 -> 494 (docs/benchmarks.md, round 6).
+  /// before it, so the result need not contain the unrelaxed one. Skipped above 32 planes (its cost grows as
+  /// the planes squared). The room 256 -> 292 m^3, the cross 463 -> 494 (docs/benchmarks.md, round 6).
   bool turn = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
