@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <utility>
 
 namespace topomap::polytope {
@@ -109,11 +108,6 @@ double volume(const ClipPolyhedron& poly) {
 
 bool PlaneSwapVolume::assign(const Planes& planes) {
   planes_ = planes;
-  // Nearest first: they cut the most, so that the regions the later planes test are small.
-  order_.resize(planes_.size());
-  std::iota(order_.begin(), order_.end(), std::size_t{0});
-  std::stable_sort(order_.begin(), order_.end(),
-                   [&](std::size_t a, std::size_t b) { return planes_[a].offset < planes_[b].offset; });
   std::array<double, 6> extent{};
   std::array<bool, 6> found{};
   for (const Plane& p : planes)
@@ -141,13 +135,22 @@ double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement, double 
   thread_local ClipPolyhedron region, scratch;
   // The volume of the box beyond {n.x <= offset} (n, offset: `away`), inside `inside` and every plane but
   // `skip`; each clip that leaves the region whole costs a test of its vertices only.
+  // The planes nearest in direction to `away` first: those bound the region beyond it, so that it is small
+  // when the others are tested.
+  thread_local std::vector<std::pair<double, std::size_t>> by_direction;
   auto beyond = [&](const Plane& away, const Plane& inside, std::size_t skip) {
     region = box_;
     clip_in_place(region, -away.n, -away.offset, scratch);
     if (region.faces.size() >= 4) clip_in_place(region, inside.n, inside.offset, scratch);
-    for (std::size_t k = 0; k < order_.size() && region.faces.size() >= 4; ++k)
-      if (const std::size_t j = order_[k]; j != skip && planes_[j].source.kind != PlaneSource::Kind::box)
-        clip_in_place(region, planes_[j].n, planes_[j].offset, scratch);
+    by_direction.clear();
+    for (std::size_t j = 0; j < planes_.size(); ++j)
+      if (j != skip && planes_[j].source.kind != PlaneSource::Kind::box)
+        by_direction.emplace_back(-planes_[j].n.dot(away.n), j);
+    std::sort(by_direction.begin(), by_direction.end());
+    for (std::size_t k = 0; k < by_direction.size() && region.faces.size() >= 4; ++k) {
+      const Plane& p = planes_[by_direction[k].second];
+      clip_in_place(region, p.n, p.offset, scratch);
+    }
     return region.faces.size() >= 4 ? volume(region) : 0.0;
   };
   const double gained = beyond(planes_[i], replacement, i);         // beyond plane i, inside the rest

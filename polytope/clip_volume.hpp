@@ -46,7 +46,6 @@ class PlaneSwapVolume {
 
  private:
   Planes planes_;
-  std::vector<std::size_t> order_;  ///< planes_ by offset, nearest first (as assigned)
   ClipPolyhedron box_;
 };
 
