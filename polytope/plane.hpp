@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <vector>
 
 #include "polytope/polytope.hpp"
@@ -20,5 +21,13 @@ struct Plane {
 };
 
 using Planes = std::vector<Plane>;
+
+/// Removes the planes whose offset is +infinity (dropped: they keep nothing out), keeping the others' order.
+inline void erase_dropped(Planes& planes) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    if (planes[i].offset < std::numeric_limits<double>::infinity()) planes[kept++] = planes[i];
+  planes.resize(kept);
+}
 
 }  // namespace topomap::polytope

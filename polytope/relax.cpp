@@ -118,10 +118,7 @@ int relax_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_loca
     }
     watch[j].clear();
   }
-  std::size_t n_kept = 0;
-  for (std::size_t i = 0; i < m; ++i)
-    if (planes[i].offset < kInfinity) planes[n_kept++] = planes[i];
-  planes.resize(n_kept);
+  erase_dropped(planes);
   return moved;
 }
 

@@ -153,10 +153,7 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
     ++turned;
     volumes.replace(static_cast<std::size_t>(j), next);
   }
-  std::size_t n_kept = 0;
-  for (std::size_t i = 0; i < m; ++i)
-    if (planes[i].offset < kInfinity) planes[n_kept++] = planes[i];
-  planes.resize(n_kept);
+  erase_dropped(planes);
   return turned;
 }
 

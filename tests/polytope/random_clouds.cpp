@@ -1,5 +1,7 @@
 #include "random_clouds.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <array>
 
@@ -131,6 +133,33 @@ RandomCase random_case(unsigned seed) {
     }
   }
   return c;
+}
+
+std::vector<Eigen::Vector3d> pillar_room() {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 20000; ++i) {
+    const double a = u(rng), b = u(rng);
+    switch (i % 5) {
+      case 0:
+        points.emplace_back(-6 + 12 * a, -6 + 12 * b, -1.0);
+        break;  // floor
+      case 1:
+        points.emplace_back(-6 + 12 * a, -6 + 12 * b, 1.0);
+        break;  // ceiling
+      case 2:
+        points.emplace_back(a < 0.5 ? -6.0 : 6.0, -6 + 12 * b, -1 + 2 * u(rng));
+        break;
+      case 3:
+        points.emplace_back(-6 + 12 * b, a < 0.5 ? -6.0 : 6.0, -1 + 2 * u(rng));
+        break;
+      default:  // the pillar
+        points.emplace_back(2.0 + 0.2 * std::cos(6.283185307 * a), 0.5 + 0.2 * std::sin(6.283185307 * a),
+                            -1 + 2 * b);
+    }
+  }
+  return points;
 }
 
 }  // namespace topomap::polytope::testing

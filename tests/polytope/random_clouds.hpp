@@ -25,4 +25,9 @@ struct RandomCase {
 /// 5 cm from every point and inside the box by more than the margin.
 RandomCase random_case(unsigned seed);
 
+/// 20,000 points (fixed seed) on the floor (z = -1) and ceiling (z = 1) of a 12 x 12 m room about the origin,
+/// its four walls, and a pillar of radius 0.2 m at (2, 0.5) from floor to ceiling: the case of the relaxation
+/// and the turning (a pillar's foot raises the floor; planes tilted between the pillar and the floor).
+std::vector<Eigen::Vector3d> pillar_room();
+
 }  // namespace topomap::polytope::testing

@@ -183,29 +183,7 @@ TEST(Turn, PaperPolytopesKeepEveryGuarantee) {
 // The pillar room of test_relax: a pillar's foot raised the floor (the relaxation moved it back down); the
 // planes the convexification tilted between the pillar and the floor or the walls turn.
 TEST(Turn, ThePillarRoomGrowsAndStaysPointFree) {
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vector3d> points;
-  for (int i = 0; i < 20000; ++i) {
-    const double a = u(rng), b = u(rng);
-    switch (i % 5) {
-      case 0:
-        points.emplace_back(-6 + 12 * a, -6 + 12 * b, -1.0);
-        break;
-      case 1:
-        points.emplace_back(-6 + 12 * a, -6 + 12 * b, 1.0);
-        break;
-      case 2:
-        points.emplace_back(a < 0.5 ? -6.0 : 6.0, -6 + 12 * b, -1 + 2 * u(rng));
-        break;
-      case 3:
-        points.emplace_back(-6 + 12 * b, a < 0.5 ? -6.0 : 6.0, -1 + 2 * u(rng));
-        break;
-      default:
-        points.emplace_back(2.0 + 0.2 * std::cos(6.283185307 * a), 0.5 + 0.2 * std::sin(6.283185307 * a),
-                            -1 + 2 * b);
-    }
-  }
+  const std::vector<Vector3d> points = testing::pillar_room();
   Options options;
   options.box.min = Vector3d(-7, -7, -1.5), options.box.max = Vector3d(7, 7, 1.5);
   options.star_cells = 0;
