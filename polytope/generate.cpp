@@ -72,20 +72,12 @@ void check_arguments(const Eigen::Vector3d& query, const Options& options) {
 
 }  // namespace
 
-namespace {
-
-/// The point the redundancy removal works about: the query, unless it is too close to a plane.
-Eigen::Vector3d reduction_centre(const Planes& planes) {
-  double min_depth = std::numeric_limits<double>::infinity();
-  for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
-  return min_depth < kMinCentreDepth_m ? chebyshev_ball(planes).centre : Eigen::Vector3d::Zero();
-}
-
-}  // namespace
-
 void PolytopeGenerator::reduce(Planes& planes, Polytope& out) {
   ++out.counts.redundancy_passes;
-  const Eigen::Vector3d centre = reduction_centre(planes);
+  double min_depth = std::numeric_limits<double>::infinity();
+  for (const Plane& p : planes) min_depth = std::min(min_depth, p.offset);
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the query, unless it is too close to a plane
+  if (min_depth < kMinCentreDepth_m) centre = chebyshev_ball(planes).centre;
   // Every point is verified against the kept planes (reduce_and_verify, or large mode's check of its result):
   // the check need not hold dropped point planes.
   std::string why;
@@ -134,10 +126,7 @@ bool PolytopeGenerator::add_new_relax_points(double shallow) {
   bool any_new = false;
   for (int i : violators_) {
     if (static_cast<std::size_t>(i) >= n_real_ || relax_in_[static_cast<std::size_t>(i)]) continue;
-    double depth = std::numeric_limits<double>::infinity();  // how far inside, metres
-    for (const Plane& p : reduced_.kept)
-      depth = std::min(depth, -p.signed_distance(local_[static_cast<std::size_t>(i)]));
-    if (depth <= shallow) continue;
+    if (-outermost(reduced_.kept, local_[static_cast<std::size_t>(i)]).first <= shallow) continue;
     relax_in_[static_cast<std::size_t>(i)] = 1;
     relax_points_.push_back(i);
     any_new = true;

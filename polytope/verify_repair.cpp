@@ -8,8 +8,6 @@
 
 namespace topomap::polytope {
 
-namespace {
-/// max_i (n_i.p - offset_i) and its plane: >= -tolerance means p is not strictly inside.
 std::pair<double, int> outermost(const Planes& planes, const Eigen::Vector3d& p) {
   double best = -std::numeric_limits<double>::infinity();
   int arg = -1;
@@ -19,7 +17,6 @@ std::pair<double, int> outermost(const Planes& planes, const Eigen::Vector3d& p)
   }
   return {best, arg};
 }
-}  // namespace
 
 namespace {
 

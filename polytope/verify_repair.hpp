@@ -4,11 +4,16 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "polytope/plane.hpp"
 
 namespace topomap::polytope {
+
+/// max_i (n_i.p - offset_i) and its plane (-1 when there is none): >= -tolerance means p (query frame,
+/// metres) is not strictly inside; minus it is how deep inside p is.
+std::pair<double, int> outermost(const Planes& planes, const Eigen::Vector3d& p);
 
 /// Indices of the first `count` points that are strictly inside: n_i.p < offset_i - tolerance for every
 /// plane i (query frame, query strictly inside). With the polytope's `faces` (vertex indices per plane, from

@@ -163,9 +163,7 @@ int main(int argc, char** argv) {
     scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, cloud_box});
   std::printf(
       "mode %s, radius factor %.2f, star cells %d, relax %s, turn %s, KITTI z in [%.1f, %.1f], %d runs per "
-      "row, "
-      "median "
-      "times\n\n",
+      "row, median times\n\n",
       options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor, options.star_cells,
       options.relax ? "on" : "off", options.turn ? "on" : "off", ground ? -2.0 : -1.5, ground ? 1.0 : 1.5,
       repeat);
