@@ -33,6 +33,7 @@ add_library(topomap_polytope STATIC
   redundancy.cpp
   relax.cpp
   turn.cpp
+  split.cpp
   clip_volume.cpp
   seeded_hull.cpp
   sphere_flip.cpp

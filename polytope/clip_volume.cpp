@@ -108,6 +108,7 @@ double volume(const ClipPolyhedron& poly) {
 
 bool PlaneSwapVolume::assign(const Planes& planes) {
   planes_ = planes;
+  polytope_valid_ = false;
   std::array<double, 6> extent{};
   std::array<bool, 6> found{};
   for (const Plane& p : planes)
@@ -121,41 +122,78 @@ bool PlaneSwapVolume::assign(const Planes& planes) {
   return true;
 }
 
+const ClipPolyhedron& PlaneSwapVolume::polytope() const {
+  if (polytope_valid_) return polytope_;
+  thread_local ClipPolyhedron scratch;
+  polytope_ = box_;
+  for (const Plane& p : planes_)
+    if (p.source.kind != PlaneSource::Kind::box && polytope_.faces.size() >= 4)
+      clip_in_place(polytope_, p.n, p.offset, scratch);
+  polytope_valid_ = true;
+  return polytope_;
+}
+
 double PlaneSwapVolume::volume_m3() const {
   if (box_.faces.empty()) return 0.0;
-  thread_local ClipPolyhedron poly, scratch;
-  poly = box_;
-  for (const Plane& p : planes_)
-    if (p.source.kind != PlaneSource::Kind::box) clip_in_place(poly, p.n, p.offset, scratch);
-  return volume(poly);
+  const ClipPolyhedron& poly = polytope();
+  return poly.faces.size() >= 4 ? volume(poly) : 0.0;
+}
+
+double PlaneSwapVolume::beyond(const Plane& away, const Plane* inside, std::size_t n_inside,
+                               std::size_t skip) const {
+  thread_local ClipPolyhedron region, scratch;
+  // Each clip that leaves the region whole costs a test of its vertices only. The planes nearest in
+  // direction to `away` first: those bound the region beyond it, so that it is small when the others are
+  // tested.
+  thread_local std::vector<std::pair<double, std::size_t>> by_direction;
+  region = box_;
+  clip_in_place(region, -away.n, -away.offset, scratch);
+  for (std::size_t k = 0; k < n_inside && region.faces.size() >= 4; ++k)
+    clip_in_place(region, inside[k].n, inside[k].offset, scratch);
+  by_direction.clear();
+  for (std::size_t j = 0; j < planes_.size(); ++j)
+    if (j != skip && planes_[j].source.kind != PlaneSource::Kind::box)
+      by_direction.emplace_back(-planes_[j].n.dot(away.n), j);
+  std::sort(by_direction.begin(), by_direction.end());
+  for (std::size_t k = 0; k < by_direction.size() && region.faces.size() >= 4; ++k) {
+    const Plane& p = planes_[by_direction[k].second];
+    clip_in_place(region, p.n, p.offset, scratch);
+  }
+  return region.faces.size() >= 4 ? volume(region) : 0.0;
 }
 
 double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement, double at_least) const {
   if (box_.faces.empty()) return 0.0;
-  thread_local ClipPolyhedron region, scratch;
-  // The volume of the box beyond {n.x <= offset} (n, offset: `away`), inside `inside` and every plane but
-  // `skip`; each clip that leaves the region whole costs a test of its vertices only.
-  // The planes nearest in direction to `away` first: those bound the region beyond it, so that it is small
-  // when the others are tested.
-  thread_local std::vector<std::pair<double, std::size_t>> by_direction;
-  auto beyond = [&](const Plane& away, const Plane& inside, std::size_t skip) {
-    region = box_;
-    clip_in_place(region, -away.n, -away.offset, scratch);
-    if (region.faces.size() >= 4) clip_in_place(region, inside.n, inside.offset, scratch);
-    by_direction.clear();
-    for (std::size_t j = 0; j < planes_.size(); ++j)
-      if (j != skip && planes_[j].source.kind != PlaneSource::Kind::box)
-        by_direction.emplace_back(-planes_[j].n.dot(away.n), j);
-    std::sort(by_direction.begin(), by_direction.end());
-    for (std::size_t k = 0; k < by_direction.size() && region.faces.size() >= 4; ++k) {
-      const Plane& p = planes_[by_direction[k].second];
-      clip_in_place(region, p.n, p.offset, scratch);
-    }
-    return region.faces.size() >= 4 ? volume(region) : 0.0;
-  };
-  const double gained = beyond(planes_[i], replacement, i);         // beyond plane i, inside the rest
-  if (!(gained > at_least)) return gained;                          // the gain is at most that
-  return gained - beyond(replacement, planes_[i], planes_.size());  // less what leaves the polytope
+  const double gained = beyond(planes_[i], &replacement, 1, i);         // beyond plane i, inside the rest
+  if (!(gained > at_least)) return gained;                              // the gain is at most that
+  return gained - beyond(replacement, &planes_[i], 1, planes_.size());  // less what leaves the polytope
+}
+
+double PlaneSwapVolume::gain_m3(std::size_t i, const Planes& replacements, double at_least) const {
+  if (box_.faces.empty()) return 0.0;
+  const double gained = beyond(planes_[i], replacements.data(), replacements.size(), i);
+  if (!(gained > at_least)) return gained;
+  thread_local ClipPolyhedron kept, scratch;
+  kept = polytope();
+  for (const Plane& p : replacements)
+    if (kept.faces.size() >= 4) clip_in_place(kept, p.n, p.offset, scratch);
+  const double whole = volume_m3();
+  return gained - (whole - (kept.faces.size() >= 4 ? volume(kept) : 0.0));
+}
+
+void PlaneSwapVolume::replace(std::size_t i, const Plane& replacement) {
+  planes_[i] = replacement;
+  polytope_valid_ = false;
+}
+
+void PlaneSwapVolume::replace(std::size_t i, const Planes& replacements) {
+  if (replacements.empty()) {
+    planes_[i].offset = std::numeric_limits<double>::infinity();
+  } else {
+    planes_[i] = replacements.front();
+    planes_.insert(planes_.end(), replacements.begin() + 1, replacements.end());
+  }
+  polytope_valid_ = false;
 }
 
 }  // namespace topomap::polytope

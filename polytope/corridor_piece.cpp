@@ -107,7 +107,7 @@ bool PieceMaker::make(double s, CorridorPiece& piece, std::string& why) {
   options.relax = options_.relax;
   // A turned plane cuts part of the polytope before it: a piece keeps its relaxed polytope, which holds the
   // convexified one around its seed.
-  options.turn = false;
+  options.turn = false, options.split = false;
   options.box.min = (seed - options_.box_half).cwiseMax(grid_.extent().min);
   options.box.max = (seed + options_.box_half).cwiseMin(grid_.extent().max);
   auto t = Clock::now();

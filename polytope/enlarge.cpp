@@ -52,7 +52,7 @@ Ellipsoid inertia_ellipsoid(const Planes& planes, const std::vector<Eigen::Vecto
 
 Planes separating_planes(const Ellipsoid& ellipsoid, const std::vector<Eigen::Vector3d>& points_local,
                          const std::vector<PointRef>& refs, const std::vector<int>& obstacles, double margin,
-                         Planes planes) {
+                         Planes planes, double cut_tolerance) {
   const Eigen::Matrix3d L_inv = ellipsoid.L.inverse();
   std::vector<std::pair<double, int>> by_distance;  // distance in the ellipsoid's unit-ball frame
   for (int j : obstacles)
@@ -61,7 +61,7 @@ Planes separating_planes(const Ellipsoid& ellipsoid, const std::vector<Eigen::Ve
   for (const auto& [distance, j] : by_distance) {
     const Eigen::Vector3d& o = points_local[j];
     bool cut_off = false;
-    for (const Plane& p : planes) cut_off = cut_off || p.signed_distance(o) >= 0.0;
+    for (const Plane& p : planes) cut_off = cut_off || p.signed_distance(o) >= -cut_tolerance;
     if (cut_off) continue;
     // Tangent plane of the ellipsoid grown to pass through o: normal L^-T L^-1 (o - c).
     Plane plane;

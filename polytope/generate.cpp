@@ -15,6 +15,7 @@
 #include "polytope/redundancy.hpp"
 #include "polytope/relax.hpp"
 #include "polytope/sphere_flip.hpp"
+#include "polytope/split.hpp"
 #include "polytope/turn.hpp"
 #include "polytope/verify_repair.hpp"
 
@@ -45,6 +46,8 @@ constexpr double kRelaxToleranceFactor = 100.0;
 /// this many it is skipped (the sphere's 70 planes: 2.1 ms instead of 0.68, for 1944.8 instead of 1914.2
 /// m^3).
 constexpr std::size_t kMaxTurnPlanes = 32;
+/// A plane is split into at most this many tangent planes.
+constexpr std::size_t kMaxSplitPlanes = 8;
 
 using Clock = std::chrono::steady_clock;
 
@@ -156,13 +159,14 @@ Planes PolytopeGenerator::relax_start(const Planes& kept, const Eigen::Vector3d&
 
 int PolytopeGenerator::relax_round(const Planes& start, const Options& options, Polytope& out) {
   Planes planes = start;
-  turned_ = 0;
+  turned_ = 0, split_ = 0;
   const int moved =
       relax_planes(planes, local_, refs_, relax_points_, kRelaxToleranceFactor * options.verify_tolerance);
   if (moved == 0) return 0;
   ++out.counts.relax_rounds;
   reduce(planes, out);
-  if (options.turn && reduced_.kept.size() <= kMaxTurnPlanes) turn_round(start, options, out);
+  if ((options.turn || options.split) && reduced_.kept.size() <= kMaxTurnPlanes)
+    turn_round(start, options, out);
   return moved;
 }
 
@@ -176,8 +180,15 @@ void PolytopeGenerator::turn_round(const Planes& start, const Options& options, 
     });
     if (!kept) planes.push_back(*box);
   }
-  turned_ = turn_planes(planes, local_, refs_, relax_points_, tolerance, options.margin);
-  if (turned_ == 0) return;
+  turned_ = options.turn ? turn_planes(planes, local_, refs_, relax_points_, tolerance, options.margin) : 0;
+  split_ = 0;
+  if (options.split) {
+    // The ellipsoid of the polytope as the moves left it (reduced_), inside the planes before the turns.
+    const Ellipsoid ellipsoid = inertia_ellipsoid(reduced_.kept, reduced_.vertices, reduced_.faces);
+    split_ = split_planes(planes, local_, refs_, relax_points_, ellipsoid, tolerance, options.margin,
+                          kMaxSplitPlanes);
+  }
+  if (turned_ + split_ == 0) return;
   relax_planes(planes, local_, refs_, relax_points_, tolerance);
   reduce(planes, out);
 }
@@ -205,6 +216,7 @@ Planes PolytopeGenerator::relax(Planes kept, const Eigen::Vector3d& query, const
     if (!last) continue;
     out.counts.relaxed_planes += static_cast<std::size_t>(moved);
     out.counts.turned_planes += static_cast<std::size_t>(turned_);
+    out.counts.split_planes += static_cast<std::size_t>(split_);
     if (violators_.empty()) return reduced_.kept;
     // Points the relaxation counted as outside, within its tolerance, and the verification finds inside
     // need no other round: the repair moves a plane by at most that tolerance. On dense clouds the points
@@ -236,6 +248,7 @@ Planes PolytopeGenerator::relax_and_enlarge(Planes kept, const Eigen::Vector3d& 
   const bool moved = moved_planes > 0;
   out.counts.relaxed_planes += static_cast<std::size_t>(moved_planes);
   out.counts.turned_planes += static_cast<std::size_t>(turned_);
+  out.counts.split_planes += static_cast<std::size_t>(split_);
   if (moved) relaxed = std::move(reduced_);
   reduced_ = std::move(convexified);
   out.timings.relax_ms = elapsed_ms(t);

@@ -98,6 +98,7 @@ class PolytopeGenerator {
   std::vector<int> star_points_;           ///< the star polytope's input vertices, indices into local_
   std::vector<int> relax_points_;          ///< the input points relax() moves planes to
   int turned_ = 0;                         ///< planes turned in the last relax_round
+  int split_ = 0;                          ///< planes split in the last relax_round
   std::vector<char> relax_in_;             ///< per input point, whether it is in relax_points_
   std::vector<Eigen::Vector3d> flipped_;
   std::vector<std::array<int, 3>> triangles_;

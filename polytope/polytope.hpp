@@ -80,6 +80,11 @@ struct Options {
   /// before it, so the result need not contain the unrelaxed one. Skipped above 32 planes (its cost grows as
   /// the planes squared). The room 256 -> 292 m^3, the cross 463 -> 494 (docs/benchmarks.md, round 6).
   bool turn = true;
+  /// With relax: in each round of the relaxation, after the turns, each plane is also replaced by the planes
+  /// tangent to the polytope's inertia ellipsoid that keep out the points it alone keeps out, when that
+  /// grows the polytope (docs/algorithm.md, step 7d "Splitting"). Like a turn, a split can cut part of the
+  /// polytope before it.
+  bool split = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
   HullBackend hull = HullBackend::quickhull;
@@ -136,6 +141,7 @@ struct Counts {
   std::size_t repair_planes = 0;        ///< planes added by the repair
   std::size_t relaxed_planes = 0;       ///< planes moved back out or dropped by the relaxation
   std::size_t turned_planes = 0;        ///< planes turned or dropped by the turning (Options::turn)
+  std::size_t split_planes = 0;         ///< planes replaced by tangent planes (Options::split)
   std::size_t relax_rounds = 0;         ///< relaxations verified (each after the last let points inside)
   std::size_t redundancy_passes = 0;
   std::size_t qhull_hulls =

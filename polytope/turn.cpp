@@ -1,6 +1,7 @@
 #include "polytope/turn.hpp"
 
 #include "polytope/clip_volume.hpp"
+#include "polytope/covers.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
@@ -97,16 +98,12 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
     return points_local[static_cast<std::size_t>(subset[k])];
   };
   auto keeps_out = [&](const Plane& p, const Eigen::Vector3d& x) {
-    return p.offset < kInfinity && p.signed_distance(x) >= -tolerance;
+    return polytope::keeps_out(p, x, tolerance);
   };
   // How many planes keep each point out; the points with one are those a plane alone keeps out.
   thread_local std::vector<std::uint16_t> covers;
-  covers.assign(count, 0);
-  for (std::size_t k = 0; k < count; ++k)
-    for (const Plane& p : planes)
-      covers[k] = static_cast<std::uint16_t>(covers[k] + (keeps_out(p, point(k)) ? 1 : 0));
-  for (std::size_t k = 0; k < count; ++k)
-    if (covers[k] == 0) return 0;  // a point inside: not a point-free polytope, nothing is turned
+  if (!count_covers(planes, points_local, subset, tolerance, covers))
+    return 0;  // a point inside: not a point-free polytope, nothing is turned
   thread_local std::vector<int> order;
   order.resize(m);
   std::iota(order.begin(), order.end(), 0);

@@ -1,5 +1,5 @@
 // topomap.polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0, relax=True,
-//                  turn=True):
+//                  turn=True, split=True):
 // polytope::generate on a NumPy array. The points are copied once (into the std::vector generate() takes);
 // the result's arrays are read-only views of the C++ result, which the returned topomap.Polytope owns.
 #include <cmath>
@@ -40,7 +40,7 @@ poly::Box box_from(const py::handle& value) {
 }
 
 poly::Options options_from(const py::handle& box, double margin, const std::string& mode, int star_cells,
-                           bool relax, bool turn) {
+                           bool relax, bool turn, bool split) {
   poly::Options options;
   options.box = box_from(box);
   if (!std::isfinite(margin) || margin < 0.0) {
@@ -55,6 +55,7 @@ poly::Options options_from(const py::handle& box, double margin, const std::stri
   options.star_cells = star_cells;  // its range is generate()'s own check (polytope::validate_options)
   options.relax = relax;
   options.turn = turn;
+  options.split = split;
   return options;
 }
 
@@ -77,6 +78,7 @@ py::dict counts_of(const poly::Counts& c) {
   d["repair_planes"] = c.repair_planes;
   d["relaxed_planes"] = c.relaxed_planes;
   d["turned_planes"] = c.turned_planes;
+  d["split_planes"] = c.split_planes;
   d["relax_rounds"] = c.relax_rounds;
   d["qhull_hulls"] = c.qhull_hulls;
   return d;
@@ -146,8 +148,8 @@ void bind_polytope(py::module_& m) {
   m.def(
       "polytope",
       [](const py::handle& points, const py::handle& query, const py::handle& box, double margin,
-         const std::string& mode, int star_cells, bool relax, bool turn) {
-        const poly::Options options = options_from(box, margin, mode, star_cells, relax, turn);
+         const std::string& mode, int star_cells, bool relax, bool turn, bool split) {
+        const poly::Options options = options_from(box, margin, mode, star_cells, relax, turn, split);
         const Eigen::Vector3d q = finite_point(query, "query");
         const std::vector<Eigen::Vector3d> cloud = points_from_array(points, "points");
         py::gil_scoped_release unlocked;  // generate() touches no Python object
@@ -155,6 +157,7 @@ void bind_polytope(py::module_& m) {
       },
       py::arg("points"), py::arg("query"), py::arg("box") = py::none(), py::arg("margin") = 0.0,
       py::arg("mode") = "paper", py::arg("star_cells") = 0, py::arg("relax") = true, py::arg("turn") = true,
+      py::arg("split") = true,
       "The largest convex polytope around `query` free of `points` ((N, 3) float64, metres; rows with NaN "
       "or Inf are ignored). box: xmin, ymin, zmin, xmax, ymax, zmax (default +-10 m); margin: every plane "
       "at least this far from the query (m); mode: 'paper' or 'large'; star_cells: the star polytope "
@@ -164,7 +167,8 @@ void bind_polytope(py::module_& m) {
       "planes moved back out to the nearest point no other plane keeps out (the default; larger; "
       "counts['relaxed_planes']; False: the paper's planes as they are); turn: with relax, each plane "
       "also turned to face the points it alone keeps out when that grows the polytope (the default; "
-      "counts['turned_planes']). Raises "
+      "counts['turned_planes']); split: with relax, each plane also replaced by planes tangent to the "
+      "polytope's inertia ellipsoid when that grows it (the default; counts['split_planes']). Raises "
       "ValueError for bad input (also a "
       "query outside the box or too close to a point).");
 }

@@ -41,6 +41,7 @@ struct Options {
   std::string mode = "paper";
   bool relax = poly::Options{}.relax;
   bool turn = poly::Options{}.turn;
+  bool split = poly::Options{}.split;
   std::string hull = "quickhull";
   int repeat = 1;
   std::size_t min_points = poly::ObservationRule{}.min_points;
@@ -85,6 +86,7 @@ poly::Options polytope_options(const Options& o) {
   options.star_cells = o.star_cells;
   options.relax = o.relax;
   options.turn = o.turn;
+  options.split = o.split;
   options.mode = topomap::tools::parse_named("--mode", [&] { return poly::mode_from_string(o.mode); });
   options.hull = topomap::tools::parse_named("--hull", [&] { return poly::hull_from_string(o.hull); });
   return options;
@@ -139,9 +141,11 @@ nlohmann::json report(const Options& o, const poly::Polytope& p, const std::vect
           {"repair_planes", p.counts.repair_planes},
           {"relaxed_planes", p.counts.relaxed_planes},
           {"turned_planes", p.counts.turned_planes},
+          {"split_planes", p.counts.split_planes},
           {"relax_rounds", p.counts.relax_rounds},
           {"relax", o.relax},
           {"turn", o.turn},
+          {"split", o.split},
           {"qhull_hulls", p.counts.qhull_hulls},
           {"polytope", geometry(p)},
           {"repeat", o.repeat},
@@ -246,6 +250,11 @@ const bool registered = topomap::tools::register_command(
        sub.add_flag("--turn,!--no-turn", opt->turn,
                     "with the relaxation, turn each plane to face the points it alone keeps out when that "
                     "grows the polytope (the default); --no-turn: move planes only");
+       sub.add_flag(
+           "--split,!--no-split", opt->split,
+           "with the relaxation, replace each plane by planes tangent to the polytope's inertia "
+           "ellipsoid that keep out the points it alone keeps out, when that grows the polytope (the "
+           "default); --no-split: keep each plane one plane");
        sub.add_option("--hull", opt->hull, "hull of the flipped points: quickhull or qhull");
        sub.add_option("--repeat", opt->repeat, "runs; the median time is reported")
            ->check(finite_in(1, 1000));

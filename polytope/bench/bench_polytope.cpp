@@ -4,7 +4,7 @@
 //   bench_polytope [--repeat N] [--mode paper|large] [--shared DIR] [--radius-factor F] [--ground]
 //                  [--cloud FILE] [--hull quickhull|qhull] [--scene PREFIX] [--stages]
 //                  [--star-cells G] [--large-iterations K] [--box XMIN YMIN ZMIN XMAX YMAX ZMAX]
-//                  [--relax | --no-relax] [--no-turn]
+//                  [--relax | --no-relax] [--no-turn] [--no-split]
 // --ground crops the KITTI scans to z in [-2, 1] (the ground inside the box) instead of [-1.5, 1.5].
 // --cloud runs one cloud file instead (query at the origin; the default box, or --box's, metres) and prints
 // its stage timings.
@@ -13,7 +13,7 @@
 // --star-cells G builds the star polytope from the nearest point per direction cell (Options::star_cells).
 // --relax moves paper mode's planes back out where other planes keep their points out (Options::relax);
 // --no-relax leaves them (whichever Options' default is).
-// --no-turn: the relaxation moves planes only (Options::turn off).
+// --no-turn: the relaxation moves planes only (Options::turn off). --no-split: no splitting (Options::split).
 // --stages prints, below each row, each stage's median wall time (Polytope::timings) over the N runs.
 #include <time.h>
 
@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--relax")) options.relax = true;
     if (!std::strcmp(argv[i], "--no-relax")) options.relax = false;
     if (!std::strcmp(argv[i], "--no-turn")) options.turn = false;
+    if (!std::strcmp(argv[i], "--no-split")) options.split = false;
   }
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--radius-factor")) options.radius_factor = std::atof(argv[i + 1]);
@@ -162,11 +163,12 @@ int main(int argc, char** argv) {
   else
     scenes.push_back({"file " + cloud, topomap::io::read_cloud(cloud).points, cloud_box});
   std::printf(
-      "mode %s, radius factor %.2f, star cells %d, relax %s, turn %s, KITTI z in [%.1f, %.1f], %d runs per "
+      "mode %s, radius factor %.2f, star cells %d, relax %s, turn %s, split %s, KITTI z in [%.1f, %.1f], %d "
+      "runs per "
       "row, median times\n\n",
       options.mode == poly::Mode::large ? "large" : "paper", options.radius_factor, options.star_cells,
-      options.relax ? "on" : "off", options.turn ? "on" : "off", ground ? -2.0 : -1.5, ground ? 1.0 : 1.5,
-      repeat);
+      options.relax ? "on" : "off", options.turn ? "on" : "off", options.split ? "on" : "off",
+      ground ? -2.0 : -1.5, ground ? 1.0 : 1.5, repeat);
   std::printf(
       "| scene | points | hull | volume m^3 | planes | star vertices | points inside | repaired | wall ms | "
       "cpu ms |\n");

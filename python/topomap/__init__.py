@@ -1,7 +1,7 @@
 """topomap: convex point-free polytopes from point clouds and topological maps of free space.
 
     polytope(points, query, box=None, margin=0.0, mode="paper", star_cells=0, relax=True,
-             turn=True) -> Polytope
+             turn=True, split=True) -> Polytope
     Map.load(path) -> Map: info(), contains(x), path(a, b), connected(i, j), polytope(id)
     build(sequence_dir, out_dir, config=None, progress=None, poses=None) -> metrics dict
 

@@ -25,4 +25,5 @@ topomap_add_test(test_halfspace_cylinder SOURCES test_halfspace_cylinder.cpp LIB
 topomap_add_test(test_convexify SOURCES test_convexify.cpp LIBS topomap_polytope topomap_io)
 topomap_add_test(test_relax SOURCES test_relax.cpp random_clouds.cpp LIBS topomap_polytope)
 topomap_add_test(test_turn SOURCES test_turn.cpp random_clouds.cpp LIBS topomap_polytope)
+topomap_add_test(test_split SOURCES test_split.cpp random_clouds.cpp LIBS topomap_polytope)
 topomap_add_test(test_clip_volume SOURCES test_clip_volume.cpp LIBS topomap_polytope)

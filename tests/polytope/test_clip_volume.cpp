@@ -66,6 +66,42 @@ TEST(PlaneSwapVolume, VolumesAndGainsAreTheIntersections) {
   }
 }
 
+// One plane replaced by one to four planes (the splitting's candidates), and by none.
+TEST(PlaneSwapVolume, GainsOfSeveralPlanesAreTheIntersections) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Box box;
+  box.min = Vector3d(-3, -4, -2), box.max = Vector3d(5, 2, 1.5);
+  for (int trial = 0; trial < 500; ++trial) {
+    Planes planes;
+    for (int face = 0; face < 6; ++face) planes.push_back(box_plane(box, Vector3d::Zero(), face));
+    const int k = 1 + trial % 12;
+    for (int q = 0; q < k; ++q) {
+      Plane p;
+      p.n = Vector3d(u(rng), u(rng), u(rng)).normalized(), p.offset = 2.0 + 1.5 * u(rng);
+      p.source.kind = PlaneSource::Kind::facet;
+      planes.push_back(p);
+    }
+    PlaneSwapVolume volumes;
+    ASSERT_TRUE(volumes.assign(planes));
+    const std::size_t i = 6 + static_cast<std::size_t>(trial % k);
+    Planes added(static_cast<std::size_t>(trial % 5));  // 0: the plane dropped
+    for (Plane& a : added) {
+      a = planes[i];
+      a.n = (a.n + 0.7 * Vector3d(u(rng), u(rng), u(rng))).normalized();
+      a.offset = 0.5 + 3.0 * (0.5 + 0.5 * u(rng));
+    }
+    Planes replaced = planes;
+    replaced.erase(replaced.begin() + static_cast<std::ptrdiff_t>(i));
+    replaced.insert(replaced.end(), added.begin(), added.end());
+    const double expected = intersection_volume(replaced) - intersection_volume(planes);
+    EXPECT_NEAR(volumes.gain_m3(i, added), expected, 1e-9) << "trial " << trial << ", " << added.size();
+    EXPECT_GE(volumes.gain_m3(i, added, 1e9), expected - 1e-9) << "trial " << trial;
+    volumes.replace(i, added);
+    EXPECT_NEAR(volumes.volume_m3(), intersection_volume(replaced), 1e-9) << "trial " << trial;
+  }
+}
+
 TEST(PlaneSwapVolume, ABoxFaceMissingIsRefused) {
   Box box;
   box.min = Vector3d::Constant(-1.0), box.max = Vector3d::Constant(1.0);

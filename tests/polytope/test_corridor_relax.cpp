@@ -60,8 +60,8 @@ TEST(CorridorRelax, FewerPlanesNoPointInsideAndThePolytopeOnlyGrows) {
       if ((x.array() >= options.box.min.array()).all() && (x.array() <= options.box.max.array()).all())
         in_box.push_back(x);
     options.relax = false;
-    options.turn =
-        false;  // the corridor's pieces: planes moved, not turned (a turn cuts part of the polytope)
+    // The corridor's pieces: planes moved, not turned or split (those cut part of the polytope).
+    options.turn = false, options.split = false;
     const poly::Polytope before = poly::generate(in_box, seed, options);
     ASSERT_EQ(strictly_inside(before, cloud), 0u);
     options.relax = true;

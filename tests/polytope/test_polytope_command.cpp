@@ -76,6 +76,13 @@ TEST(PolytopeCommand, JsonHasTheIssuesKeysAndNothingInside) {
   EXPECT_EQ(r["radius_factor"].get<double>(), 1.5);  // the defaults the polytope was made with
   EXPECT_EQ(r["star_cells"].get<int>(), 0) << "a small cloud: every point";
   EXPECT_TRUE(r["relax"].get<bool>()) << "relaxed by default";
+  EXPECT_TRUE(r["split"].get<bool>()) << "split by default";
+  std::string unsplit_out;
+  ASSERT_EQ(run("--cloud " + cloud.string() + " --margin 0.1 --no-split --json", unsplit_out, err), 0) << err;
+  const nlohmann::json unsplit = nlohmann::json::parse(unsplit_out);
+  EXPECT_FALSE(unsplit["split"].get<bool>());
+  EXPECT_EQ(unsplit["split_planes"].get<int>(), 0);
+  EXPECT_EQ(unsplit["points_inside"].get<int>(), 0);
   std::string pushed_out;
   ASSERT_EQ(run("--cloud " + cloud.string() + " --margin 0.1 --no-relax --json", pushed_out, err), 0) << err;
   const nlohmann::json pushed = nlohmann::json::parse(pushed_out);

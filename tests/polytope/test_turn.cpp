@@ -162,7 +162,7 @@ TEST(Turn, PaperPolytopesKeepEveryGuarantee) {
     ++cases;
     Options options = c.options;
     options.mode = Mode::paper;
-    options.relax = true, options.turn = false;
+    options.relax = true, options.turn = false, options.split = false;
     const Polytope moved = generate(c.points, c.query, options);
     options.turn = true;
     const Polytope turned = generate(c.points, c.query, options);
@@ -187,7 +187,7 @@ TEST(Turn, ThePillarRoomGrowsAndStaysPointFree) {
   Options options;
   options.box.min = Vector3d(-7, -7, -1.5), options.box.max = Vector3d(7, 7, 1.5);
   options.star_cells = 0;
-  options.turn = false;
+  options.turn = false, options.split = false;
   const Polytope moved = generate(points, Vector3d::Zero(), options);
   options.turn = true;
   const Polytope turned = generate(points, Vector3d::Zero(), options);

@@ -53,6 +53,11 @@ def test_star_cells_same_as_the_program_and_point_free(tmp_path, cli):
     assert relaxed.volume == pytest.approx(expected_relaxed["volume"], rel=VOLUME_RTOL)
     assert relaxed.counts["relaxed_planes"] == expected_relaxed["relaxed_planes"]
     assert relaxed.counts["relax_rounds"] == expected_relaxed["relax_rounds"] >= 1
+    assert relaxed.counts["split_planes"] == expected_relaxed["split_planes"]
+    unsplit = topomap.polytope(points, [0.0, 0.0, 0.0], star_cells=8, split=False)
+    expected_unsplit = cli("polytope", "--cloud", cloud, "--star-cells", 8, "--no-split", "--json")
+    assert unsplit.planes == expected_unsplit["planes"]
+    assert unsplit.counts["split_planes"] == expected_unsplit["split_planes"] == 0
     assert relaxed.volume >= p.volume * (1 - 1e-9)
     assert not (points @ relaxed.A.T < relaxed.b - 1e-9).all(axis=1).any()
     assert p.volume == pytest.approx(expected["volume"], rel=VOLUME_RTOL)
