@@ -108,7 +108,6 @@ double volume(const ClipPolyhedron& poly) {
 
 bool PlaneSwapVolume::assign(const Planes& planes) {
   planes_ = planes;
-  polytope_valid_ = false;
   std::array<double, 6> extent{};
   std::array<bool, 6> found{};
   for (const Plane& p : planes)
@@ -122,20 +121,13 @@ bool PlaneSwapVolume::assign(const Planes& planes) {
   return true;
 }
 
-const ClipPolyhedron& PlaneSwapVolume::polytope() const {
-  if (polytope_valid_) return polytope_;
-  thread_local ClipPolyhedron scratch;
-  polytope_ = box_;
-  for (const Plane& p : planes_)
-    if (p.source.kind != PlaneSource::Kind::box && polytope_.faces.size() >= 4)
-      clip_in_place(polytope_, p.n, p.offset, scratch);
-  polytope_valid_ = true;
-  return polytope_;
-}
-
 double PlaneSwapVolume::volume_m3() const {
   if (box_.faces.empty()) return 0.0;
-  const ClipPolyhedron& poly = polytope();
+  thread_local ClipPolyhedron poly, scratch;
+  poly = box_;
+  for (const Plane& p : planes_)
+    if (p.source.kind != PlaneSource::Kind::box && poly.faces.size() >= 4)
+      clip_in_place(poly, p.n, p.offset, scratch);
   return poly.faces.size() >= 4 ? volume(poly) : 0.0;
 }
 
@@ -173,17 +165,15 @@ double PlaneSwapVolume::gain_m3(std::size_t i, const Planes& replacements, doubl
   if (box_.faces.empty()) return 0.0;
   const double gained = beyond(planes_[i], replacements.data(), replacements.size(), i);
   if (!(gained > at_least)) return gained;
-  thread_local ClipPolyhedron kept, scratch;
-  kept = polytope();
-  for (const Plane& p : replacements)
-    if (kept.faces.size() >= 4) clip_in_place(kept, p.n, p.offset, scratch);
-  const double whole = volume_m3();
-  return gained - (whole - (kept.faces.size() >= 4 ? volume(kept) : 0.0));
+  // What leaves the polytope, in disjoint parts: beyond replacement k, inside the ones before it.
+  double lost = 0.0;
+  for (std::size_t k = 0; k < replacements.size(); ++k)
+    lost += beyond(replacements[k], replacements.data(), k, planes_.size());
+  return gained - lost;
 }
 
 void PlaneSwapVolume::replace(std::size_t i, const Plane& replacement) {
   planes_[i] = replacement;
-  polytope_valid_ = false;
 }
 
 void PlaneSwapVolume::replace(std::size_t i, const Planes& replacements) {
@@ -193,7 +183,6 @@ void PlaneSwapVolume::replace(std::size_t i, const Planes& replacements) {
     planes_[i] = replacements.front();
     planes_.insert(planes_.end(), replacements.begin() + 1, replacements.end());
   }
-  polytope_valid_ = false;
 }
 
 }  // namespace topomap::polytope

@@ -43,7 +43,8 @@ class PlaneSwapVolume {
                  double at_least = -std::numeric_limits<double>::infinity()) const;
   /// The same for planes[i] replaced by several planes (the splitting's): the region beyond plane i that all
   /// of `replacements` and the others bound, less the part of the polytope outside one of `replacements`
-  /// (its volume less that of the polytope clipped by them; the polytope is clipped once and kept).
+  /// (in disjoint parts: beyond replacement k and inside those before it, each clipped from the box beyond
+  /// it as above).
   double gain_m3(std::size_t i, const Planes& replacements,
                  double at_least = -std::numeric_limits<double>::infinity()) const;
   /// Replaces planes[i] (after a gain_m3 that was taken).
@@ -54,13 +55,8 @@ class PlaneSwapVolume {
  private:
   /// The volume of the box beyond `away`, inside every plane of `inside` and every plane but `skip`.
   double beyond(const Plane& away, const Plane* inside, std::size_t n_inside, std::size_t skip) const;
-  /// The polytope of planes_, clipped on first use after assign() or replace().
-  const ClipPolyhedron& polytope() const;
-
   Planes planes_;
   ClipPolyhedron box_;
-  mutable ClipPolyhedron polytope_;
-  mutable bool polytope_valid_ = false;
 };
 
 }  // namespace topomap::polytope

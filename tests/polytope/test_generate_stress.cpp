@@ -2,6 +2,7 @@
 // packed into one centimetre, and queries on or next to the box boundary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,8 +37,11 @@ TEST(GenerateStress, CloudsAMillionMetresAwayKeepEveryGuarantee) {
   const Eigen::Vector3d offsets[] = {{1e6, 0.0, 0.0}, {-1e6, 1e6, -1e6}, {0.0, 0.0, 1e6}};
   const char* soak = std::getenv("TOPOMAP_STRESS_SEEDS");
   const unsigned n_seeds = soak ? static_cast<unsigned>(std::stoul(soak)) : 1500u;
+  // TOPOMAP_STRESS_FIRST_SEED resumes a soak after a known case (the test stops at its first failure).
+  const char* first_seed = std::getenv("TOPOMAP_STRESS_FIRST_SEED");
+  const unsigned first = first_seed ? static_cast<unsigned>(std::stoul(first_seed)) : 0u;
   std::size_t cases = 0;
-  for (unsigned seed = 0; seed < n_seeds; ++seed) {
+  for (unsigned seed = first; seed < n_seeds; ++seed) {
     const testing::RandomCase here = testing::random_case(seed);
     if (!here.query_clear) continue;
     const Polytope reference = generate(here.points, here.query, here.options);
@@ -66,7 +70,7 @@ TEST(GenerateStress, CloudsAMillionMetresAwayKeepEveryGuarantee) {
       if (::testing::Test::HasFailure()) return;
     }
   }
-  EXPECT_GE(cases, 3 * 1400u * n_seeds / 1500);
+  EXPECT_GE(cases, 3 * 1400u * (n_seeds - std::min(first, n_seeds)) / 1500);
 }
 
 TEST(GenerateStress, HundredThousandPointsWithinOneCentimetre) {
