@@ -83,7 +83,8 @@ struct Options {
   /// With relax: in each round of the relaxation, after the turns, each plane is also replaced by the planes
   /// tangent to the polytope's inertia ellipsoid that keep out the points it alone keeps out, when that
   /// grows the polytope (docs/algorithm.md, step 7d "Splitting"). Like a turn, a split can cut part of the
-  /// polytope before it.
+  /// polytope before it. Skipped above 32 planes, as the turning. The KITTI box-A crops 453 -> 497 m^3 in
+  /// 0.53 ms instead of 0.46, the room 292 -> 313 (docs/benchmarks.md, round 7).
   bool split = true;
   Mode mode = Mode::paper;
   int large_iterations = 5;  ///< large mode: ellipsoid-and-planes rounds
