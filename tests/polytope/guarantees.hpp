@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,43 @@ inline void expect_guarantees(const Polytope& poly, const testing::RandomCase& c
   EXPECT_TRUE(poly.contains(poly.interior_point)) << what;
   EXPECT_GE(poly.interior_depth, poly.query_depth - 1e-9) << what;
   EXPECT_NEAR(poly.query_depth, slack.minCoeff(), 1e-9 + rounding) << what;
+}
+
+/// How a step of the relaxation changed the property cases' polytopes.
+struct StepEffect {
+  int cases = 0, grown = 0, smaller = 0;  ///< volume changed by more than 1e-6 of it
+};
+
+/// Over property cases 0 to seeds - 1 (paper mode, relaxed): `set(options, on)` switches a step of the
+/// relaxation off, then on. The guarantees hold with it; a polytope it changed nothing of (`changed(p)` == 0)
+/// keeps its volume; the cases it grew or shrank are counted (the shrunk ones printed).
+template <typename Set, typename Changed>
+StepEffect step_effect_on_property_cases(unsigned seeds, Set set, Changed changed) {
+  StepEffect effect;
+  for (unsigned seed = 0; seed < seeds; ++seed) {
+    const testing::RandomCase c = testing::random_case(seed);
+    if (!c.query_clear) continue;
+    ++effect.cases;
+    Options options = c.options;
+    options.mode = Mode::paper;
+    options.relax = true;
+    set(options, false);
+    const Polytope off = generate(c.points, c.query, options);
+    set(options, true);
+    const Polytope on = generate(c.points, c.query, options);
+    const std::string what = c.shape + " seed " + std::to_string(seed);
+    expect_guarantees(on, c, what);
+    effect.grown += on.volume() > off.volume() * (1.0 + 1e-6) ? 1 : 0;
+    if (on.volume() < off.volume() * (1.0 - 1e-6)) {
+      ++effect.smaller;
+      std::printf("%s: %.3f -> %.3f m^3 (%zu relaxation rounds)\n", what.c_str(), off.volume(), on.volume(),
+                  on.counts.relax_rounds);
+    }
+    if (changed(on) == 0) {
+      EXPECT_NEAR(on.volume(), off.volume(), 1e-9 * off.volume()) << what;
+    }
+  }
+  return effect;
 }
 
 }  // namespace topomap::polytope

@@ -22,23 +22,30 @@ double intersection_volume(const Planes& planes) {
   return remove_redundant(planes, Vector3d::Zero(), hull, reduced) ? reduced.volume_m3 : 0.0;
 }
 
-// Random planes 0.5-3.5 m from the origin in a box of 8 x 6 x 3.5 m; one of them replaced by a plane turned
-// up to 30 degrees and moved out up to 2 m (the turning's candidates), or in (it may then cut everything).
-TEST(PlaneSwapVolume, VolumesAndGainsAreTheIntersections) {
-  std::mt19937 rng(1);
+/// The six faces of a box of 8 x 6 x 3.5 m about the origin, then k random planes 0.5-3.5 m from it.
+Planes random_planes(std::mt19937& rng, int k) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Box box;
   box.min = Vector3d(-3, -4, -2), box.max = Vector3d(5, 2, 1.5);
+  Planes planes;
+  for (int face = 0; face < 6; ++face) planes.push_back(box_plane(box, Vector3d::Zero(), face));
+  for (int q = 0; q < k; ++q) {
+    Plane p;
+    p.n = Vector3d(u(rng), u(rng), u(rng)).normalized(), p.offset = 2.0 + 1.5 * u(rng);
+    p.source.kind = PlaneSource::Kind::facet;
+    planes.push_back(p);
+  }
+  return planes;
+}
+
+// Random planes; one of them replaced by a plane turned up to 30 degrees and moved out up to 2 m (the
+// turning's candidates), or in (it may then cut everything).
+TEST(PlaneSwapVolume, VolumesAndGainsAreTheIntersections) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 1000; ++trial) {
-    Planes planes;
-    for (int face = 0; face < 6; ++face) planes.push_back(box_plane(box, Vector3d::Zero(), face));
     const int k = 1 + trial % 16;
-    for (int q = 0; q < k; ++q) {
-      Plane p;
-      p.n = Vector3d(u(rng), u(rng), u(rng)).normalized(), p.offset = 2.0 + 1.5 * u(rng);
-      p.source.kind = PlaneSource::Kind::facet;
-      planes.push_back(p);
-    }
+    const Planes planes = random_planes(rng, k);
     PlaneSwapVolume volumes;
     ASSERT_TRUE(volumes.assign(planes));
     EXPECT_NEAR(volumes.volume_m3(), intersection_volume(planes), 1e-9) << "trial " << trial;
@@ -70,18 +77,9 @@ TEST(PlaneSwapVolume, VolumesAndGainsAreTheIntersections) {
 TEST(PlaneSwapVolume, GainsOfSeveralPlanesAreTheIntersections) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Box box;
-  box.min = Vector3d(-3, -4, -2), box.max = Vector3d(5, 2, 1.5);
   for (int trial = 0; trial < 500; ++trial) {
-    Planes planes;
-    for (int face = 0; face < 6; ++face) planes.push_back(box_plane(box, Vector3d::Zero(), face));
     const int k = 1 + trial % 12;
-    for (int q = 0; q < k; ++q) {
-      Plane p;
-      p.n = Vector3d(u(rng), u(rng), u(rng)).normalized(), p.offset = 2.0 + 1.5 * u(rng);
-      p.source.kind = PlaneSource::Kind::facet;
-      planes.push_back(p);
-    }
+    const Planes planes = random_planes(rng, k);
     PlaneSwapVolume volumes;
     ASSERT_TRUE(volumes.assign(planes));
     const std::size_t i = 6 + static_cast<std::size_t>(trial % k);

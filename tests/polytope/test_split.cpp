@@ -142,35 +142,15 @@ TEST(SplitPlanes, NoSplitWithAPointInside) {
 
 // On the property cases: the guarantees hold with the splitting, and it grows some polytopes.
 TEST(Split, PaperPolytopesKeepEveryGuarantee) {
-  int cases = 0, grown = 0, smaller = 0;
-  for (unsigned seed = 0; seed < 150; ++seed) {
-    const testing::RandomCase c = testing::random_case(seed);
-    if (!c.query_clear) continue;
-    ++cases;
-    Options options = c.options;
-    options.mode = Mode::paper;
-    options.relax = true, options.split = false;
-    const Polytope unsplit = generate(c.points, c.query, options);
-    options.split = true;
-    const Polytope split = generate(c.points, c.query, options);
-    expect_guarantees(split, c, c.shape + " seed " + std::to_string(seed));
-    grown += split.volume() > unsplit.volume() * (1.0 + 1e-6) ? 1 : 0;
-    if (split.volume() < unsplit.volume() * (1.0 - 1e-6)) {
-      ++smaller;
-      std::printf("%s seed %u: %.3f -> %.3f m^3 (%zu repaired, %zu rounds)\n", c.shape.c_str(), seed,
-                  unsplit.volume(), split.volume(), split.counts.repaired_violations,
-                  split.counts.relax_rounds);
-    }
-    if (split.counts.split_planes == 0) {
-      EXPECT_NEAR(split.volume(), unsplit.volume(), 1e-9 * unsplit.volume());
-    }
-  }
-  std::printf("%d cases: splitting grew %d, shrank %d\n", cases, grown, smaller);
-  EXPECT_GT(cases, 70);
-  EXPECT_GT(grown, 10);
+  const StepEffect effect = step_effect_on_property_cases(
+      150, [](Options& o, bool on) { o.split = on; },
+      [](const Polytope& p) { return p.counts.split_planes; });
+  std::printf("%d cases: splitting grew %d, shrank %d\n", effect.cases, effect.grown, effect.smaller);
+  EXPECT_GT(effect.cases, 70);
+  EXPECT_GT(effect.grown, 10);
   // Not guaranteed (a split round can let other points inside, and the next round then ends elsewhere):
   // seed 111, 2229.9 -> 2226.4 m^3 in two rounds. Far more grow than shrink.
-  EXPECT_GT(grown, 10 * smaller);
+  EXPECT_GT(effect.grown, 10 * effect.smaller);
 }
 
 }  // namespace

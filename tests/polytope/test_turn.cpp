@@ -155,29 +155,14 @@ TEST(TurnPlanes, NoTurnWithinTheMarginNorWithAPointInside) {
 
 // On the property cases: the guarantees hold with turning, it grows some polytopes and shrinks none.
 TEST(Turn, PaperPolytopesKeepEveryGuarantee) {
-  int cases = 0, grown = 0, smaller = 0;
-  for (unsigned seed = 0; seed < 150; ++seed) {
-    const testing::RandomCase c = testing::random_case(seed);
-    if (!c.query_clear) continue;
-    ++cases;
-    Options options = c.options;
-    options.mode = Mode::paper;
-    options.relax = true, options.turn = false, options.split = false;
-    const Polytope moved = generate(c.points, c.query, options);
-    options.turn = true;
-    const Polytope turned = generate(c.points, c.query, options);
-    expect_guarantees(turned, c, c.shape + " seed " + std::to_string(seed));
-    grown += turned.volume() > moved.volume() * (1.0 + 1e-6) ? 1 : 0;
-    smaller += turned.volume() < moved.volume() * (1.0 - 1e-6) ? 1 : 0;
-    if (turned.counts.turned_planes == 0) {
-      EXPECT_NEAR(turned.volume(), moved.volume(), 1e-9 * moved.volume());
-    }
-  }
-  std::printf("%d cases: turning grew %d, shrank %d\n", cases, grown, smaller);
-  EXPECT_GT(cases, 70);
-  EXPECT_GT(grown, 10);
+  const StepEffect effect = step_effect_on_property_cases(
+      150, [](Options& o, bool on) { o.turn = on, o.split = false; },
+      [](const Polytope& p) { return p.counts.turned_planes; });
+  std::printf("%d cases: turning grew %d, shrank %d\n", effect.cases, effect.grown, effect.smaller);
+  EXPECT_GT(effect.cases, 70);
+  EXPECT_GT(effect.grown, 10);
   // Not guaranteed (a turned round can let other points inside, whose repair shrinks), but never seen.
-  EXPECT_EQ(smaller, 0);
+  EXPECT_EQ(effect.smaller, 0);
 }
 
 // The pillar room of test_relax: a pillar's foot raised the floor (the relaxation moved it back down); the
