@@ -39,6 +39,11 @@ struct MappingConfig {
   /// Sphere-flip radius over the largest point distance. 3.5 measured best on lidar scans (KITTI: 425
   /// against 304 m^3 at 1.5, docs/benchmarks.md); polytope/'s own default of 1.5 suits the synthetic scenes.
   double polytope_radius_factor = 3.5;
+  /// The relaxation of each polytope's planes and, with it, its turning and splitting (polytope::Options
+  /// relax, turn, split; docs/algorithm.md steps 7b-7d): larger polytopes, every point still verified.
+  bool polytope_relax = true;
+  bool polytope_turn = true;
+  bool polytope_split = true;
   /// A keyframe needs a scan that observed its surroundings (polytope/observation.hpp): at least this many
   /// finite points farther than max(0.05 m, min_point_range) from the sensor, spread over at least this
   /// fraction of the 36 azimuth sectors. Where a scan holds no point the polytope runs out to the box:

@@ -38,6 +38,12 @@ const std::vector<Entry>& entries() {
        ""},
       {kKeyframes, "polytope_radius_factor", real(&M::polytope_radius_factor, 0.5, 100.0, "", true),
        "sphere-flip radius over the largest point distance", ""},
+      {kKeyframes, "polytope_relax", flag(&M::polytope_relax),
+       "each plane moved back out to the nearest point no other plane keeps out (docs/algorithm.md, 7b)", ""},
+      {kKeyframes, "polytope_turn", flag(&M::polytope_turn),
+       "with polytope_relax: planes turned to face the points they alone keep out (7c)", ""},
+      {kKeyframes, "polytope_split", flag(&M::polytope_split),
+       "with polytope_relax: planes replaced by planes tangent to the polytope's inertia ellipsoid (7d)", ""},
       {kKeyframes, "keyframe_min_points", integer(&M::keyframe_min_points, 0, 10000000, "points"),
        "a keyframe's scan needs this many finite points farther than max(0.05 m, min_point_range) from the "
        "sensor; 0 turns the count off",

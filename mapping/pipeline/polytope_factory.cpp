@@ -113,6 +113,9 @@ bool generate_into(TopoMap& map, KeyframeId anchor, const GeneratorInput& in, co
   options.margin = config.robot_radius;
   options.mode = config.polytope_mode;
   options.radius_factor = config.polytope_radius_factor;
+  options.relax = config.polytope_relax;
+  options.turn = config.polytope_turn;
+  options.split = config.polytope_split;
   polytope::Polytope result;
   try {
     result = polytope::generate(in.points, Eigen::Vector3d::Zero(), options);

@@ -29,8 +29,11 @@ TEST(Config, RoundTripThroughYaml) {
   c.box_min = Eigen::Vector3d(-8, -7, -1);
   c.loop_loss = LoopLoss::huber;
   c.loop_closure = false;
+  c.polytope_split = false;
   const std::string path = dir.write("c.yaml", to_yaml(c));
   const MappingConfig back = load_config(path);
+  EXPECT_FALSE(back.polytope_split);
+  EXPECT_TRUE(back.polytope_relax);
   EXPECT_EQ(back.voxel_size, 0.125);
   EXPECT_EQ(back.box_min, c.box_min);
   EXPECT_EQ(back.loop_loss, LoopLoss::huber);

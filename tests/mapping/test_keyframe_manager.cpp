@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include "tests/support/temp_dir.hpp"
@@ -45,11 +46,13 @@ struct CorridorRun {
   MappingConfig config;
   std::unique_ptr<KeyframeManager> manager;
 
-  explicit CorridorRun(int neighbour_keyframes = 0, const std::string& mode = "paper", bool pillars = false)
+  explicit CorridorRun(int neighbour_keyframes = 0, const std::string& mode = "paper", bool pillars = false,
+                       bool relax = true)
       : world(corridor_world(pillars)) {
     config.loop_closure = false;
     config.neighbour_keyframes = neighbour_keyframes;
     config.polytope_mode = polytope::mode_from_string(mode);
+    config.polytope_relax = relax;
     manager = std::make_unique<KeyframeManager>(config);
     for (int i = 0; i <= 100; ++i) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -88,6 +91,20 @@ TEST(KeyframeManager, CorridorKeyframesPolytopesAndConnectivity) {
     for (const auto& polytope : map.polytopes) inside |= polytope.contains(s);
     EXPECT_TRUE(inside) << "frame " << i;
   }
+}
+
+// polytope_relax reaches the generator: without the relaxation the polytopes are the paper's, smaller.
+TEST(KeyframeManager, PolytopeRelaxKeyChoosesTheRelaxation) {
+  const CorridorRun relaxed(0, "paper", true);
+  const CorridorRun pushed(0, "paper", true, false);
+  double relaxed_m3 = 0.0, pushed_m3 = 0.0;
+  for (const auto& p : relaxed.manager->map().polytopes) relaxed_m3 += p.volume_m3;
+  for (const auto& p : pushed.manager->map().polytopes) {
+    pushed_m3 += p.volume_m3;
+    for (const auto& x : pushed.world) ASSERT_FALSE(p.contains(x, -1e-6)) << "wall point inside";
+  }
+  std::printf("corridor with pillars: %.1f m^3 relaxed, %.1f m^3 not\n", relaxed_m3, pushed_m3);
+  EXPECT_GT(relaxed_m3, pushed_m3 * 1.01);
 }
 
 TEST(KeyframeManager, DeformationMovesPolytopesWithTheirKeyframes) {
