@@ -155,20 +155,22 @@ double PlaneSwapVolume::beyond(const Plane& away, const Plane* inside, std::size
 }
 
 double PlaneSwapVolume::gain_m3(std::size_t i, const Plane& replacement, double at_least) const {
-  if (box_.faces.empty()) return 0.0;
-  const double gained = beyond(planes_[i], &replacement, 1, i);         // beyond plane i, inside the rest
-  if (!(gained > at_least)) return gained;                              // the gain is at most that
-  return gained - beyond(replacement, &planes_[i], 1, planes_.size());  // less what leaves the polytope
+  return gain_m3(i, &replacement, 1, at_least);
 }
 
 double PlaneSwapVolume::gain_m3(std::size_t i, const Planes& replacements, double at_least) const {
+  return gain_m3(i, replacements.data(), replacements.size(), at_least);
+}
+
+double PlaneSwapVolume::gain_m3(std::size_t i, const Plane* replacements, std::size_t count,
+                                double at_least) const {
   if (box_.faces.empty()) return 0.0;
-  const double gained = beyond(planes_[i], replacements.data(), replacements.size(), i);
-  if (!(gained > at_least)) return gained;
-  // What leaves the polytope, in disjoint parts: beyond replacement k, inside the ones before it.
+  const double gained = beyond(planes_[i], replacements, count, i);  // beyond plane i, inside the rest
+  if (!(gained > at_least)) return gained;                           // the gain is at most that
+  // What leaves the polytope, in disjoint parts: beyond replacement k, inside the ones before it (and plane
+  // i, among the others).
   double lost = 0.0;
-  for (std::size_t k = 0; k < replacements.size(); ++k)
-    lost += beyond(replacements[k], replacements.data(), k, planes_.size());
+  for (std::size_t k = 0; k < count; ++k) lost += beyond(replacements[k], replacements, k, planes_.size());
   return gained - lost;
 }
 

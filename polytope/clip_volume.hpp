@@ -53,6 +53,8 @@ class PlaneSwapVolume {
   void replace(std::size_t i, const Planes& replacements);
 
  private:
+  /// Both gain_m3: plane i replaced by `count` planes from `replacements`.
+  double gain_m3(std::size_t i, const Plane* replacements, std::size_t count, double at_least) const;
   /// The volume of the box beyond `away`, inside every plane of `inside` and every plane but `skip`.
   double beyond(const Plane& away, const Plane* inside, std::size_t n_inside, std::size_t skip) const;
   Planes planes_;

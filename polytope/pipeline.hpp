@@ -67,8 +67,9 @@ class PolytopeGenerator {
   /// One relaxation of `start` against relax_points_, reduced into reduced_ (not verified); returns the
   /// planes moved, 0 (reduced_ unchanged) when none moved.
   int relax_round(const Planes& start, const Options& options, Polytope& out);
-  /// Options::turn: reduced_'s planes turned (turn.hpp), each turn kept when it grows the polytope, moved out
-  /// again and reduced into reduced_ (not verified); sets turned_ (0: reduced_ unchanged).
+  /// Options::turn and Options::split: reduced_'s planes turned (turn.hpp), then split (split.hpp), each
+  /// change kept when it grows the polytope, moved out again and reduced into reduced_ (not verified); sets
+  /// turned_ and split_ (both 0: reduced_ unchanged).
   void turn_round(const Planes& start, const Options& options, Polytope& out);
   /// The verification of every point against reduced_'s planes (violators_, the first `max_violators`);
   /// points beyond reduced_'s farthest vertex are outside without a test.
