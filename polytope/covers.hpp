@@ -32,4 +32,17 @@ inline bool count_covers(const Planes& planes, const std::vector<Eigen::Vector3d
   return true;
 }
 
+/// After `removed` is replaced by the `count` planes at `added`: each point's count less `removed`, plus the
+/// new planes that keep it out.
+inline void recount_covers(const Plane& removed, const Plane* added, std::size_t count,
+                           const std::vector<Eigen::Vector3d>& points_local, const std::vector<int>& subset,
+                           double tolerance, std::vector<std::uint16_t>& covers) {
+  for (std::size_t k = 0; k < subset.size(); ++k) {
+    const Eigen::Vector3d& x = points_local[static_cast<std::size_t>(subset[k])];
+    int c = covers[k] - (keeps_out(removed, x, tolerance) ? 1 : 0);
+    for (std::size_t a = 0; a < count; ++a) c += keeps_out(added[a], x, tolerance) ? 1 : 0;
+    covers[k] = static_cast<std::uint16_t>(c);
+  }
+}
+
 }  // namespace topomap::polytope

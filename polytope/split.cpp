@@ -41,12 +41,7 @@ int split_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_loca
     if (added.empty() || added.size() > max_planes) continue;
     const double gain = volumes.gain_m3(static_cast<std::size_t>(j), added, kMinSplitGain * volume);
     if (!(gain > kMinSplitGain * volume)) continue;
-    for (std::size_t k = 0; k < subset.size(); ++k) {
-      const Eigen::Vector3d& x = points_local[static_cast<std::size_t>(subset[k])];
-      int c = covers[k] - (keeps_out(p, x, tolerance) ? 1 : 0);
-      for (const Plane& a : added) c += keeps_out(a, x, tolerance) ? 1 : 0;
-      covers[k] = static_cast<std::uint16_t>(c);
-    }
+    recount_covers(p, added.data(), added.size(), points_local, subset, tolerance, covers);
     volume += gain;
     volumes.replace(static_cast<std::size_t>(j), added);
     planes[static_cast<std::size_t>(j)] = added.front();

@@ -143,9 +143,7 @@ int turn_planes(Planes& planes, const std::vector<Eigen::Vector3d>& points_local
       if (!(gain > kMinTurnGain * volume)) continue;
       volume += gain;
     }
-    for (std::size_t k = 0; k < count; ++k)
-      covers[k] = static_cast<std::uint16_t>(covers[k] - (keeps_out(p, point(k)) ? 1 : 0) +
-                                             (keeps_out(next, point(k)) ? 1 : 0));
+    recount_covers(p, &next, 1, points_local, subset, tolerance, covers);
     p = next;
     ++turned;
     volumes.replace(static_cast<std::size_t>(j), next);
